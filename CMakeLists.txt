@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(dsconflict VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Dempster-Shafer conflict indicators for occupancy-grid mapping")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DSC_WERROR "Treat warnings as errors" ON)
+option(DSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DSC_BUILD_TESTS "Build the test suite" ON)
+option(DSC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+set(DSC_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/dsconflict/plugins")
+set(DSC_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/plugins")
+
+# Warning and floating-point flags shared by every target of the project (and by
+# out-of-tree plugins through the package config): see cmake/dsc_flags.cmake.
+include(cmake/dsc_flags.cmake)
+include(cmake/dsc_add_plugin.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 QUIET)
+
+add_subdirectory(core)
+add_subdirectory(sensors)
+add_subdirectory(plugins)
+add_subdirectory(tools)
+
+if(DSC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/dsc_package.cmake)

@@ -1,0 +1,88 @@
+// Combination rules over Θ = {O, E} and the conflict Con (DESIGN §2, paper Eq. 1).
+//
+// All functions are inline: they are the innermost loop of the fusion grid.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "dsc/mass.hpp"
+
+namespace dsc {
+
+// 1 − k is clamped to at least this value before dividing or taking the log,
+// so that total conflict (k = 1) gives the finite Con = ln(1/ε) ≈ 27.63 and
+// finite masses instead of inf/NaN. A clamped update is reported as such.
+inline constexpr double kMinOneMinusK = 1e-12;
+
+// The conflict mass k of two normalized masses: the products that fall on ∅.
+[[nodiscard]] inline double conflict_k(const Mass& a, const Mass& b) noexcept {
+  return a.o * b.e + a.e * b.o;
+}
+
+// Con = ln(1/(1−k)) (paper Eq. 1), with 1 − k clamped at kMinOneMinusK.
+[[nodiscard]] inline double con_of_k(double k) noexcept {
+  return -std::log(std::max(1.0 - k, kMinOneMinusK));
+}
+
+struct DempsterResult {
+  Mass mass;            // normalized combination, m∅ = 0
+  double k = 0.0;       // conflict mass before normalization, in [0, 1]
+  double con = 0.0;     // ln(1/(1−k)), finite
+  bool clamped = false; // 1 − k was below kMinOneMinusK
+};
+
+// Dempster's rule for two normalized masses (their m∅ is ignored, taken as 0):
+//   k = a.O·b.E + a.E·b.O
+//   O = (a.O·b.O + a.O·b.Θ + a.Θ·b.O)/(1−k), E likewise, Θ = a.Θ·b.Θ/(1−k).
+// Under (near-)total conflict, 1 − k < kMinOneMinusK: Con uses the clamped
+// 1 − k, `clamped` is set, and the masses are the surviving products divided
+// by their own sum (mathematically equal to 1 − k, but exact when it is tiny);
+// if nothing survived (e.g. {O:1} ⊕ {E:1}) the result is vacuous, mΘ = 1.
+[[nodiscard]] inline DempsterResult dempster(const Mass& a, const Mass& b) noexcept {
+  DempsterResult r;
+  r.k = conflict_k(a, b);
+  const double o = a.o * b.o + a.o * b.theta + a.theta * b.o;
+  const double e = a.e * b.e + a.e * b.theta + a.theta * b.e;
+  const double t = a.theta * b.theta;
+  double one_minus_k = 1.0 - r.k;
+  r.clamped = one_minus_k < kMinOneMinusK;
+  if (r.clamped) {
+    // Total conflict: the products that survive sum to 1 − k < ε. Normalize by
+    // their own sum if any survived; otherwise the result carries no belief.
+    one_minus_k = o + e + t;
+    if (!(one_minus_k > 0.0)) {
+      r.mass = Mass{};
+      r.con = con_of_k(r.k);
+      return r;
+    }
+  }
+  r.mass = Mass{o / one_minus_k, e / one_minus_k, t / one_minus_k, 0.0};
+  r.con = con_of_k(r.k);
+  return r;
+}
+
+// Smets' unnormalized conjunctive rule (TBM). Each focal product goes to the
+// intersection of its sets; everything that falls on ∅ accumulates in m∅:
+//   ∅ = a.∅·(b.∅+b.O+b.E+b.Θ) + (a.O+a.E+a.Θ)·b.∅ + a.O·b.E + a.E·b.O
+//   O = a.O·b.O + a.O·b.Θ + a.Θ·b.O,  E likewise,  Θ = a.Θ·b.Θ.
+// For sensor evidence (b.∅ = 0, b sums to 1) this is m∅' = a.∅ + k.
+[[nodiscard]] inline Mass smets(const Mass& a, const Mass& b) noexcept {
+  Mass r;
+  r.o = a.o * b.o + a.o * b.theta + a.theta * b.o;
+  r.e = a.e * b.e + a.e * b.theta + a.theta * b.e;
+  r.theta = a.theta * b.theta;
+  r.empty_set = a.empty_set * (b.empty_set + b.o + b.e + b.theta) +
+                (a.o + a.e + a.theta) * b.empty_set + a.o * b.e + a.e * b.o;
+  return r;
+}
+
+// The Shafer mass of a Smets mass: divide the non-∅ part by 1 − m∅ (computed
+// as the sum of the non-∅ masses). A mass entirely on ∅ normalizes to vacuous.
+[[nodiscard]] inline Mass normalize(const Mass& m) noexcept {
+  const double s = m.o + m.e + m.theta;
+  if (!(s > 0.0)) return Mass{};
+  return Mass{m.o / s, m.e / s, m.theta / s, 0.0};
+}
+
+}  // namespace dsc

@@ -1,0 +1,60 @@
+// The fusion grid: per cell, a Shafer state (Dempster's rule) and a Smets
+// state (unnormalized conjunctive rule), updated together (DESIGN §2).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dsc/cell_update.hpp"
+#include "dsc/grid.hpp"
+#include "dsc/mass.hpp"
+
+namespace dsc {
+
+struct CellState {
+  Mass shafer;  // normalized, m∅ = 0
+  Mass smets;   // unnormalized; normalize(smets) == shafer
+};
+
+class FusionGrid {
+ public:
+  FusionGrid() = default;
+  explicit FusionGrid(const GridGeometry& geometry);
+
+  [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+
+  // Back to the vacuous state (mΘ = 1 everywhere, no updates).
+  void reset();
+
+  // Combines one reading's evidence into the grid, both states, and appends one
+  // CellUpdate per evidence entry to `out` (in evidence order). Each cell must
+  // appear at most once in `evidence` (the sensor models guarantee it) and
+  // every index must be < cell_count(). Allocates nothing once `out` has the
+  // capacity. Returns the number of updates appended.
+  std::size_t apply(std::uint16_t sensor, std::uint32_t reading,
+                    std::span<const CellEvidence> evidence, std::vector<CellUpdate>& out);
+
+  // The same combination without emitting records (used by benchmarks and by
+  // callers that only want the map).
+  void apply(std::span<const CellEvidence> evidence) noexcept;
+
+  [[nodiscard]] const CellState& cell(std::uint32_t index) const noexcept { return cells_[index]; }
+  [[nodiscard]] std::span<const CellState> cells() const noexcept { return cells_; }
+  // Number of updates each cell has received.
+  [[nodiscard]] std::span<const std::uint32_t> update_counts() const noexcept {
+    return update_counts_;
+  }
+  // Number of updates whose 1 − k was clamped (total conflict), since reset.
+  [[nodiscard]] std::uint64_t clamped_updates() const noexcept { return clamped_; }
+  [[nodiscard]] std::uint64_t total_updates() const noexcept { return total_; }
+
+ private:
+  GridGeometry geometry_;
+  std::vector<CellState> cells_;
+  std::vector<std::uint32_t> update_counts_;
+  std::uint64_t clamped_ = 0;
+  std::uint64_t total_ = 0;
+};
+
+}  // namespace dsc

@@ -1,0 +1,85 @@
+// Plugin parameters: the schema a plugin declares, the fixed values it is
+// constructed with, and the points of an indicator's parameter sweep.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace dsc {
+
+enum class ParamType { kReal, kInteger, kBool, kChoice };
+
+// One declared parameter. Values are carried as double: integers are whole,
+// bools are 0/1, a choice is the index into `choices`.
+//
+// A *swept* parameter (indicators only) is not fixed at construction: each
+// call of Indicator::evaluate gets one value for it. Its default sweep is
+// sweep_min, sweep_min + sweep_step, ..., sweep_max (paper Table 1); a config
+// may replace the sweep with another range, a list, or one fixed value.
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::kReal;
+  double default_value = 0.0;
+  double min = 0.0;  // allowed values: [min, max]
+  double max = 0.0;
+  std::string unit;  // e.g. "m", "deg", "" for dimensionless
+  std::string description;
+  std::vector<std::string> choices;  // kChoice only
+
+  bool swept = false;
+  double sweep_min = 0.0;
+  double sweep_max = 0.0;
+  double sweep_step = 0.0;
+};
+
+// Builders for the common cases, so that plugin schemas read as one line each.
+ParamSpec real_param(std::string name, double default_value, double min, double max,
+                     std::string unit, std::string description);
+ParamSpec integer_param(std::string name, double default_value, double min, double max,
+                        std::string description);
+ParamSpec bool_param(std::string name, bool default_value, std::string description);
+ParamSpec choice_param(std::string name, std::vector<std::string> choices,
+                       std::size_t default_index, std::string description);
+// A swept real parameter; its default (used by `plugins` and by single-point
+// runs) is the first sweep value unless given.
+ParamSpec swept_param(std::string name, double sweep_min, double sweep_max, double sweep_step,
+                      double min, double max, std::string unit, std::string description);
+
+// The values sweep_min + i·sweep_step for i = 0..n with n = round((max−min)/step),
+// computed by multiplication (no accumulated rounding).
+std::vector<double> sweep_values(double min, double max, double step);
+std::vector<double> default_sweep(const ParamSpec& spec);
+
+// The fixed parameter values a plugin is constructed with: every non-swept
+// parameter of its schema, defaults filled in and validated by the registry.
+class ParamValues {
+ public:
+  ParamValues() = default;
+  void set(std::string name, double value);
+  [[nodiscard]] bool has(std::string_view name) const noexcept;
+  // Throws dsc::PluginError naming the parameter if it is absent.
+  [[nodiscard]] double get(std::string_view name) const;
+  [[nodiscard]] int get_int(std::string_view name) const;
+  [[nodiscard]] bool get_bool(std::string_view name) const;
+  [[nodiscard]] const std::vector<std::pair<std::string, double>>& items() const noexcept {
+    return values_;
+  }
+
+ private:
+  std::vector<std::pair<std::string, double>> values_;
+};
+
+// One point of an indicator's sweep: one value per swept parameter, in the
+// order the plugin declares them.
+struct ParamPoint {
+  std::span<const double> values;
+
+  [[nodiscard]] double operator[](std::size_t i) const { return values[i]; }
+  [[nodiscard]] std::size_t size() const noexcept { return values.size(); }
+};
+
+}  // namespace dsc

@@ -1,0 +1,62 @@
+// Interface of sensor-model plugins (DESIGN §3).
+//
+// A sensor model turns one reading (one sonar ping, one laser beam) into cell
+// evidence. It is bound once to the grid geometry (precompute footprints
+// there), then rasterize() is called once per reading: one virtual call per
+// reading, none per cell.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dsc/grid.hpp"
+#include "dsc/mass.hpp"
+
+namespace dsc {
+
+// What the normalized indicators divide by (DESIGN §4), and the range limits.
+struct SensorTraits {
+  double angular_resolution_deg = 0.0;  // beam width (sonar) or beam spacing (laser)
+  double range_resolution_cm = 0.0;     // range quantization
+  double update_rate_hz = 0.0;          // mean readings of this sensor per second
+  double max_range_m = 0.0;             // readings at/after this are "no echo"
+  double min_range_m = 0.0;
+};
+
+// One range reading. `pose` is the pose of the sensor in the world at the time
+// of the reading (robot pose ∘ mounting pose); the beam axis points along
+// pose.theta + bearing.
+struct Reading {
+  Pose2 pose;
+  double bearing = 0.0;    // radians, relative to pose.theta (laser beam angle)
+  double range = 0.0;      // metres along the beam axis
+  bool no_echo = false;    // nothing returned within max range
+  double time = 0.0;       // seconds (informational; logs' clocks are unreliable)
+  std::uint16_t sensor = 0;  // index of the sensor within the run
+  std::uint32_t index = 0;   // index of the reading within the run
+};
+
+class SensorModel {
+ public:
+  SensorModel() = default;
+  SensorModel(const SensorModel&) = delete;
+  SensorModel& operator=(const SensorModel&) = delete;
+  virtual ~SensorModel();
+
+  [[nodiscard]] virtual SensorTraits traits() const = 0;
+
+  // Prepares the model for a grid (precomputed offsets, cell walk tables).
+  // Called before the first rasterize() and whenever the geometry changes.
+  virtual void bind(const GridGeometry& geometry) = 0;
+
+  // An upper bound on the evidence entries one reading can produce for the
+  // bound geometry; callers reserve this much so rasterize() never allocates.
+  [[nodiscard]] virtual std::size_t max_cells_per_reading() const = 0;
+
+  // Appends the evidence of one reading to `out`: every cell at most once,
+  // only cells inside the bound grid, nothing for cells with vacuous evidence.
+  virtual void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const = 0;
+};
+
+}  // namespace dsc

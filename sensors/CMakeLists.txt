@@ -1,0 +1,1 @@
+# Sensor-model plugins: one folder and one line each (DESIGN §3).

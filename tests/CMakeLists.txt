@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(fixtures)
+add_subdirectory(unit)
+if(DSC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,19 @@
+# Every tests/unit/test_*.cpp is one GoogleTest executable, labelled "core" if
+# its name starts with test_core_ (those also run under ASan/UBSan).
+file(GLOB DSC_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${DSC_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE dsconflict_core GTest::gtest_main yaml-cpp)
+  target_compile_definitions(${name} PRIVATE
+    DSC_TEST_PLUGIN_DIR="${DSC_PLUGIN_BUILD_DIR}"
+    DSC_TEST_FIXTURE_DIR="${PROJECT_BINARY_DIR}/test-plugins"
+    DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  dsc_target_flags(${name})
+  set(labels unit)
+  if(name MATCHES "^test_core_")
+    list(APPEND labels core)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endforeach()
