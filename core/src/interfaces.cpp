@@ -2,12 +2,14 @@
 // type info live in dsconflict::core, in one place (DESIGN §9).
 #include "dsc/indicator.hpp"
 #include "dsc/plugin.hpp"
+#include "dsc/scan.hpp"
 #include "dsc/sensor_model.hpp"
 
 namespace dsc {
 
 SensorModel::~SensorModel() = default;
 Indicator::~Indicator() = default;
+ScanSource::~ScanSource() = default;
 
 const char* to_string(PluginKind kind) noexcept {
   switch (kind) {
