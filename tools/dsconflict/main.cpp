@@ -1,1 +1,34 @@
-int main() { return 0; }
+// dsconflict — the command-line front end (DESIGN §8).
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "dsc/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dsconflict: Dempster-Shafer conflict indicators for occupancy-grid mapping"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", DSC_VERSION);
+  dsc::cli::add_plugins_command(app);
+  dsc::cli::add_validate_command(app);
+  dsc::cli::add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return dsc::cli::kExitBadInput;
+  } catch (const dsc::Error& e) {
+    std::fprintf(stderr, "dsconflict: error: %s\n", e.what());
+    return dsc::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dsconflict: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

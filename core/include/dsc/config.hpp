@@ -1,0 +1,135 @@
+// The experiment configuration: YAML -> typed config (DESIGN §6, docs/config.md).
+//
+// load_config() checks the structure (unknown keys, types, ranges, required
+// keys: every error names file:line:col and the key path). resolve_plugins()
+// then checks each plugin's params against the schema the plugin declares.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dsc/registry.hpp"
+#include "dsc/yaml_reader.hpp"
+
+namespace dsc {
+
+// A plugin as a config names it, with its params still as YAML (checked by
+// resolve_plugins against the plugin's schema).
+struct PluginUse {
+  std::string name;    // label in outputs (defaults to the plugin name)
+  std::string plugin;  // plugin name in the registry
+  Location where;
+  std::vector<std::pair<std::string, yaml::Value>> params;
+};
+
+struct SensorConfig {
+  PluginUse model;     // a sensor-model plugin; model.name is the sensor's name
+  std::string device;  // device of the scan source it reads (defaults to the name)
+  std::optional<double> update_rate_hz;  // overrides the model's trait if set
+};
+
+struct GridConfig {
+  double size_m = 28.0;
+  double resolution_m = 0.1016;
+  std::optional<Point2> centre;  // nothing = centred on the run's first pose
+};
+
+struct SamplingConfig {
+  double first_m = 1.0;  // first sample after this much travel
+  double every_m = 0.5;  // then every this much
+  int count = 10;        // number of samples per run
+};
+
+struct EvaluationConfig {
+  std::string score = "mean_suspect";  // mean_suspect | mean_grid | mean_observed | fraction_suspect
+  std::optional<double> error_threshold = 300.0;  // nothing = k-means (k = 3)
+  std::string binarize = "otsu";                  // otsu | level
+  double binarize_level = 0.5;
+  double baddeley_c = 100.0;  // cells
+  std::string baddeley_x = "union";  // union (paper's wording) | all (whole raster)
+};
+
+struct OutputConfig {
+  std::filesystem::path dir;  // relative paths are relative to the working directory
+  bool images = true;
+  bool maps = true;  // map_server YAML + PGM of the final grid
+};
+
+// Where a run's scans come from: a log file or a simulated world.
+struct RunConfig {
+  std::string name;
+  Location where;
+  enum class Kind { kLog, kWorld } kind = Kind::kLog;
+  std::filesystem::path path;     // log file or world file (absolute after loading)
+  std::string format = "auto";    // logs: auto | carmen | dsclog | udacity
+  std::optional<std::filesystem::path> rig;    // devices for formats without them
+  std::optional<std::filesystem::path> truth;  // map_server YAML of the truth map
+  std::vector<std::uint64_t> seeds;            // worlds: one run per seed
+  std::vector<std::string> sensors;            // configured sensors used (empty = all)
+  bool fuse = false;  // false: one run per sensor; true: all sensors into one grid
+  std::optional<double> max_distance_m;        // stop after this much travel
+  std::optional<long long> max_scans;          // stop after this many scans
+};
+
+struct Config {
+  std::filesystem::path file;  // the config file itself
+  std::string name;
+  std::vector<std::filesystem::path> plugin_paths;  // absolute
+  std::optional<std::filesystem::path> data_dir;   // absolute
+  GridConfig grid;
+  std::vector<SensorConfig> sensors;
+  bool all_indicators = false;  // `indicators: all`
+  std::vector<PluginUse> indicators;
+  std::vector<RunConfig> runs;
+  SamplingConfig sampling;
+  EvaluationConfig evaluation;
+  OutputConfig output;
+  std::uint64_t seed = 0;  // base seed for anything random in the experiment
+};
+
+struct LoadOptions {
+  // Overrides the config's data_dir (CLI --data-dir); DSC_DATA_DIR is used
+  // when neither this nor the config sets it.
+  std::optional<std::filesystem::path> data_dir;
+};
+
+// Reads and structurally validates a config. Throws ConfigError.
+[[nodiscard]] Config load_config(const std::filesystem::path& file, const LoadOptions& options = {});
+
+// A plugin use checked against its plugin's schema.
+struct ResolvedPlugin {
+  std::string name;
+  const LoadedPlugin* plugin = nullptr;
+  ParamValues fixed;                       // every non-swept parameter
+  std::vector<std::string> swept_names;    // swept parameters, schema order
+  std::vector<std::vector<double>> sweep;  // values of each swept parameter
+  // Number of sweep points (product of the sweep sizes; 1 if none).
+  [[nodiscard]] std::size_t point_count() const;
+  // The i-th point (last parameter varies fastest) into `values`.
+  void point(std::size_t i, std::vector<double>& values) const;
+  // Index of the default point: every swept parameter at its schema default.
+  [[nodiscard]] std::size_t default_point() const;
+};
+
+struct ResolvedPlugins {
+  std::vector<ResolvedPlugin> sensors;     // parallel to Config::sensors
+  std::vector<ResolvedPlugin> indicators;  // all found ones if all_indicators
+};
+
+// Scans the plugin search path (config plugin_paths first) and checks every
+// plugin use. Throws PluginError (unknown plugin) or ConfigError (bad param).
+[[nodiscard]] ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry);
+
+// Checks params (as YAML) against a schema; used by resolve_plugins and by
+// tools that build plugin uses themselves.
+[[nodiscard]] ResolvedPlugin resolve_plugin_use(const PluginUse& use, const LoadedPlugin& plugin);
+
+// "threshold=0.25;size=50" for point `values` of `plugin`.
+[[nodiscard]] std::string format_point(const ResolvedPlugin& plugin,
+                                       const std::vector<double>& values);
+
+}  // namespace dsc

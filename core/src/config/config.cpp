@@ -1,0 +1,399 @@
+#include "dsc/config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace dsc {
+
+namespace {
+
+constexpr long long kMaxSamples = 100000;
+
+// Expands ${data_dir} and ${config_dir}, then makes the path absolute relative
+// to the config's folder.
+fs::path resolve_path(const yaml::Value& v, const fs::path& config_dir,
+                      const std::optional<fs::path>& data_dir) {
+  std::string s = v.as_string();
+  if (s.empty()) v.fail("expected a path, got an empty string");
+  const auto replace = [&](const std::string& var, const std::optional<fs::path>& value) {
+    for (std::size_t pos = s.find(var); pos != std::string::npos; pos = s.find(var)) {
+      if (!value) {
+        v.fail(var + " is used but not set: give data_dir in the config, --data-dir, or "
+                     "the DSC_DATA_DIR environment variable");
+      }
+      s.replace(pos, var.size(), value->string());
+    }
+  };
+  replace("${config_dir}", config_dir);
+  replace("${data_dir}", data_dir);
+  if (s.find("${") != std::string::npos) {
+    v.fail("unknown variable in '" + s + "' (known: ${data_dir}, ${config_dir})");
+  }
+  fs::path p(s);
+  if (p.is_relative()) p = config_dir / p;
+  return p.lexically_normal();
+}
+
+PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_key) {
+  PluginUse use;
+  use.where = m.where();
+  use.plugin = m.required("plugin").as_string();
+  use.name = m.get_string(default_name_key, use.plugin);
+  if (auto params = m.optional("params")) {
+    if (!params->is_null()) {
+      yaml::MapReader pm(*params);
+      for (const std::string& key : pm.keys()) {
+        use.params.emplace_back(key, pm.required(key));
+      }
+    }
+  }
+  return use;
+}
+
+void check_unique(const std::vector<std::string>& names, const yaml::MapReader& where,
+                  const std::string& what) {
+  std::set<std::string> seen;
+  for (const auto& n : names) {
+    if (!seen.insert(n).second) where.fail("two " + what + " are named '" + n + "'");
+  }
+}
+
+}  // namespace
+
+Config load_config(const fs::path& file, const LoadOptions& options) {
+  Config c;
+  c.file = fs::absolute(file).lexically_normal();
+  const fs::path dir = c.file.parent_path();
+  const std::string fname = file.string();
+  const YAML::Node root = yaml::load_file(file);
+  if (!root.IsDefined() || root.IsNull()) throw ConfigError(Location{fname}, "the config is empty");
+  yaml::MapReader top(root, fname);
+
+  (void)top.get_int("version", 1, 1, 1);
+  c.name = top.get_string("name", c.file.stem().string());
+  c.seed = static_cast<std::uint64_t>(top.get_int("seed", 0, 0, (1LL << 62)));
+
+  // data_dir: CLI > config > DSC_DATA_DIR.
+  if (options.data_dir) {
+    c.data_dir = fs::absolute(*options.data_dir).lexically_normal();
+    (void)top.optional("data_dir");
+  } else if (auto d = top.optional("data_dir")) {
+    c.data_dir = resolve_path(*d, dir, std::nullopt);
+  } else if (const char* env = std::getenv("DSC_DATA_DIR"); env != nullptr && *env != '\0') {
+    c.data_dir = fs::absolute(env).lexically_normal();
+  }
+
+  if (auto pp = top.optional("plugin_paths")) {
+    for (const yaml::Value& v : pp->as_sequence()) {
+      c.plugin_paths.push_back(resolve_path(v, dir, c.data_dir));
+    }
+  }
+
+  if (auto g = top.optional("grid")) {
+    yaml::MapReader gm(*g);
+    c.grid.size_m = gm.get_double("size_m", c.grid.size_m, 0.1, 10000.0);
+    c.grid.resolution_m = gm.get_double("resolution_m", c.grid.resolution_m, 0.001, 100.0);
+    if (auto ce = gm.optional("centre")) {
+      if (ce->is_scalar()) {
+        (void)ce->as_choice({"start"});
+      } else {
+        const std::vector<double> xy = ce->as_double_list();
+        if (xy.size() != 2) ce->fail("expected 'start' or a list [x, y] in metres");
+        c.grid.centre = Point2{xy[0], xy[1]};
+      }
+    }
+    const double cells = std::ceil(c.grid.size_m / c.grid.resolution_m);
+    if (cells * cells > 1.0e8) gm.fail("grid has more than 10^8 cells; use a coarser resolution");
+    gm.finish();
+  }
+
+  {
+    yaml::Value sv = top.required("sensors");
+    std::vector<std::string> names;
+    for (const yaml::Value& v : sv.as_sequence()) {
+      yaml::MapReader sm(v);
+      SensorConfig s;
+      s.model = parse_plugin_use(sm, "name");
+      s.device = sm.get_string("device", s.model.name);
+      if (auto r = sm.optional("update_rate_hz")) s.update_rate_hz = r->as_double_in(1e-6, 1e6);
+      sm.finish();
+      names.push_back(s.model.name);
+      c.sensors.push_back(std::move(s));
+    }
+    if (c.sensors.empty()) sv.fail("at least one sensor is required");
+    check_unique(names, top, "sensors");
+  }
+
+  if (auto iv = top.optional("indicators")) {
+    if (iv->is_scalar()) {
+      (void)iv->as_choice({"all"});
+      c.all_indicators = true;
+    } else {
+      std::vector<std::string> names;
+      for (const yaml::Value& v : iv->as_sequence()) {
+        yaml::MapReader im(v);
+        c.indicators.push_back(parse_plugin_use(im, "name"));
+        im.finish();
+        names.push_back(c.indicators.back().name);
+      }
+      check_unique(names, top, "indicators");
+    }
+  }
+
+  {
+    yaml::Value rv = top.required("runs");
+    std::vector<std::string> names;
+    for (const yaml::Value& v : rv.as_sequence()) {
+      yaml::MapReader rm(v);
+      RunConfig r;
+      r.where = rm.where();
+      const bool has_log = rm.has("log");
+      const bool has_world = rm.has("world");
+      if (has_log == has_world) rm.fail("a run needs exactly one of 'log' or 'world'");
+      if (has_log) {
+        r.kind = RunConfig::Kind::kLog;
+        r.path = resolve_path(rm.required("log"), dir, c.data_dir);
+        r.format = rm.get_choice("format", "auto", {"auto", "carmen", "dsclog", "udacity"});
+        if (auto rig = rm.optional("rig")) r.rig = resolve_path(*rig, dir, c.data_dir);
+      } else {
+        r.kind = RunConfig::Kind::kWorld;
+        r.path = resolve_path(rm.required("world"), dir, c.data_dir);
+        if (auto seeds = rm.optional("seeds")) {
+          for (const yaml::Value& s : seeds->as_sequence()) {
+            r.seeds.push_back(static_cast<std::uint64_t>(s.as_int_in(0, (1LL << 62))));
+          }
+          if (r.seeds.empty()) seeds->fail("expected at least one seed");
+        } else {
+          r.seeds.push_back(1);
+        }
+      }
+      r.name = rm.get_string("name", r.path.stem().string());
+      if (auto t = rm.optional("truth")) r.truth = resolve_path(*t, dir, c.data_dir);
+      if (auto s = rm.optional("sensors")) {
+        for (const yaml::Value& n : s->as_sequence()) {
+          const std::string name = n.as_string();
+          bool known = false;
+          for (const auto& sc : c.sensors) known = known || sc.model.name == name;
+          if (!known) n.fail("no sensor named '" + name + "' in 'sensors'");
+          r.sensors.push_back(name);
+        }
+      }
+      r.fuse = rm.get_bool("fuse", false);
+      if (auto d = rm.optional("max_distance_m")) r.max_distance_m = d->as_double_in(0.0, 1e7);
+      if (auto n = rm.optional("max_scans")) r.max_scans = n->as_int_in(1, (1LL << 62));
+      rm.finish();
+      names.push_back(r.name);
+      c.runs.push_back(std::move(r));
+    }
+    if (c.runs.empty()) rv.fail("at least one run is required");
+    check_unique(names, top, "runs");
+  }
+
+  if (auto s = top.optional("sampling")) {
+    yaml::MapReader sm(*s);
+    c.sampling.first_m = sm.get_double("first_m", c.sampling.first_m, 0.0, 1e7);
+    c.sampling.every_m = sm.get_double("every_m", c.sampling.every_m, 1e-6, 1e7);
+    c.sampling.count = static_cast<int>(sm.get_int("count", c.sampling.count, 1, kMaxSamples));
+    sm.finish();
+  }
+
+  if (auto e = top.optional("evaluation")) {
+    yaml::MapReader em(*e);
+    c.evaluation.score = em.get_choice("score", c.evaluation.score,
+                                       {"mean_suspect", "mean_grid", "mean_observed",
+                                        "fraction_suspect"});
+    if (auto t = em.optional("error_threshold")) {
+      if (t->is_scalar() && t->node.Scalar() == "kmeans") {
+        c.evaluation.error_threshold.reset();
+      } else {
+        c.evaluation.error_threshold = t->as_double_in(0.0, 1e12);
+      }
+    }
+    if (auto b = em.optional("binarize")) {
+      if (b->is_scalar()) {
+        c.evaluation.binarize = b->as_choice({"otsu"});
+      } else {
+        yaml::MapReader bm(*b);
+        c.evaluation.binarize = "level";
+        c.evaluation.binarize_level = bm.required("level").as_double_in(0.0, 1.0);
+        bm.finish();
+      }
+    }
+    c.evaluation.baddeley_c = em.get_double("baddeley_c", c.evaluation.baddeley_c, 1e-9, 1e9);
+    c.evaluation.baddeley_x = em.get_choice("baddeley_x", c.evaluation.baddeley_x,
+                                            {"union", "all"});
+    em.finish();
+  }
+
+  c.output.dir = fs::path("results") / c.name;
+  if (auto o = top.optional("output")) {
+    yaml::MapReader om(*o);
+    if (auto d = om.optional("dir")) c.output.dir = fs::path(d->as_string());
+    c.output.images = om.get_bool("images", c.output.images);
+    c.output.maps = om.get_bool("maps", c.output.maps);
+    om.finish();
+  }
+
+  top.finish();
+  return c;
+}
+
+namespace {
+
+double check_value(const yaml::Value& v, const ParamSpec& spec) {
+  double x = 0.0;
+  switch (spec.type) {
+    case ParamType::kBool:
+      return v.as_bool() ? 1.0 : 0.0;
+    case ParamType::kChoice: {
+      const std::string s = v.as_choice(spec.choices);
+      for (std::size_t i = 0; i < spec.choices.size(); ++i) {
+        if (spec.choices[i] == s) return static_cast<double>(i);
+      }
+      return 0.0;
+    }
+    case ParamType::kInteger:
+      x = static_cast<double>(v.as_int());
+      break;
+    case ParamType::kReal:
+      x = v.as_double();
+      break;
+  }
+  if (x < spec.min || x > spec.max) {
+    std::ostringstream m;
+    m << "value " << x << " is out of the range [" << spec.min << ", " << spec.max
+      << "] of parameter '" << spec.name << "'";
+    if (!spec.unit.empty()) m << " (" << spec.unit << ")";
+    v.fail(m.str());
+  }
+  return x;
+}
+
+std::vector<double> check_sweep(const yaml::Value& v, const ParamSpec& spec) {
+  if (v.is_scalar()) return {check_value(v, spec)};
+  if (v.is_sequence()) {
+    std::vector<double> out;
+    for (const yaml::Value& e : v.as_sequence()) out.push_back(check_value(e, spec));
+    if (out.empty()) v.fail("expected at least one value");
+    return out;
+  }
+  yaml::MapReader m(v);
+  const double lo = check_value(m.required("min"), spec);
+  const double hi = check_value(m.required("max"), spec);
+  const yaml::Value step_v = m.required("step");
+  const double step = step_v.as_double();
+  m.finish();
+  if (hi < lo) v.fail("max is below min");
+  if (!(step > 0.0)) step_v.fail("step must be positive");
+  if ((hi - lo) / step > 1e6) step_v.fail("more than a million sweep values");
+  return sweep_values(lo, hi, step);
+}
+
+}  // namespace
+
+ResolvedPlugin resolve_plugin_use(const PluginUse& use, const LoadedPlugin& plugin) {
+  ResolvedPlugin r;
+  r.name = use.name;
+  r.plugin = &plugin;
+  const PluginSchema& schema = plugin.info->schema;
+  for (const auto& [key, value] : use.params) {
+    bool known = false;
+    for (const ParamSpec& p : schema.params) known = known || p.name == key;
+    if (!known) {
+      std::string allowed;
+      for (const ParamSpec& p : schema.params) allowed += (allowed.empty() ? "" : ", ") + p.name;
+      throw ConfigError(yaml::location_of(value.node, value.file),
+                        value.path + ": plugin '" + plugin.info->name +
+                            "' has no parameter '" + key + "' (its parameters: " +
+                            (allowed.empty() ? std::string("none") : allowed) + ")");
+    }
+  }
+  for (const ParamSpec& p : schema.params) {
+    const yaml::Value* given = nullptr;
+    for (const auto& [key, value] : use.params) {
+      if (key == p.name) given = &value;
+    }
+    if (p.swept) {
+      r.swept_names.push_back(p.name);
+      r.sweep.push_back(given != nullptr ? check_sweep(*given, p) : default_sweep(p));
+    } else {
+      r.fixed.set(p.name, given != nullptr ? check_value(*given, p) : p.default_value);
+    }
+  }
+  return r;
+}
+
+ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) {
+  registry.scan(plugin_search_path(config.plugin_paths));
+  ResolvedPlugins out;
+  const auto find = [&](const PluginUse& use, PluginKind kind) -> const LoadedPlugin& {
+    try {
+      return registry.find(kind, use.plugin);
+    } catch (const PluginError& e) {
+      throw PluginError(use.where, e.what());
+    }
+  };
+  for (const SensorConfig& s : config.sensors) {
+    out.sensors.push_back(resolve_plugin_use(s.model, find(s.model, PluginKind::kSensorModel)));
+  }
+  if (config.all_indicators) {
+    for (const LoadedPlugin* p : registry.plugins()) {
+      if (p->info->kind != PluginKind::kIndicator) continue;
+      PluginUse use;
+      use.name = use.plugin = p->info->name;
+      out.indicators.push_back(resolve_plugin_use(use, *p));
+    }
+  }
+  for (const PluginUse& use : config.indicators) {
+    out.indicators.push_back(resolve_plugin_use(use, find(use, PluginKind::kIndicator)));
+  }
+  return out;
+}
+
+std::size_t ResolvedPlugin::point_count() const {
+  std::size_t n = 1;
+  for (const auto& s : sweep) n *= s.size();
+  return n;
+}
+
+void ResolvedPlugin::point(std::size_t i, std::vector<double>& values) const {
+  values.resize(sweep.size());
+  for (std::size_t k = sweep.size(); k-- > 0;) {
+    values[k] = sweep[k][i % sweep[k].size()];
+    i /= sweep[k].size();
+  }
+}
+
+std::size_t ResolvedPlugin::default_point() const {
+  // Nearest sweep value to each swept parameter's schema default.
+  std::size_t index = 0;
+  std::size_t k = 0;
+  for (const ParamSpec& p : plugin->info->schema.params) {
+    if (!p.swept) continue;
+    const auto& values = sweep[k];
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < values.size(); ++j) {
+      if (std::abs(values[j] - p.default_value) < std::abs(values[best] - p.default_value)) {
+        best = j;
+      }
+    }
+    index = index * values.size() + best;
+    ++k;
+  }
+  return index;
+}
+
+std::string format_point(const ResolvedPlugin& plugin, const std::vector<double>& values) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) s << ';';
+    s << plugin.swept_names[i] << '=' << values[i];
+  }
+  return s.str();
+}
+
+}  // namespace dsc

@@ -1,0 +1,47 @@
+// `dsconflict validate CONFIG`: checks a config completely (structure, plugin
+// parameters against their schemas, input files exist) without running it.
+#include <fmt/core.h>
+
+#include "commands.hpp"
+#include "dsc/config.hpp"
+#include "dsc/error.hpp"
+
+namespace dsc::cli {
+
+namespace {
+
+void check_exists(const std::filesystem::path& p, const Location& where, const char* what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(p, ec)) {
+    throw ConfigError(where, fmt::format("{} '{}' does not exist", what, p.string()));
+  }
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("validate", "Check a config without running it");
+  auto file = std::make_shared<std::string>();
+  auto data_dir = std::make_shared<std::string>();
+  cmd->add_option("config", *file, "Experiment config (YAML)")->required();
+  cmd->add_option("--data-dir", *data_dir, "Folder that ${data_dir} stands for");
+  cmd->callback([file, data_dir]() {
+    LoadOptions opts;
+    if (!data_dir->empty()) opts.data_dir = *data_dir;
+    const Config config = load_config(*file, opts);
+    const ResolvedPlugins plugins = resolve_plugins(config, PluginRegistry::instance());
+    for (const RunConfig& r : config.runs) {
+      check_exists(r.path, r.where, r.kind == RunConfig::Kind::kLog ? "log" : "world");
+      if (r.truth) check_exists(*r.truth, r.where, "truth map");
+      if (r.rig) check_exists(*r.rig, r.where, "rig");
+    }
+    std::size_t points = 0;
+    for (const auto& i : plugins.indicators) points += i.point_count();
+    fmt::print("{}: ok — {} sensor{}, {} indicator{} ({} parameter points), {} run entr{}\n",
+               *file, config.sensors.size(), config.sensors.size() == 1 ? "" : "s",
+               plugins.indicators.size(), plugins.indicators.size() == 1 ? "" : "s", points,
+               config.runs.size(), config.runs.size() == 1 ? "y" : "ies");
+  });
+}
+
+}  // namespace dsc::cli

@@ -1,0 +1,17 @@
+// The subcommands of the dsconflict CLI. Each lives in cmd_<name>.cpp and adds
+// itself to the app; errors are thrown as dsc::Error and turned into one line
+// on stderr and exit status 2 by main().
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace dsc::cli {
+
+void add_plugins_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+
+// Exit status for bad input (config, data, plugin): DESIGN §8.
+inline constexpr int kExitBadInput = 2;
+
+}  // namespace dsc::cli
