@@ -1,1 +1,13 @@
+# Google Benchmark programs (DESIGN §10: timing lives here, never in tests).
+# dsc_add_benchmark(<name>) builds tests/bench/<name>.cpp into the executable
+# <name>, linked to dsconflict_core and benchmark_main with the project flags.
+# Run one with e.g. `<build>/tests/bench/bench_fusion`; build in Release.
+find_package(benchmark REQUIRED)
 
+function(dsc_add_benchmark name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE dsconflict_core benchmark::benchmark_main)
+  dsc_target_flags(${name})
+endfunction()
+
+dsc_add_benchmark(bench_fusion)

@@ -10,9 +10,10 @@
 
 namespace dsc {
 
-// 1 − k is clamped to at least this value before dividing or taking the log,
-// so that total conflict (k = 1) gives the finite Con = ln(1/ε) ≈ 27.63 and
-// finite masses instead of inf/NaN. A clamped update is reported as such.
+// 1 − k is clamped to at least this value before taking the log, so that
+// total conflict (k = 1) gives the finite Con = ln(1/ε) ≈ 27.63 instead of
+// inf. (The masses never divide by 1 − k itself; see dempster().) A clamped
+// update is reported as such (CellUpdate::kClamped).
 inline constexpr double kMinOneMinusK = 1e-12;
 
 // The conflict mass k of two normalized masses: the products that fall on ∅.
@@ -35,30 +36,30 @@ struct DempsterResult {
 // Dempster's rule for two normalized masses (their m∅ is ignored, taken as 0):
 //   k = a.O·b.E + a.E·b.O
 //   O = (a.O·b.O + a.O·b.Θ + a.Θ·b.O)/(1−k), E likewise, Θ = a.Θ·b.Θ/(1−k).
-// Under (near-)total conflict, 1 − k < kMinOneMinusK: Con uses the clamped
-// 1 − k, `clamped` is set, and the masses are the surviving products divided
-// by their own sum (mathematically equal to 1 − k, but exact when it is tiny);
-// if nothing survived (e.g. {O:1} ⊕ {E:1}) the result is vacuous, mΘ = 1.
+// The divisor is computed as the sum of the surviving products
+// (O + E + Θ before division), which equals 1 − k exactly in real arithmetic
+// for normalized inputs. It is NOT computed as 1 − k: with 1 − k the rounding
+// error of a state's sum is multiplied by 1/(1−k) on every update, so a cell
+// that keeps receiving conflicting evidence (k ≈ 0.8 repeatedly) drifts
+// geometrically away from Σ = 1 (masses > 1 after a few dozen updates were
+// observed). Dividing by the survivors' own sum renormalizes each update.
+// Con uses k: Con = ln(1/max(1−k, kMinOneMinusK)); `clamped` is set when
+// 1 − k < kMinOneMinusK (near-total conflict). If nothing survived
+// (e.g. {O:1} ⊕ {E:1}) the result is vacuous, mΘ = 1.
 [[nodiscard]] inline DempsterResult dempster(const Mass& a, const Mass& b) noexcept {
   DempsterResult r;
   r.k = conflict_k(a, b);
   const double o = a.o * b.o + a.o * b.theta + a.theta * b.o;
   const double e = a.e * b.e + a.e * b.theta + a.theta * b.e;
   const double t = a.theta * b.theta;
-  double one_minus_k = 1.0 - r.k;
-  r.clamped = one_minus_k < kMinOneMinusK;
-  if (r.clamped) {
-    // Total conflict: the products that survive sum to 1 − k < ε. Normalize by
-    // their own sum if any survived; otherwise the result carries no belief.
-    one_minus_k = o + e + t;
-    if (!(one_minus_k > 0.0)) {
-      r.mass = Mass{};
-      r.con = con_of_k(r.k);
-      return r;
-    }
-  }
-  r.mass = Mass{o / one_minus_k, e / one_minus_k, t / one_minus_k, 0.0};
+  const double survived = o + e + t;  // = 1 − k
+  r.clamped = 1.0 - r.k < kMinOneMinusK;
   r.con = con_of_k(r.k);
+  if (survived > 0.0) [[likely]] {
+    r.mass = Mass{o / survived, e / survived, t / survived, 0.0};
+  } else {
+    r.mass = Mass{};  // total conflict with no surviving product: no belief
+  }
   return r;
 }
 
