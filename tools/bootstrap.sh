@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The two set-up commands of the README, for a fresh Debian 12 machine:
+#
+#   tools/bootstrap.sh run [CONFIG] [-- run options]   install, build, run the main job
+#   tools/bootstrap.sh test                            install, build, run every test
+#
+# Both install the Debian packages the project needs (apt-get; nothing else is
+# downloaded), configure with the CMake presets and build. `run` then runs
+# CONFIG (default: configs/examples/hallways.yaml, the simulated hallways,
+# which needs nothing outside the repository). `test` runs the whole suite in
+# the release build, then the core tests again under ASan/UBSan.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev
+          libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libtbb-dev libgtest-dev
+          libbenchmark-dev)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "bootstrap: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build PRESET
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j "$(nproc)"
+}
+
+cmd="${1:-}"
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  run)
+    install_packages
+    build release
+    config="configs/examples/hallways.yaml"
+    if [ $# -gt 0 ] && [ "$1" != "--" ]; then config="$1"; shift; fi
+    [ "${1:-}" = "--" ] && shift
+    exec build/release/tools/dsconflict/dsconflict run "$config" "$@"
+    ;;
+  test)
+    install_packages
+    build release
+    ctest --preset release -j "$(nproc)"
+    build asan
+    ctest --preset asan-core -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: tools/bootstrap.sh run [CONFIG] [-- run options] | tools/bootstrap.sh test" >&2
+    exit 2
+    ;;
+esac
