@@ -1,5 +1,6 @@
 #include "dsc/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dsc/error.hpp"
@@ -54,15 +55,50 @@ ParamSpec swept_param(std::string name, double sweep_min, double sweep_max, doub
   return p;
 }
 
+namespace {
+
+// The smallest power of ten S = 10^d, d ≤ 12, such that x·S is a whole number
+// up to rounding, or 0 if there is none: 10^(number of decimals of x). A
+// decimal with d digits is stored with relative error ≤ 2^-53 and x·S adds
+// another 2^-53, so |x·S − N| ≤ 3.4e-16·|x·S|; the test allows 1e-15·|x·S|.
+// Powers of ten up to 10^22 are exact doubles.
+double decimal_scale(double x) {
+  double s = 1.0;
+  for (int d = 0; d <= 12; ++d, s *= 10.0) {
+    const double a = x * s;
+    if (std::abs(a) >= 1.0e12) return 0.0;
+    if (std::abs(a - std::round(a)) <= 1e-15 * std::max(1.0, std::abs(a))) return s;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
 std::vector<double> sweep_values(double min, double max, double step) {
   std::vector<double> v;
-  if (!(step > 0.0) || max < min) {
+  if (!(step > 0.0) || !(max >= min)) {
     v.push_back(min);
     return v;
   }
-  const auto n = static_cast<long>(std::llround((max - min) / step));
+  // n = ⌊(max − min)/step⌋, tolerating (max − min)/step landing a hair below a
+  // whole number, so that no value exceeds max (0..1 step 0.4 is 0, 0.4, 0.8).
+  const auto n = static_cast<long>(std::floor((max - min) / step + 1e-9));
   v.reserve(static_cast<std::size_t>(n + 1));
-  for (long i = 0; i <= n; ++i) v.push_back(min + static_cast<double>(i) * step);
+  // When min and step are short decimals (all of Table 1), value i is computed
+  // as the integer (A + i·B) divided by 10^d, which is the double nearest the
+  // decimal value — what parsing "0.15" gives — rather than min + i·step
+  // (0.05 + 2·0.05 = 0.15000000000000002, which a threshold "≥ 0.15" would
+  // treat differently from 0.15).
+  const double scale_min = decimal_scale(min);
+  const double scale_step = decimal_scale(step);
+  const double scale = std::max(scale_min, scale_step);
+  if (scale_min > 0.0 && scale_step > 0.0 && std::abs(max * scale) < 1.0e15) {
+    const double a = std::round(min * scale);
+    const double b = std::round(step * scale);
+    for (long i = 0; i <= n; ++i) v.push_back((a + static_cast<double>(i) * b) / scale);
+  } else {
+    for (long i = 0; i <= n; ++i) v.push_back(min + static_cast<double>(i) * step);
+  }
   return v;
 }
 

@@ -49,8 +49,12 @@ ParamSpec choice_param(std::string name, std::vector<std::string> choices,
 ParamSpec swept_param(std::string name, double sweep_min, double sweep_max, double sweep_step,
                       double min, double max, std::string unit, std::string description);
 
-// The values sweep_min + i·sweep_step for i = 0..n with n = round((max−min)/step),
-// computed by multiplication (no accumulated rounding).
+// The values min + i·step for i = 0..n with n = ⌊(max−min)/step⌋ (up to a
+// 1e-9 tolerance), so none exceeds max. Computed without accumulated
+// rounding: when min and step are decimals with at most 15 digits after the
+// point, each value is the double nearest the exact decimal (0.05..0.95 step
+// 0.05 gives 0.15 and 0.95, not 0.15000000000000002 and 0.9500000000000001).
+// A non-positive step or max < min gives {min}.
 std::vector<double> sweep_values(double min, double max, double step);
 std::vector<double> default_sweep(const ParamSpec& spec);
 
