@@ -1,2 +1,12 @@
-# Indicator plugins: one folder and one line each (DESIGN §4).
+# Indicator plugins: one folder and one line each (DESIGN §4, docs/indicators.md).
 dsc_add_plugin(NAME total SOURCES total/total.cpp)
+dsc_add_plugin(NAME angular_resolution SOURCES angular_resolution/angular_resolution.cpp)
+dsc_add_plugin(NAME range_resolution SOURCES range_resolution/range_resolution.cpp)
+dsc_add_plugin(NAME update_rate SOURCES update_rate/update_rate.cpp)
+dsc_add_plugin(NAME maximum_increase SOURCES maximum_increase/maximum_increase.cpp)
+dsc_add_plugin(NAME average SOURCES average/average.cpp)
+dsc_add_plugin(NAME average_sequence SOURCES average_sequence/average_sequence.cpp)
+dsc_add_plugin(NAME frequency SOURCES frequency/frequency.cpp)
+dsc_add_plugin(NAME increase_frequency SOURCES increase_frequency/increase_frequency.cpp)
+dsc_add_plugin(NAME gambino SOURCES gambino/gambino.cpp)
+dsc_add_plugin(NAME area SOURCES area/area.cpp)

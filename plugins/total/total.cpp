@@ -1,7 +1,8 @@
-// total — Σ Con over every update of a cell (paper §4.1, Table 1).
-// A cell is suspect when its sum reaches the threshold: Σ Con ≥ threshold.
+// total — Σ Con over every update of a cell (paper §4.1, Table 1), with
+// Con = ln(1/(1−k)) of each update (paper Eq. 1). A cell is suspect when
+// Σ Con > 0 and Σ Con ≥ threshold (dsc::reaches).
+#include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
-#include <vector>
 
 namespace dsc::plugins {
 
@@ -11,7 +12,7 @@ class Total final : public Indicator {
 
   static PluginSchema schema() {
     PluginSchema s;
-    s.version = "1.0";
+    s.version = "1.1";
     s.description = "Sum of Con = ln(1/(1-k)) over all updates of a cell";
     s.params = {swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "",
                             "suspect when the cell's total Con reaches this")};
@@ -19,25 +20,18 @@ class Total final : public Indicator {
   }
 
   void reset(const IndicatorContext& context) override {
-    sum_.assign(context.geometry.cell_count(), 0.0);
+    sum_.reset(context.geometry.cell_count());
   }
 
-  void observe(std::span<const CellUpdate> updates) override {
-    for (const CellUpdate& u : updates) sum_[u.cell] += u.con;
-  }
+  void observe(std::span<const CellUpdate> updates) override { sum_.observe(updates); }
 
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    const double threshold = point[0];
-    out.resize(sum_.size());
-    for (std::size_t i = 0; i < sum_.size(); ++i) {
-      const bool suspect = sum_[i] > 0.0 && sum_[i] >= threshold;
-      out.suspect[i] = suspect ? 1 : 0;
-      out.value[i] = suspect ? static_cast<float>(sum_[i]) : 0.0F;
-    }
+    expect_point_size(point, 1, "total");
+    threshold_map(sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
   }
 
  private:
-  std::vector<double> sum_;
+  acc::ConSum sum_;
 };
 
 }  // namespace dsc::plugins

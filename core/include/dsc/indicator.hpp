@@ -8,7 +8,20 @@
 //  * evaluate(): at a sample point, for one point of the parameter sweep,
 //    writes the per-cell value after thresholding and the suspect mask. It
 //    must not change the state, so any number of points can be evaluated
-//    without replaying data.
+//    without replaying data. It is const and keeps no mutable state, so
+//    several threads may evaluate one indicator at once (each with its own
+//    IndicatorMap).
+//
+// Conventions every indicator of this project follows (docs/indicators.md;
+// tests/unit/test_conformance.cpp checks them for every built plugin):
+//  * The suspect rule: a cell is suspect when its per-cell function f is
+//    positive and reaches the threshold, f > 0 and f ≥ threshold (see
+//    dsc::reaches() in accumulators.hpp for the exact comparison). A cell
+//    that never received an update, or whose history holds no conflict, is
+//    therefore never suspect, whatever the threshold.
+//  * The first swept parameter is the threshold, and the set of suspect cells
+//    can only shrink when any swept parameter grows (monotone sweeps).
+//  * value[i] = f(i) if cell i is suspect, else 0; values are finite.
 #pragma once
 
 #include <cstdint>
@@ -22,19 +35,31 @@
 
 namespace dsc {
 
-// What an indicator knows about the run it observes: the grid, and the traits
-// of each sensor (indexed by CellUpdate::sensor) for per-update normalizers.
+// What an indicator knows about the run it observes.
 struct IndicatorContext {
   GridGeometry geometry;
+  // Traits of each sensor of the run, indexed by CellUpdate::sensor; the
+  // normalized indicators divide each update's Con by its sensor's trait.
   std::vector<SensorTraits> sensors;
+  // The values each swept parameter will take in evaluate() during this run,
+  // one list per swept parameter in the order the plugin's schema declares
+  // them (ResolvedPlugin::sweep). Empty: the schema's default sweeps. An
+  // indicator whose per-cell state depends on a swept parameter (e.g.
+  // increase_frequency's magnitude) prepares for exactly these values.
+  std::vector<std::vector<double>> sweep;
 };
 
 // The result of evaluating one parameter point over the grid.
 //  value[i]   — the indicator's per-cell function if cell i is suspect, else 0
 //  suspect[i] — 1 if cell i is suspect (the conflict map), else 0
+//  scratch    — working storage an indicator may use during evaluate (e.g.
+//               area's connected components); its content is unspecified
+//               afterwards. Owned by the caller so evaluate stays const and
+//               allocates nothing once the map has been used.
 struct IndicatorMap {
   std::vector<float> value;
   std::vector<std::uint8_t> suspect;
+  std::vector<std::uint32_t> scratch;
 
   void resize(std::size_t cells) {
     value.resize(cells);
@@ -49,14 +74,19 @@ class Indicator {
   Indicator& operator=(const Indicator&) = delete;
   virtual ~Indicator();
 
-  // Sizes and clears the per-cell state for a new run.
+  // Sizes and clears the per-cell state for a new run. Throws dsc::DataError
+  // if the context cannot be used (e.g. a sensor trait the indicator divides
+  // by is not positive) and dsc::ConfigError for a sweep it cannot prepare.
   virtual void reset(const IndicatorContext& context) = 0;
 
-  // Accumulates a batch of updates, in time order.
+  // Accumulates a batch of updates, in time order. Every update's cell is
+  // < geometry.cell_count() and its sensor < sensors.size() (for indicators
+  // that use sensor traits; others ignore the sensor).
   virtual void observe(std::span<const CellUpdate> updates) = 0;
 
-  // Writes the thresholded values and suspect mask for one sweep point.
-  // `out` is resized to the grid's cell count (reusing its storage).
+  // Writes the thresholded values and suspect mask for one sweep point (one
+  // value per swept parameter, schema order). `out` is resized to the grid's
+  // cell count, reusing its storage.
   virtual void evaluate(ParamPoint point, IndicatorMap& out) const = 0;
 };
 

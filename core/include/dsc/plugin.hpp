@@ -27,7 +27,7 @@
 // Bumped whenever a type that crosses the plugin boundary changes layout or
 // meaning (CellUpdate, Reading, SensorTraits, IndicatorMap, the interfaces,
 // PluginInfo, ParamSpec, ParamValues). The registry refuses a mismatch.
-#define DSC_PLUGIN_ABI_VERSION 1
+#define DSC_PLUGIN_ABI_VERSION 2
 
 namespace dsc {
 

@@ -1,0 +1,320 @@
+// Reusable per-cell accumulators and evaluation helpers for indicator plugins
+// (DESIGN §4), so that each plugin is a few lines.
+//
+// Accumulators are header-only and inline: a plugin's observe() loops over a
+// batch of CellUpdates inside the accumulator, with no call out of the plugin
+// and no allocation per update. Each is sized once by reset(cells). The cold
+// helpers (validation, connected components) live in core/src/indicators/.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "dsc/cell_update.hpp"
+#include "dsc/indicator.hpp"
+#include "dsc/params.hpp"
+
+namespace dsc {
+
+// ---------------------------------------------------------------------------
+// The suspect rule shared by every indicator (docs/indicators.md).
+//
+// A cell is suspect when its per-cell function f reaches the threshold:
+//   f > 0  and  f ≥ threshold − 1e-9·|threshold|.
+// "Exactly at the threshold" is suspect (≥, as the paper's "at least").
+// The relative slack of 1e-9 only makes values and thresholds that are equal
+// on paper but written in decimal compare equal (0.05 + 18·0.05 ≠ 0.95 in
+// binary; 19/20 must reach a 0.95 threshold); it is far below any difference
+// a sweep step makes. f > 0 means that a cell without conflict is never
+// suspect, even at a threshold of 0.
+inline constexpr double kThresholdRelativeSlack = 1e-9;
+
+// The smallest value that reaches `threshold` under the rule above.
+[[nodiscard]] inline double threshold_cut(double threshold) noexcept {
+  return threshold - kThresholdRelativeSlack * std::abs(threshold);
+}
+
+[[nodiscard]] inline bool reaches(double value, double threshold) noexcept {
+  return value > 0.0 && value >= threshold_cut(threshold);
+}
+
+// Fills `out` for a per-cell-threshold indicator: for each cell i < cells,
+// v = f(i); suspect[i] = reaches(v, threshold); value[i] = suspect ? v : 0.
+// Returns the number of suspect cells.
+template <class F>
+std::size_t threshold_map(std::size_t cells, double threshold, F&& f, IndicatorMap& out) {
+  out.resize(cells);
+  const double cut = threshold_cut(threshold);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cells; ++i) {
+    const double v = f(i);
+    const bool s = v > 0.0 && v >= cut;
+    out.suspect[i] = s ? 1 : 0;
+    out.value[i] = s ? static_cast<float>(v) : 0.0F;
+    count += s ? 1U : 0U;
+  }
+  return count;
+}
+
+// Throws dsc::PluginError naming `plugin` unless the point has `n` values.
+void expect_point_size(ParamPoint point, std::size_t n, std::string_view plugin);
+
+// ---------------------------------------------------------------------------
+// Sensor traits as per-update divisors (the normalized indicators).
+
+enum class SensorTrait { kAngularResolutionDeg, kRangeResolutionCm, kUpdateRateHz };
+
+[[nodiscard]] std::string_view to_string(SensorTrait trait) noexcept;
+
+// One divisor per sensor of the context: the trait's value. Throws
+// dsc::DataError naming `plugin`, the sensor index and the trait if a value
+// is not finite and positive (a division by it would be meaningless).
+[[nodiscard]] std::vector<double> sensor_divisors(const IndicatorContext& context,
+                                                  SensorTrait trait, std::string_view plugin);
+
+// Thrown (dsc::DataError) by the accumulators when an update names a sensor
+// the context does not have.
+[[noreturn]] void throw_unknown_sensor(std::uint16_t sensor, std::size_t sensors);
+
+// ---------------------------------------------------------------------------
+// Sweeps prepared at reset.
+
+// The values swept parameter number `index` (schema order, `count` swept
+// parameters in all) takes in this run: context.sweep[index], or the default
+// sweep of `spec` when the context gives none. Throws dsc::ConfigError if the
+// context's sweep has the wrong number of lists or an empty list.
+[[nodiscard]] std::vector<double> prepared_sweep(const IndicatorContext& context,
+                                                 std::size_t index, std::size_t count,
+                                                 const ParamSpec& spec);
+
+// Index of `value` in `levels` (equal within 1e-9 relative), or throws
+// dsc::PluginError naming `plugin` and `param` and listing the levels.
+[[nodiscard]] std::size_t find_level(std::span<const double> levels, double value,
+                                     std::string_view plugin, std::string_view param);
+
+namespace acc {
+
+// Σ x per cell with x = Con, or x = Con / divisor[sensor of the update].
+class ConSum {
+ public:
+  void reset(std::size_t cells) { sum_.assign(cells, 0.0); }
+
+  void observe(std::span<const CellUpdate> updates) noexcept {
+    double* sum = sum_.data();
+    for (const CellUpdate& u : updates) sum[u.cell] += u.con;
+  }
+
+  // Σ Con / divisor[u.sensor] (one divisor per sensor, see sensor_divisors).
+  void observe_divided(std::span<const CellUpdate> updates, std::span<const double> divisor) {
+    double* sum = sum_.data();
+    for (const CellUpdate& u : updates) {
+      if (u.sensor >= divisor.size()) throw_unknown_sensor(u.sensor, divisor.size());
+      sum[u.cell] += u.con / divisor[u.sensor];
+    }
+  }
+
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return sum_[i]; }
+  [[nodiscard]] std::span<const double> values() const noexcept { return sum_; }
+  [[nodiscard]] std::size_t size() const noexcept { return sum_.size(); }
+
+ private:
+  std::vector<double> sum_;
+};
+
+// max Con of a single update per cell (0 for a cell never updated).
+class ConMax {
+ public:
+  void reset(std::size_t cells) { max_.assign(cells, 0.0); }
+
+  void observe(std::span<const CellUpdate> updates) noexcept {
+    double* m = max_.data();
+    for (const CellUpdate& u : updates) m[u.cell] = std::max(m[u.cell], u.con);
+  }
+
+  [[nodiscard]] double operator[](std::size_t i) const noexcept { return max_[i]; }
+  [[nodiscard]] std::size_t size() const noexcept { return max_.size(); }
+
+ private:
+  std::vector<double> max_;
+};
+
+// Per cell: the number of updates, and the number with Con > 0 (conflicting).
+class UpdateCounts {
+ public:
+  struct Cell {
+    std::uint32_t updates = 0;
+    std::uint32_t conflicting = 0;
+  };
+
+  void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }
+
+  void observe(std::span<const CellUpdate> updates) noexcept {
+    Cell* c = cells_.data();
+    for (const CellUpdate& u : updates) {
+      ++c[u.cell].updates;
+      c[u.cell].conflicting += u.con > 0.0 ? 1U : 0U;
+    }
+  }
+
+  [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
+  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+
+ private:
+  std::vector<Cell> cells_;
+};
+
+// Per cell: Σ Con and the number of updates (for means).
+class ConSumCount {
+ public:
+  struct Cell {
+    double sum = 0.0;
+    std::uint32_t updates = 0;
+  };
+
+  void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }
+
+  void observe(std::span<const CellUpdate> updates) noexcept {
+    Cell* c = cells_.data();
+    for (const CellUpdate& u : updates) {
+      c[u.cell].sum += u.con;
+      ++c[u.cell].updates;
+    }
+  }
+
+  // Σ Con / updates, 0 for a cell never updated.
+  [[nodiscard]] double mean(std::size_t i) const noexcept {
+    const Cell& c = cells_[i];
+    return c.updates == 0 ? 0.0 : c.sum / static_cast<double>(c.updates);
+  }
+  [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
+  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+
+ private:
+  std::vector<Cell> cells_;
+};
+
+// Per cell and per level m_j (fixed at reset): the number of updates with
+// Con ≥ m_j (exact comparison: levels are magnitudes of Con itself), and the
+// number of updates. Storage: cells × (levels + 1) counters.
+class AtLeastCounts {
+ public:
+  void reset(std::size_t cells, std::span<const double> levels) {
+    levels_.assign(levels.begin(), levels.end());
+    stride_ = levels_.size() + 1;
+    counts_.assign(cells * stride_, 0U);
+  }
+
+  void observe(std::span<const CellUpdate> updates) noexcept {
+    std::uint32_t* counts = counts_.data();
+    const double* lv = levels_.data();
+    const std::size_t n = levels_.size();
+    for (const CellUpdate& u : updates) {
+      std::uint32_t* c = counts + static_cast<std::size_t>(u.cell) * stride_;
+      ++c[0];
+      for (std::size_t j = 0; j < n; ++j) c[j + 1] += u.con >= lv[j] ? 1U : 0U;
+    }
+  }
+
+  [[nodiscard]] std::uint32_t updates(std::size_t cell) const noexcept {
+    return counts_[cell * stride_];
+  }
+  [[nodiscard]] std::uint32_t at_least(std::size_t cell, std::size_t level) const noexcept {
+    return counts_[cell * stride_ + level + 1];
+  }
+  [[nodiscard]] std::span<const double> levels() const noexcept { return levels_; }
+  [[nodiscard]] std::size_t size() const noexcept {
+    return stride_ == 0 ? 0 : counts_.size() / stride_;
+  }
+
+ private:
+  std::vector<double> levels_;
+  std::size_t stride_ = 0;
+  std::vector<std::uint32_t> counts_;
+};
+
+// Per cell: the most recent run of consecutive conflicting (Con > 0) updates.
+// A conflicting update extends the open run, or opens a new one (discarding
+// the previous run) if the cell's last update was quiet (Con = 0). A quiet
+// update closes the run but keeps its statistics: they describe "the last
+// contiguous set of conflicting updates" until the next run opens.
+class LastRun {
+ public:
+  struct Cell {
+    double sum = 0.0;         // Σ Con over the run
+    std::uint32_t length = 0; // updates in the run (0: no run yet)
+    std::uint32_t open = 0;   // 1 while the cell's last update was conflicting
+  };
+
+  void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }
+
+  void observe(std::span<const CellUpdate> updates) noexcept {
+    Cell* cells = cells_.data();
+    for (const CellUpdate& u : updates) {
+      Cell& c = cells[u.cell];
+      if (u.con > 0.0) {
+        if (c.open == 0) {
+          c.sum = 0.0;
+          c.length = 0;
+          c.open = 1;
+        }
+        c.sum += u.con;
+        ++c.length;
+      } else {
+        c.open = 0;
+      }
+    }
+  }
+
+  // Mean Con over the run, 0 if the cell never had a conflicting update.
+  [[nodiscard]] double mean(std::size_t i) const noexcept {
+    const Cell& c = cells_[i];
+    return c.length == 0 ? 0.0 : c.sum / static_cast<double>(c.length);
+  }
+  [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
+  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+
+ private:
+  std::vector<Cell> cells_;
+};
+
+// Per cell: the number of updates for which `pred(update)` holds. The
+// predicate is a plugin's inline lambda (no virtual call per update).
+class EventCount {
+ public:
+  void reset(std::size_t cells) { count_.assign(cells, 0U); }
+
+  template <class Pred>
+  void observe_if(std::span<const CellUpdate> updates, Pred&& pred) {
+    std::uint32_t* count = count_.data();
+    for (const CellUpdate& u : updates) count[u.cell] += pred(u) ? 1U : 0U;
+  }
+
+  [[nodiscard]] std::uint32_t operator[](std::size_t i) const noexcept { return count_[i]; }
+  [[nodiscard]] std::size_t size() const noexcept { return count_.size(); }
+
+ private:
+  std::vector<std::uint32_t> count_;
+};
+
+}  // namespace acc
+
+// ---------------------------------------------------------------------------
+// Connected components (the area indicator).
+
+// Keeps, in `mask` (a width × height raster, row-major as GridGeometry::index,
+// nonzero = set), only the connected regions of at least `min_size` set
+// cells; cells of smaller regions are cleared to 0, kept ones set to 1.
+// `connectivity` is 4 (edge neighbours) or 8 (edges and corners); anything
+// else throws dsc::PluginError. `scratch` is working storage (resized to at
+// most width·height, reused between calls). Returns the number of kept cells.
+// Linear in the raster size.
+std::size_t keep_large_regions(std::span<std::uint8_t> mask, int width, int height,
+                               int connectivity, std::size_t min_size,
+                               std::vector<std::uint32_t>& scratch);
+
+}  // namespace dsc

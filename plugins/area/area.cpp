@@ -1,0 +1,71 @@
+// area — total's conflict map with small regions removed (paper §4.1,
+// Table 1): cells with Σ Con > 0 and Σ Con ≥ threshold (total's rule) are
+// grouped into connected regions, and a region is kept only if it has at
+// least `size` cells ("applies the size threshold to remove smaller regions":
+// a region of exactly `size` cells stays). Two swept parameters: threshold
+// (on Σ Con) × size (cells). Neighbourhood: `connectivity` 8 (default: edges
+// and corners, so a diagonal wall is one region) or 4 (edges only), fixed.
+// value = Σ Con on kept cells, 0 elsewhere.
+#include <dsc/accumulators.hpp>
+#include <dsc/error.hpp>
+#include <dsc/plugin.hpp>
+#include <cmath>
+#include <string>
+
+namespace dsc::plugins {
+
+class Area final : public Indicator {
+ public:
+  explicit Area(const ParamValues& fixed) : connectivity_(fixed.get_int("connectivity")) {
+    if (connectivity_ != 4 && connectivity_ != 8) {
+      throw ConfigError("area: connectivity must be 4 or 8, got " +
+                        std::to_string(connectivity_));
+    }
+  }
+
+  static PluginSchema schema() {
+    PluginSchema s;
+    s.version = "1.0";
+    s.description =
+        "total's conflict map with connected regions of fewer than `size` cells removed";
+    ParamSpec size = swept_param("size", 50, 250, 50, 1.0, 1e9, "cells",
+                                 "regions of fewer cells than this are removed");
+    size.type = ParamType::kInteger;
+    s.params = {swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "",
+                            "total's threshold: a cell is a candidate when its total Con "
+                            "reaches this"),
+                size,
+                integer_param("connectivity", 8, 4, 8,
+                              "neighbourhood of the connected regions: 4 or 8")};
+    return s;
+  }
+
+  void reset(const IndicatorContext& context) override {
+    width_ = context.geometry.width();
+    height_ = context.geometry.height();
+    sum_.reset(context.geometry.cell_count());
+  }
+
+  void observe(std::span<const CellUpdate> updates) override { sum_.observe(updates); }
+
+  void evaluate(ParamPoint point, IndicatorMap& out) const override {
+    expect_point_size(point, 2, "area");
+    const double size = point[1];
+    const auto min_size = size <= 0.0 ? std::size_t{0} : static_cast<std::size_t>(std::ceil(size));
+    threshold_map(sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
+    keep_large_regions(out.suspect, width_, height_, connectivity_, min_size, out.scratch);
+    for (std::size_t i = 0; i < out.value.size(); ++i) {
+      if (out.suspect[i] == 0) out.value[i] = 0.0F;
+    }
+  }
+
+ private:
+  int connectivity_;
+  int width_ = 0;
+  int height_ = 0;
+  acc::ConSum sum_;
+};
+
+}  // namespace dsc::plugins
+
+DSC_EXPORT_INDICATOR(dsc::plugins::Area, "area")

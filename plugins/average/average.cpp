@@ -1,0 +1,39 @@
+// average — the mean Con per update of a cell, Σ Con / number of updates
+// (paper §4.1, Table 1); 0 for a cell never updated. Suspect when the mean is
+// > 0 and reaches the threshold.
+#include <dsc/accumulators.hpp>
+#include <dsc/plugin.hpp>
+
+namespace dsc::plugins {
+
+class Average final : public Indicator {
+ public:
+  explicit Average(const ParamValues& /*fixed*/) {}
+
+  static PluginSchema schema() {
+    PluginSchema s;
+    s.version = "1.0";
+    s.description = "Mean Con per update of a cell";
+    s.params = {swept_param("threshold", 0.025, 0.5, 0.025, 0.0, 1e9, "",
+                            "suspect when the cell's mean Con per update reaches this")};
+    return s;
+  }
+
+  void reset(const IndicatorContext& context) override {
+    acc_.reset(context.geometry.cell_count());
+  }
+
+  void observe(std::span<const CellUpdate> updates) override { acc_.observe(updates); }
+
+  void evaluate(ParamPoint point, IndicatorMap& out) const override {
+    expect_point_size(point, 1, "average");
+    threshold_map(acc_.size(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
+  }
+
+ private:
+  acc::ConSumCount acc_;
+};
+
+}  // namespace dsc::plugins
+
+DSC_EXPORT_INDICATOR(dsc::plugins::Average, "average")

@@ -1,0 +1,61 @@
+// increase_frequency — the fraction of a cell's updates whose Con reached
+// `magnitude`, #(updates with Con ≥ magnitude) / #updates (paper §4.1,
+// Table 1); 0 for a cell never updated. Two swept parameters: threshold
+// (on the fraction) × magnitude (on each update's Con). Bounded in [0, 1].
+//
+// Evaluating must not replay data, so the per-cell counts are kept for each
+// magnitude of the run's sweep, given at reset (IndicatorContext::sweep, or
+// the default sweep 0.5, 1.0, 1.5, 2.0): cells × (magnitudes + 1) counters.
+// Con ≥ magnitude is compared exactly. Suspect when the fraction is > 0 and
+// reaches the threshold.
+#include <dsc/accumulators.hpp>
+#include <dsc/plugin.hpp>
+
+namespace dsc::plugins {
+
+class IncreaseFrequency final : public Indicator {
+ public:
+  explicit IncreaseFrequency(const ParamValues& /*fixed*/) {}
+
+  static PluginSchema schema() {
+    PluginSchema s;
+    s.version = "1.0";
+    s.description = "Fraction of a cell's updates with Con >= magnitude";
+    s.params = {swept_param("threshold", 0.05, 0.95, 0.05, 0.0, 1.0, "",
+                            "suspect when the fraction of updates with Con >= magnitude "
+                            "reaches this"),
+                swept_param("magnitude", 0.5, 2.0, 0.5, 0.0, 1e9, "",
+                            "an update counts when its Con reaches this")};
+    s.bounded = true;
+    return s;
+  }
+
+  void reset(const IndicatorContext& context) override {
+    const std::vector<double> magnitudes = prepared_sweep(context, 1, 2, schema().params[1]);
+    counts_.reset(context.geometry.cell_count(), magnitudes);
+  }
+
+  void observe(std::span<const CellUpdate> updates) override { counts_.observe(updates); }
+
+  void evaluate(ParamPoint point, IndicatorMap& out) const override {
+    expect_point_size(point, 2, "increase_frequency");
+    const std::size_t level = find_level(counts_.levels(), point[1], "increase_frequency",
+                                         "magnitude");
+    threshold_map(
+        counts_.size(), point[0],
+        [this, level](std::size_t i) {
+          const std::uint32_t n = counts_.updates(i);
+          return n == 0 ? 0.0
+                        : static_cast<double>(counts_.at_least(i, level)) /
+                              static_cast<double>(n);
+        },
+        out);
+  }
+
+ private:
+  acc::AtLeastCounts counts_;
+};
+
+}  // namespace dsc::plugins
+
+DSC_EXPORT_INDICATOR(dsc::plugins::IncreaseFrequency, "increase_frequency")

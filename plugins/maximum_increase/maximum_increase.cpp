@@ -1,0 +1,40 @@
+// maximum_increase — the largest Con of a single update of a cell (paper §4.1,
+// Table 1: "the maximum value of Con achieved in a single update"; each update
+// increases the cell's total Con by its Con). Suspect when max Con > 0 and
+// reaches the threshold.
+#include <dsc/accumulators.hpp>
+#include <dsc/plugin.hpp>
+
+namespace dsc::plugins {
+
+class MaximumIncrease final : public Indicator {
+ public:
+  explicit MaximumIncrease(const ParamValues& /*fixed*/) {}
+
+  static PluginSchema schema() {
+    PluginSchema s;
+    s.version = "1.0";
+    s.description = "Maximum Con of a single update of a cell";
+    s.params = {swept_param("threshold", 0.1, 2.0, 0.1, 0.0, 1e9, "",
+                            "suspect when one update's Con reaches this")};
+    return s;
+  }
+
+  void reset(const IndicatorContext& context) override {
+    max_.reset(context.geometry.cell_count());
+  }
+
+  void observe(std::span<const CellUpdate> updates) override { max_.observe(updates); }
+
+  void evaluate(ParamPoint point, IndicatorMap& out) const override {
+    expect_point_size(point, 1, "maximum_increase");
+    threshold_map(max_.size(), point[0], [this](std::size_t i) { return max_[i]; }, out);
+  }
+
+ private:
+  acc::ConMax max_;
+};
+
+}  // namespace dsc::plugins
+
+DSC_EXPORT_INDICATOR(dsc::plugins::MaximumIncrease, "maximum_increase")
