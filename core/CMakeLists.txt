@@ -19,6 +19,7 @@ target_compile_definitions(dsconflict_core PUBLIC BOOST_DLL_USE_STD_FS
           DSC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${DSC_PLUGIN_INSTALL_DIR}"
           DSC_INSTALL_PLUGIN_SUBDIR="${DSC_PLUGIN_INSTALL_DIR}"
           DSC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dsconflict_core PRIVATE TBB::tbb)
 target_link_libraries(dsconflict_core
   PUBLIC Boost::headers Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS}
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB TBB::tbb)
