@@ -1,0 +1,347 @@
+// Exact rasterization helpers shared by the sensor models (DESIGN §3).
+//
+// Two primitives, both exact in the sense that they visit precisely the cells
+// of a mathematical set (up to double rounding of coordinates), each at most
+// once, with no per-cell allocation and no virtual call:
+//
+//  * for_each_cone_cell — the cells whose CENTRE lies in a circular sector
+//    (apex a, axis angle φ, half-angle β, radius ρ): |c − a| ≤ ρ and the angle
+//    between c − a and the axis is ≤ β. Candidates are the cells of the
+//    sector's bounding box, narrowed per row by a padded analytic interval
+//    (disk ∩ wedge); every candidate centre is then tested with the exact
+//    predicate, so the result equals a brute-force test of every cell.
+//
+//  * walk_segment — Amanatides & Woo (1987) traversal: the cells whose
+//    half-open square [x0, x1) × [y0, y1) the segment a + t·u, t ∈ [0, T],
+//    crosses over a positive length, in order along the segment, with the
+//    parameter interval [t_in, t_out] spent in each. Exact ties (the segment
+//    passes through a cell corner) step diagonally, so a cell touched only at
+//    a corner is not visited.
+//
+// Both clip to the grid: cells outside it are never reported.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include "dsc/grid.hpp"
+
+namespace dsc::raster {
+
+// atan(x) for x ≥ 0 to within 2.3e-16 (the Cephes rational approximation with
+// its two range reductions). About 3× faster than std::atan2 and used for
+// every cell of a sonar cone.
+[[nodiscard]] inline double atan_nonneg(double x) noexcept {
+  constexpr double p0 = -8.750608600031904122785e-1;
+  constexpr double p1 = -1.615753718733365076637e1;
+  constexpr double p2 = -7.500855792314704667340e1;
+  constexpr double p3 = -1.228866684490136173410e2;
+  constexpr double p4 = -6.485021904942025371773e1;
+  constexpr double q0 = 2.485846490142306297962e1;
+  constexpr double q1 = 1.650270098316988542046e2;
+  constexpr double q2 = 4.328810604912902668951e2;
+  constexpr double q3 = 4.853903996359136964868e2;
+  constexpr double q4 = 1.945506571482613964425e2;
+  double y = 0.0;
+  if (x > 2.41421356237309504880) {  // tan(3π/8)
+    y = std::numbers::pi / 2.0;
+    x = -1.0 / x;
+  } else if (x > 0.66) {
+    y = std::numbers::pi / 4.0;
+    x = (x - 1.0) / (x + 1.0);
+  }
+  const double z = x * x;
+  const double p = (((p0 * z + p1) * z + p2) * z + p3) * z + p4;
+  const double q = ((((z + q0) * z + q1) * z + q2) * z + q3) * z + q4;
+  return y + (x * z * p / q + x);
+}
+
+// The unsigned angle in [0, π] of a vector whose component along a unit axis
+// is `along` and whose distance from the axis is `off` ≥ 0: atan2(off, along).
+[[nodiscard]] inline double off_axis_angle(double off, double along) noexcept {
+  if (along > 0.0) return atan_nonneg(off / along);
+  if (along < 0.0) return std::numbers::pi - atan_nonneg(off / -along);
+  return off > 0.0 ? std::numbers::pi / 2.0 : 0.0;  // the apex itself counts as on-axis
+}
+
+// A circular sector: apex, axis direction (radians, any value), half-angle β
+// in [0, π] and radius ρ ≥ 0 (metres).
+struct Sector {
+  Point2 apex;
+  double axis = 0.0;
+  double half_angle = 0.0;
+  double radius = 0.0;
+};
+
+// The exact membership predicate of a sector, shared by for_each_cone_cell
+// and by callers that must decide membership of single cells identically.
+struct SectorTest {
+  explicit SectorTest(const Sector& s)
+      : ax(s.apex.x),
+        ay(s.apex.y),
+        ux(std::cos(s.axis)),
+        uy(std::sin(s.axis)),
+        beta(s.half_angle),
+        rho2(s.radius * s.radius) {}
+
+  // For the offset (dx, dy) = c − apex: true iff inside; then r and alpha.
+  [[nodiscard]] bool test(double dx, double dy, double& r, double& alpha) const noexcept {
+    const double r2 = dx * dx + dy * dy;
+    if (r2 > rho2) return false;
+    const double along = dx * ux + dy * uy;
+    const double off = std::fabs(ux * dy - uy * dx);
+    alpha = off_axis_angle(off, along);
+    if (alpha > beta) return false;
+    r = std::sqrt(r2);
+    return true;
+  }
+  // The same for the centre of cell (col, row) of g.
+  [[nodiscard]] bool test_cell(const GridGeometry& g, long col, long row, double& r,
+                               double& alpha) const noexcept {
+    const double res = g.resolution();
+    const double dx = g.origin().x + (static_cast<double>(col) + 0.5) * res - ax;
+    const double dy = g.origin().y + (static_cast<double>(row) + 0.5) * res - ay;
+    return test(dx, dy, r, alpha);
+  }
+
+  double ax, ay, ux, uy, beta, rho2;
+};
+
+// Calls f(index, r, alpha) for every grid cell whose centre c satisfies
+// r = |c − apex| ≤ radius and alpha = angle(c − apex, axis) ≤ half_angle, in
+// row-major order (rows bottom to top, columns left to right). alpha is in
+// [0, π]; a centre exactly at the apex has alpha = 0.
+template <class F>
+void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
+  const double rho = s.radius;
+  const double beta = s.half_angle;
+  if (!(rho >= 0.0) || !(beta >= 0.0) || !std::isfinite(rho)) return;
+  const double res = g.resolution();
+  const Point2 o = g.origin();
+  const SectorTest test(s);
+  const double ux = test.ux;
+  const double uy = test.uy;
+  const double ax = s.apex.x;
+  const double ay = s.apex.y;
+  const double rho2 = test.rho2;
+
+  // Bounding box of the sector: apex, both edge end points, and the extreme
+  // points of the arc in ±x, ±y that lie within the sector.
+  double xmin = ax, xmax = ax, ymin = ay, ymax = ay;
+  const auto extend = [&](double px, double py) {
+    xmin = std::min(xmin, px);
+    xmax = std::max(xmax, px);
+    ymin = std::min(ymin, py);
+    ymax = std::max(ymax, py);
+  };
+  if (beta >= std::numbers::pi / 2.0) {
+    extend(ax - rho, ay - rho);
+    extend(ax + rho, ay + rho);
+  } else {
+    extend(ax + rho * std::cos(s.axis - beta), ay + rho * std::sin(s.axis - beta));
+    extend(ax + rho * std::cos(s.axis + beta), ay + rho * std::sin(s.axis + beta));
+    // Arc extremes: direction (dx, dy) of unit length is inside iff its angle
+    // to the axis is ≤ β, i.e. its dot product with the axis is ≥ cos β.
+    const double cb = std::cos(beta);
+    if (ux >= cb) extend(ax + rho, ay);
+    if (-ux >= cb) extend(ax - rho, ay);
+    if (uy >= cb) extend(ax, ay + rho);
+    if (-uy >= cb) extend(ax, ay - rho);
+  }
+  // Cells whose centres can lie in [min, max], padded by one cell so that
+  // rounding never loses a candidate (the exact test below filters).
+  const auto lo_index = [res](double v, double origin) {
+    return static_cast<long>(std::ceil((v - origin) / res - 0.5)) - 1;
+  };
+  const auto hi_index = [res](double v, double origin) {
+    return static_cast<long>(std::floor((v - origin) / res - 0.5)) + 1;
+  };
+  const long col_lo = std::max(0L, lo_index(xmin, o.x));
+  const long col_hi = std::min(static_cast<long>(g.width()) - 1, hi_index(xmax, o.x));
+  const long row_lo = std::max(0L, lo_index(ymin, o.y));
+  const long row_hi = std::min(static_cast<long>(g.height()) - 1, hi_index(ymax, o.y));
+  if (col_lo > col_hi || row_lo > row_hi) return;
+
+  // Inward normals of the two edges of a convex wedge (β < π/2):
+  // n1·d ≥ 0 and n2·d ≥ 0 for every d inside.
+  const bool convex = beta < std::numbers::pi / 2.0;
+  const double n1x = -std::sin(s.axis - beta), n1y = std::cos(s.axis - beta);
+  const double n2x = std::sin(s.axis + beta), n2y = -std::cos(s.axis + beta);
+  const auto width = static_cast<std::uint32_t>(g.width());
+
+  for (long row = row_lo; row <= row_hi; ++row) {
+    const double cy = o.y + (static_cast<double>(row) + 0.5) * res;
+    const double dy = cy - ay;
+    const double dy2 = dy * dy;
+    if (dy2 > rho2) continue;
+    // Padded candidate interval of dx on this row.
+    const double h = std::sqrt(rho2 - dy2);
+    double dx_lo = -h;
+    double dx_hi = h;
+    if (convex) {
+      // n·(dx, dy) ≥ 0  ⇔  n.x·dx ≥ −n.y·dy.
+      const auto clip = [&](double nx, double ny) {
+        const double rhs = -ny * dy;
+        if (nx > 1e-12) {
+          dx_lo = std::max(dx_lo, rhs / nx);
+        } else if (nx < -1e-12) {
+          dx_hi = std::min(dx_hi, rhs / nx);
+        }
+      };
+      clip(n1x, n1y);
+      clip(n2x, n2y);
+    }
+    if (dx_lo > dx_hi + res) continue;
+    const long c0 = std::max(col_lo, lo_index(ax + dx_lo, o.x));
+    const long c1 = std::min(col_hi, hi_index(ax + dx_hi, o.x));
+    const std::uint32_t row_base = static_cast<std::uint32_t>(row) * width;
+    for (long col = c0; col <= c1; ++col) {
+      double r = 0.0;
+      double alpha = 0.0;
+      if (test.test_cell(g, col, row, r, alpha)) {
+        f(row_base + static_cast<std::uint32_t>(col), r, alpha);
+      }
+    }
+  }
+}
+
+// An upper bound on the cells for_each_cone_cell can visit for radius ρ:
+// the cells whose centres lie in the bounding square of the disk.
+[[nodiscard]] inline std::size_t cone_cell_bound(const GridGeometry& g, double radius) {
+  const double n = std::ceil(2.0 * radius / g.resolution()) + 3.0;
+  const double cap = static_cast<double>(g.cell_count());
+  return static_cast<std::size_t>(std::min(n * n, cap));
+}
+
+// Calls f(index, t_in, t_out) for every grid cell that the segment
+// p0 + t·(ux, uy), t ∈ [0, t_end], crosses over a positive length, in order
+// of increasing t. (ux, uy) must be a unit vector, so t is a distance in
+// metres from p0. The segment is first clipped to the grid rectangle.
+template <class F>
+void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double t_end, F&& f) {
+  if (!(t_end > 0.0) || !std::isfinite(t_end)) return;
+  const double res = g.resolution();
+  const Point2 o = g.origin();
+  const double gx1 = o.x + g.width() * res;
+  const double gy1 = o.y + g.height() * res;
+  // Slab clipping of [0, t_end] to the grid rectangle.
+  double t0 = 0.0;
+  double t1 = t_end;
+  const auto slab = [&](double p, double u, double lo, double hi) {
+    if (u == 0.0) {
+      if (p < lo || p >= hi) t1 = -1.0;  // parallel and outside
+      return;
+    }
+    double ta = (lo - p) / u;
+    double tb = (hi - p) / u;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  };
+  slab(p0.x, ux, o.x, gx1);
+  slab(p0.y, uy, o.y, gy1);
+  if (!(t1 > t0)) return;
+
+  // Start cell: the one containing the (clipped) start point. If that point
+  // lies exactly on a cell line and the segment moves towards smaller
+  // indices, the first cell gets a zero-length interval and is skipped.
+  const double sx = p0.x + t0 * ux;
+  const double sy = p0.y + t0 * uy;
+  long cx = static_cast<long>(std::floor((sx - o.x) / res));
+  long cy = static_cast<long>(std::floor((sy - o.y) / res));
+  cx = std::clamp(cx, 0L, static_cast<long>(g.width()) - 1);
+  cy = std::clamp(cy, 0L, static_cast<long>(g.height()) - 1);
+
+  const long step_x = ux > 0.0 ? 1 : (ux < 0.0 ? -1 : 0);
+  const long step_y = uy > 0.0 ? 1 : (uy < 0.0 ? -1 : 0);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double inv_ux = step_x != 0 ? 1.0 / ux : 0.0;
+  const double inv_uy = step_y != 0 ? 1.0 / uy : 0.0;
+  // t at which the segment crosses the next vertical / horizontal cell line,
+  // recomputed from the cell index at each step (no accumulated rounding).
+  const auto next_x = [&](long c) {
+    if (step_x == 0) return inf;
+    return (o.x + static_cast<double>(step_x > 0 ? c + 1 : c) * res - p0.x) * inv_ux;
+  };
+  const auto next_y = [&](long c) {
+    if (step_y == 0) return inf;
+    return (o.y + static_cast<double>(step_y > 0 ? c + 1 : c) * res - p0.y) * inv_uy;
+  };
+  double t_max_x = next_x(cx);
+  double t_max_y = next_y(cy);
+  const auto width = static_cast<std::uint32_t>(g.width());
+  const long w = g.width();
+  const long h = g.height();
+
+  double t_in = t0;
+  while (true) {
+    const double t_next = std::min(t_max_x, t_max_y);
+    const double t_out = std::min(t_next, t1);
+    if (t_out > t_in) {
+      f(static_cast<std::uint32_t>(cy) * width + static_cast<std::uint32_t>(cx), t_in, t_out);
+    }
+    if (t_next >= t1) break;
+    // Step to the next cell; on an exact tie step diagonally.
+    if (t_max_x <= t_max_y) {
+      const bool both = t_max_x == t_max_y;
+      cx += step_x;
+      t_max_x = next_x(cx);
+      if (both) {
+        cy += step_y;
+        t_max_y = next_y(cy);
+      }
+    } else {
+      cy += step_y;
+      t_max_y = next_y(cy);
+    }
+    if (cx < 0 || cy < 0 || cx >= w || cy >= h) break;
+    t_in = t_next;
+  }
+}
+
+// An upper bound on the cells walk_segment can visit for a segment of
+// length L: |Δx|/res + |Δy|/res + 2 ≤ √2·L/res + 2, rounded up generously.
+[[nodiscard]] inline std::size_t walk_cell_bound(const GridGeometry& g, double length) {
+  return static_cast<std::size_t>(std::ceil(2.0 * length / g.resolution())) + 4U;
+}
+
+}  // namespace dsc::raster
+
+namespace dsc::raster {
+
+// Murphy's (2000) Dempster-Shafer sonar model (DESIGN §3), as a function of
+// the reading s, the cell's distance r from the transducer and its off-axis
+// angle α (radians), for a cone of radius R and half-angle β:
+//   Region I   (|r − s| ≤ tolerance): mO = ((R−r)/R + (β−α)/β)/2 · max_occupied, mE = 0
+//   Region II  (r < s − tolerance):   mE = ((R−r)/R + (β−α)/β)/2,                mO = 0
+//   Region III (r > s + tolerance):   nothing (vacuous).
+// A reading without echo (no_echo) is Region II over the whole cone r ≤ R.
+// Inputs outside the cone (r > R or α > β) give the vacuous mass.
+struct MurphyParams {
+  double max_range = 10.0;                        // R, metres
+  double half_angle = 15.0 * std::numbers::pi / 180.0;  // β, radians
+  double tolerance = 0.5;                         // metres
+  double max_occupied = 0.98;
+};
+
+struct OccEmpty {
+  double o = 0.0;
+  double e = 0.0;
+};
+
+[[nodiscard]] inline OccEmpty murphy_mass(const MurphyParams& p, double s, double r, double alpha,
+                                          bool no_echo) noexcept {
+  if (!(r <= p.max_range) || !(alpha <= p.half_angle) || r < 0.0 || alpha < 0.0) return {};
+  const double radial = (p.max_range - r) / p.max_range;
+  const double angular = p.half_angle > 0.0 ? (p.half_angle - alpha) / p.half_angle : 1.0;
+  const double m = 0.5 * (radial + angular);
+  if (no_echo) return OccEmpty{0.0, m};
+  if (r < s - p.tolerance) return OccEmpty{0.0, m};
+  if (r <= s + p.tolerance) return OccEmpty{m * p.max_occupied, 0.0};
+  return {};
+}
+
+}  // namespace dsc::raster

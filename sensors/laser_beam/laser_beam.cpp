@@ -1,0 +1,154 @@
+// laser_beam — a beam model for laser range finders (DESIGN §3).
+//
+// For one beam from the sensor position p along direction u with range s:
+//  * the exact cell walk (Amanatides & Woo) of the segment p + t·u,
+//    t ∈ [0, s + tolerance], visits each crossed cell once with the interval
+//    [t_in, t_out] of the beam inside it;
+//  * a cell with t_out ≥ s − tolerance (the beam ends in it, or it lies
+//    within the tolerance band) gets {O: occupied_mass}; every earlier cell
+//    gets {E: empty_mass}. With tolerance 0 only the cell in which the beam
+//    ends is occupied.
+//  * A no-echo beam (flagged, or s ≥ max_range), or a beam longer than
+//    max_used_range, gives empty evidence along t ∈ [0, max_used_range] and
+//    no occupied evidence.
+//  * Optional cone (cone_half_angle > 0): in addition, every cell whose
+//    centre lies in the cone of that half-angle around the beam, at distance
+//    r ≤ end of the walk, gets evidence by its centre distance: occupied if
+//    |r − s| ≤ max(tolerance, resolution/2), else empty. A cell in both sets
+//    is taken from the cone, so each cell still gets one piece of evidence.
+#include <algorithm>
+#include <cmath>
+#include <dsc/plugin.hpp>
+#include <dsc/raster.hpp>
+#include <numbers>
+
+namespace dsc::plugins {
+
+class LaserBeam final : public SensorModel {
+ public:
+  explicit LaserBeam(const ParamValues& p)
+      : occupied_(static_cast<float>(p.get("occupied_mass"))),
+        empty_(static_cast<float>(p.get("empty_mass"))),
+        tolerance_(p.get("tolerance")),
+        max_range_(p.get("max_range")),
+        max_used_range_(p.get("max_used_range")),
+        min_range_(p.get("min_range")),
+        cone_half_angle_(p.get("cone_half_angle") * std::numbers::pi / 180.0),
+        angular_resolution_deg_(p.get("angular_resolution")),
+        range_resolution_cm_(p.get("range_resolution")),
+        update_rate_hz_(p.get("update_rate")) {}
+
+  static PluginSchema schema() {
+    PluginSchema s;
+    s.version = "1.0";
+    s.description =
+        "Laser beam: empty along the exact cell walk, occupied where the beam ends; "
+        "optional narrow cone";
+    s.params = {
+        real_param("occupied_mass", 0.8, 0.0, 1.0, "", "mO of the cell(s) where the beam ends"),
+        real_param("empty_mass", 0.6, 0.0, 1.0, "", "mE of the cells the beam crosses before"),
+        real_param("tolerance", 0.0, 0.0, 5.0, "m",
+                   "cells within this distance before/after the hit are occupied too"),
+        real_param("max_range", 80.0, 0.1, 1000.0, "m", "a range >= this is a no-echo beam"),
+        real_param("max_used_range", 15.0, 0.1, 1000.0, "m",
+                   "no-echo and longer beams give empty evidence up to this distance only"),
+        real_param("min_range", 0.0, 0.0, 10.0, "m", "ranges below this give no evidence"),
+        real_param("cone_half_angle", 0.0, 0.0, 45.0, "deg",
+                   "0: the beam is a line; > 0: also the cells whose centres lie in this cone"),
+        real_param("angular_resolution", 0.5, 0.001, 360.0, "deg",
+                   "beam spacing (trait for the angular_resolution indicator)"),
+        real_param("range_resolution", 1.0, 0.001, 1000.0, "cm",
+                   "range quantization (trait for the range_resolution indicator)"),
+        real_param("update_rate", 5.0, 0.001, 10000.0, "Hz",
+                   "mean scans per second (trait for the update_rate indicator)"),
+    };
+    return s;
+  }
+
+  SensorTraits traits() const override {
+    return SensorTraits{angular_resolution_deg_, range_resolution_cm_, update_rate_hz_,
+                        max_range_, min_range_};
+  }
+
+  void bind(const GridGeometry& g) override {
+    geometry_ = g;
+    const double longest = std::min(max_range_ + tolerance_, max_used_range_ + tolerance_) +
+                           g.resolution();
+    bound_ = raster::walk_cell_bound(g, longest);
+    if (cone_half_angle_ > 0.0) bound_ += raster::cone_cell_bound(g, longest);
+  }
+
+  std::size_t max_cells_per_reading() const override { return bound_; }
+
+  void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const override {
+    const double s = reading.range;
+    if (!std::isfinite(s) || s < 0.0 || s < min_range_) return;
+    const bool hit = !reading.no_echo && s < max_range_ && s <= max_used_range_;
+    const double axis = reading.pose.theta + reading.bearing;
+    const Point2 p{reading.pose.x, reading.pose.y};
+    const double ux = std::cos(axis);
+    const double uy = std::sin(axis);
+    const double occupied_from = s - tolerance_;  // t_out ≥ this ⇒ occupied
+    const double t_end = hit ? s + tolerance_ : max_used_range_;
+
+    if (!(cone_half_angle_ > 0.0)) {
+      raster::walk_segment(geometry_, p, ux, uy, t_end,
+                           [&](std::uint32_t cell, double /*t_in*/, double t_out) {
+                             if (hit && t_out >= occupied_from) {
+                               out.push_back(CellEvidence{cell, occupied_, 0.0F});
+                             } else {
+                               out.push_back(CellEvidence{cell, 0.0F, empty_});
+                             }
+                           });
+      return;
+    }
+
+    // Cone mode: cone cells by centre distance, then the walk cells whose
+    // centres are not in the cone (same exact predicate, so no cell twice).
+    const double band = std::max(tolerance_, 0.5 * geometry_.resolution());
+    raster::Sector sector;
+    sector.apex = p;
+    sector.axis = axis;
+    sector.half_angle = cone_half_angle_;
+    sector.radius = hit ? s + band : t_end;
+    const double cone_occupied_from = s - band;
+    raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double) {
+      if (hit && r >= cone_occupied_from) {
+        out.push_back(CellEvidence{cell, occupied_, 0.0F});
+      } else {
+        out.push_back(CellEvidence{cell, 0.0F, empty_});
+      }
+    });
+    const raster::SectorTest test(sector);
+    const GridGeometry& g = geometry_;
+    raster::walk_segment(g, p, ux, uy, t_end, [&](std::uint32_t cell, double, double t_out) {
+      const CellCoord c = g.coord(cell);
+      double r = 0.0;
+      double alpha = 0.0;
+      if (test.test_cell(g, c.x, c.y, r, alpha)) return;  // already given by the cone
+      if (hit && t_out >= occupied_from) {
+        out.push_back(CellEvidence{cell, occupied_, 0.0F});
+      } else {
+        out.push_back(CellEvidence{cell, 0.0F, empty_});
+      }
+    });
+  }
+
+ private:
+  float occupied_;
+  float empty_;
+  double tolerance_;
+  double max_range_;
+  double max_used_range_;
+  double min_range_;
+  double cone_half_angle_;
+  double angular_resolution_deg_;
+  double range_resolution_cm_;
+  double update_rate_hz_;
+  GridGeometry geometry_;
+  std::size_t bound_ = 0;
+};
+
+}  // namespace dsc::plugins
+
+DSC_EXPORT_SENSOR_MODEL(dsc::plugins::LaserBeam, "laser_beam")

@@ -1,0 +1,101 @@
+// sonar_cone — Murphy's (2000) Dempster-Shafer sonar model over a cone
+// (DESIGN §3; Murphy, "Introduction to AI Robotics", §11.4).
+//
+// One reading (one ping, range s) spreads evidence over the cells whose
+// centres lie in the cone of half-angle β and radius min(R, s + tolerance)
+// around the beam axis, with the masses of dsc::raster::murphy_mass:
+// Region II (r < s − tolerance) empty, Region I (|r − s| ≤ tolerance)
+// occupied, nothing beyond. A reading at or beyond R, or flagged no_echo,
+// gives Region II over the whole cone (`no_echo: free`) or nothing
+// (`no_echo: ignore`). Every cell is visited once per reading.
+#include <cmath>
+#include <dsc/plugin.hpp>
+#include <dsc/raster.hpp>
+#include <numbers>
+
+namespace dsc::plugins {
+
+class SonarCone final : public SensorModel {
+ public:
+  explicit SonarCone(const ParamValues& p)
+      : no_echo_free_(p.get_int("no_echo") == 0),
+        range_resolution_cm_(p.get("range_resolution")),
+        update_rate_hz_(p.get("update_rate")),
+        min_range_m_(p.get("min_range")) {
+    model_.max_range = p.get("max_range");
+    model_.half_angle = p.get("beta") * std::numbers::pi / 180.0;
+    model_.tolerance = p.get("tolerance");
+    model_.max_occupied = p.get("max_occupied");
+  }
+
+  static PluginSchema schema() {
+    PluginSchema s;
+    s.version = "1.0";
+    s.description =
+        "Murphy's DS sonar cone: Region II empty, Region I occupied, defaults from the book";
+    s.params = {
+        real_param("beta", 15.0, 0.1, 89.0, "deg", "half-angle of the cone (beam width 2 beta)"),
+        real_param("tolerance", 0.5, 0.0, 10.0, "m", "half-width of Region I around the reading"),
+        real_param("max_occupied", 0.98, 0.0, 1.0, "", "Max_occupied: scale of mO in Region I"),
+        real_param("max_range", 10.0, 0.1, 100.0, "m",
+                   "R: cone radius; a reading >= R is a no-echo reading"),
+        choice_param("no_echo", {"free", "ignore"}, 0,
+                     "readings without echo: Region II over the whole cone, or no evidence"),
+        real_param("min_range", 0.0, 0.0, 10.0, "m", "readings below this give no evidence"),
+        real_param("range_resolution", 1.0, 0.001, 1000.0, "cm",
+                   "range quantization (trait for the range_resolution indicator)"),
+        real_param("update_rate", 10.0, 0.001, 10000.0, "Hz",
+                   "mean readings per second (trait for the update_rate indicator)"),
+    };
+    return s;
+  }
+
+  SensorTraits traits() const override {
+    SensorTraits t;
+    t.angular_resolution_deg = 2.0 * model_.half_angle * 180.0 / std::numbers::pi;
+    t.range_resolution_cm = range_resolution_cm_;
+    t.update_rate_hz = update_rate_hz_;
+    t.max_range_m = model_.max_range;
+    t.min_range_m = min_range_m_;
+    return t;
+  }
+
+  void bind(const GridGeometry& g) override {
+    geometry_ = g;
+    bound_ = raster::cone_cell_bound(g, model_.max_range);
+  }
+
+  std::size_t max_cells_per_reading() const override { return bound_; }
+
+  void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const override {
+    const double s = reading.range;
+    if (!std::isfinite(s) || s < 0.0 || s < min_range_m_) return;
+    const bool no_echo = reading.no_echo || s >= model_.max_range;
+    if (no_echo && !no_echo_free_) return;
+    raster::Sector sector;
+    sector.apex = Point2{reading.pose.x, reading.pose.y};
+    sector.axis = reading.pose.theta + reading.bearing;
+    sector.half_angle = model_.half_angle;
+    sector.radius = no_echo ? model_.max_range : std::min(model_.max_range, s + model_.tolerance);
+    const raster::MurphyParams& m = model_;
+    raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double alpha) {
+      const raster::OccEmpty mass = raster::murphy_mass(m, s, r, alpha, no_echo);
+      if (mass.o > 0.0 || mass.e > 0.0) {
+        out.push_back(CellEvidence{cell, static_cast<float>(mass.o), static_cast<float>(mass.e)});
+      }
+    });
+  }
+
+ private:
+  raster::MurphyParams model_;
+  bool no_echo_free_;
+  double range_resolution_cm_;
+  double update_rate_hz_;
+  double min_range_m_;
+  GridGeometry geometry_;
+  std::size_t bound_ = 0;
+};
+
+}  // namespace dsc::plugins
+
+DSC_EXPORT_SENSOR_MODEL(dsc::plugins::SonarCone, "sonar_cone")
