@@ -1,0 +1,301 @@
+// laser_beam and the exact cell walk: walk vs brute force (every cell whose
+// square the segment crosses over a positive length), hit cell, masses,
+// tolerance band, no-echo / max used range, cone mode, grid clipping.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <dsc/raster.hpp>
+#include <dsc/registry.hpp>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace {
+
+const dsc::LoadedPlugin& laser_plugin() {
+  const std::filesystem::path path =
+      std::filesystem::path(DSC_TEST_PLUGIN_DIR) / "dsc_laser_beam.so";
+  return dsc::PluginRegistry::instance().load_file(path);
+}
+
+std::unique_ptr<dsc::SensorModel> make_laser(
+    const std::vector<std::pair<std::string, double>>& overrides = {}) {
+  const dsc::LoadedPlugin& p = laser_plugin();
+  dsc::ParamValues v = dsc::default_fixed_params(p.info->schema);
+  for (const auto& [k, x] : overrides) v.set(k, x);
+  return p.create_sensor(v);
+}
+
+dsc::Reading beam(double x, double y, double heading, double range, bool no_echo = false) {
+  dsc::Reading r;
+  r.pose = dsc::Pose2{x, y, heading};
+  r.range = range;
+  r.no_echo = no_echo;
+  return r;
+}
+
+std::map<std::uint32_t, dsc::CellEvidence> by_cell(const std::vector<dsc::CellEvidence>& ev) {
+  std::map<std::uint32_t, dsc::CellEvidence> m;
+  for (const auto& e : ev) {
+    EXPECT_TRUE(m.emplace(e.cell, e).second) << "cell " << e.cell << " got evidence twice";
+  }
+  return m;
+}
+
+// Brute force: for every cell, clip the segment p + t·u, t ∈ [0, T], to the
+// closed square by the slab method; the cell is crossed if the clipped
+// interval has positive length. Returns cell → (t_enter, t_exit).
+std::map<std::uint32_t, std::pair<double, double>> brute_walk(const dsc::GridGeometry& g,
+                                                              dsc::Point2 p, double ux,
+                                                              double uy, double T) {
+  std::map<std::uint32_t, std::pair<double, double>> out;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const double x0 = g.origin().x + x * g.resolution();
+      const double y0 = g.origin().y + y * g.resolution();
+      double lo = 0.0;
+      double hi = T;
+      const auto clip = [&](double pc, double u, double a, double b) {
+        if (u == 0.0) {
+          if (pc < a || pc > b) hi = -1.0;
+          return;
+        }
+        const double ta = (a - pc) / u;
+        const double tb = (b - pc) / u;
+        lo = std::max(lo, std::min(ta, tb));
+        hi = std::min(hi, std::max(ta, tb));
+      };
+      clip(p.x, ux, x0, x0 + g.resolution());
+      clip(p.y, uy, y0, y0 + g.resolution());
+      if (hi - lo > 1e-12) out[g.index({x, y})] = {lo, hi};
+    }
+  }
+  return out;
+}
+
+TEST(CellWalk, EqualsBruteForceOnRandomSegments) {
+  // 400 pseudo-random segments (fixed seed), starting inside and outside the
+  // grid, all directions, lengths up to 12 m, at three resolutions.
+  std::mt19937 rng(4711);
+  std::uniform_real_distribution<double> pos(-7.0, 7.0);
+  std::uniform_real_distribution<double> ang(-4.0, 4.0);
+  std::uniform_real_distribution<double> len(0.01, 12.0);
+  const double resolutions[] = {0.1016, 0.05, 0.37};
+  for (int i = 0; i < 400; ++i) {
+    const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, resolutions[i % 3], {0.0, 0.0});
+    const dsc::Point2 p{pos(rng), pos(rng)};
+    const double a = ang(rng);
+    const double ux = std::cos(a);
+    const double uy = std::sin(a);
+    const double T = len(rng);
+    std::vector<std::uint32_t> cells;
+    double last_t = -1.0;
+    dsc::raster::walk_segment(g, p, ux, uy, T, [&](std::uint32_t c, double t_in, double t_out) {
+      EXPECT_GE(t_in, last_t - 1e-12);  // in order along the segment
+      EXPECT_GT(t_out, t_in);
+      last_t = t_out;
+      cells.push_back(c);
+    });
+    const auto want = brute_walk(g, p, ux, uy, T);
+    std::set<std::uint32_t> got(cells.begin(), cells.end());
+    ASSERT_EQ(got.size(), cells.size()) << "a cell visited twice, case " << i;
+    ASSERT_EQ(got.size(), want.size()) << "case " << i;
+    for (const auto& [c, iv] : want) ASSERT_TRUE(got.count(c)) << "case " << i;
+  }
+}
+
+TEST(CellWalk, IntervalsAndCornerCrossing) {
+  // 1 m cells, origin 0. From (0.5, 0.5) along 45°: the segment passes exactly
+  // through the corners (1, 1), (2, 2): only the diagonal cells (0,0), (1,1),
+  // (2,2) are crossed over a positive length (brute force agrees), the side
+  // neighbours only touch at a corner.
+  const dsc::GridGeometry g(5, 5, 1.0, {0.0, 0.0});
+  const double u = std::sqrt(0.5);
+  std::vector<std::uint32_t> cells;
+  std::vector<std::pair<double, double>> t;
+  dsc::raster::walk_segment(g, {0.5, 0.5}, u, u, 2.4 * std::sqrt(2.0),
+                            [&](std::uint32_t c, double a, double b) {
+                              cells.push_back(c);
+                              t.emplace_back(a, b);
+                            });
+  const std::vector<std::uint32_t> want = {g.index({0, 0}), g.index({1, 1}), g.index({2, 2})};
+  EXPECT_EQ(cells, want);
+  ASSERT_EQ(t.size(), 3U);
+  // t enters cell (1,1) at |(0.5,0.5)| = 0.7071 and leaves at 2.1213.
+  EXPECT_NEAR(t[1].first, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(t[1].second, 3.0 * std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(brute_walk(g, {0.5, 0.5}, u, u, 2.4 * std::sqrt(2.0)).size(), 3U);
+}
+
+TEST(CellWalk, ClipsToGrid) {
+  // Start 3 m left of a 2 m grid, heading +x along y = 0.55: crosses the
+  // 20 cells of row 5 (0.1 m cells) and nothing outside.
+  const dsc::GridGeometry g(20, 20, 0.1, {0.0, 0.0});
+  std::vector<std::uint32_t> cells;
+  dsc::raster::walk_segment(g, {-3.0, 0.55}, 1.0, 0.0, 10.0,
+                            [&](std::uint32_t c, double, double) { cells.push_back(c); });
+  ASSERT_EQ(cells.size(), 20U);
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(cells[i], g.index({i, 5}));
+  cells.clear();
+  dsc::raster::walk_segment(g, {-3.0, 0.55}, -1.0, 0.0, 10.0,
+                            [&](std::uint32_t c, double, double) { cells.push_back(c); });
+  EXPECT_TRUE(cells.empty());
+}
+
+TEST(LaserBeam, AxisAlignedHitByHand) {
+  // 0.1 m cells, origin 0; sensor at the centre of cell (0, 3), beam along +x,
+  // range 1.0: the beam ends at x = 1.05, inside cell 10. Cells 0..9 get
+  // {E: 0.6}, cell 10 gets {O: 0.8} (the defaults), nothing else.
+  auto model = make_laser();
+  const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  ASSERT_EQ(ev.size(), 11U);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(ev[i].cell, g.index({i, 3}));
+    EXPECT_FLOAT_EQ(ev[i].e, 0.6F);
+    EXPECT_EQ(ev[i].o, 0.0F);
+  }
+  EXPECT_EQ(ev[10].cell, g.index({10, 3}));
+  EXPECT_FLOAT_EQ(ev[10].o, 0.8F);
+  EXPECT_EQ(ev[10].e, 0.0F);
+}
+
+TEST(LaserBeam, MassesAndToleranceAreParameters) {
+  // tolerance 0.1, range 1.0 from x = 0.05: the walk runs to t = 1.1
+  // (x = 1.15, cell 11); cells with t_out ≥ 0.9 are occupied. Cell k leaves
+  // at t = (k + 1)·0.1 − 0.05, so k ≥ 9 (t_out = 0.95): cells 9, 10, 11
+  // occupied, 0..8 empty.
+  auto model = make_laser({{"occupied_mass", 0.7}, {"empty_mass", 0.25}, {"tolerance", 0.1}});
+  const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  ASSERT_EQ(ev.size(), 12U);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_EQ(ev[i].cell, g.index({i, 3}));
+    if (i >= 9) {
+      EXPECT_FLOAT_EQ(ev[i].o, 0.7F) << i;
+      EXPECT_EQ(ev[i].e, 0.0F);
+    } else {
+      EXPECT_FLOAT_EQ(ev[i].e, 0.25F) << i;
+      EXPECT_EQ(ev[i].o, 0.0F);
+    }
+  }
+}
+
+TEST(LaserBeam, RandomBeamsHitCellAndWalk) {
+  auto model = make_laser();
+  const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, 0.1016, {0.0, 0.0});
+  model->bind(g);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> pos(-4.0, 4.0);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> len(0.05, 5.0);
+  for (int i = 0; i < 200; ++i) {
+    const dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng));
+    std::vector<dsc::CellEvidence> ev;
+    model->rasterize(rd, ev);
+    EXPECT_LE(ev.size(), model->max_cells_per_reading());
+    const auto cells = by_cell(ev);
+    const double a = rd.pose.theta;
+    const dsc::Point2 p{rd.pose.x, rd.pose.y};
+    const auto want = brute_walk(g, p, std::cos(a), std::sin(a), rd.range);
+    const dsc::Point2 end{p.x + rd.range * std::cos(a), p.y + rd.range * std::sin(a)};
+    const auto hit = g.index_of(end);
+    ASSERT_EQ(cells.size(), want.size()) << i;
+    std::size_t occupied = 0;
+    for (const auto& [c, e] : cells) {
+      ASSERT_TRUE(want.count(c)) << i;
+      if (e.o > 0.0F) {
+        ++occupied;
+        if (hit) {
+          EXPECT_EQ(c, *hit) << i;
+        }
+      }
+    }
+    EXPECT_EQ(occupied, hit ? 1U : 0U) << i;
+  }
+}
+
+TEST(LaserBeam, NoEchoAndMaxUsedRange) {
+  // max_used_range 2.0: a no-echo beam (flag, or range ≥ max_range 80) from
+  // x = 0.05 along +x gives empty evidence for t ∈ [0, 2], x ∈ [0.05, 2.05]:
+  // cells 0..20 (21 cells) and no occupied evidence. A real return beyond
+  // max_used_range (5 m) is clipped the same way.
+  auto model = make_laser({{"max_used_range", 2.0}});
+  const dsc::GridGeometry g(100, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  for (const dsc::Reading& rd : {beam(0.05, 0.35, 0.0, 81.91), beam(0.05, 0.35, 0.0, 1.0, true),
+                                 beam(0.05, 0.35, 0.0, 5.0)}) {
+    std::vector<dsc::CellEvidence> ev;
+    model->rasterize(rd, ev);
+    ASSERT_EQ(ev.size(), 21U);
+    for (int i = 0; i < 21; ++i) {
+      EXPECT_EQ(ev[i].cell, g.index({i, 3}));
+      EXPECT_EQ(ev[i].o, 0.0F);
+      EXPECT_FLOAT_EQ(ev[i].e, 0.6F);
+    }
+  }
+}
+
+TEST(LaserBeam, ConeModeEachCellOnceAndCoversWalk) {
+  // cone_half_angle 2°: the evidence is the union of the cone's centre cells
+  // and the walk cells, each once; cone cells at |r − s| ≤ max(tol, res/2)
+  // are occupied. Check against an independent brute force of the cone.
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  auto model = make_laser({{"cone_half_angle", 2.0}});
+  const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, 0.1016, {0.0, 0.0});
+  model->bind(g);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-3.0, 3.0);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> len(0.5, 5.0);
+  for (int i = 0; i < 50; ++i) {
+    const dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng));
+    std::vector<dsc::CellEvidence> ev;
+    model->rasterize(rd, ev);
+    const auto cells = by_cell(ev);
+    const double a = rd.pose.theta;
+    const dsc::Point2 p{rd.pose.x, rd.pose.y};
+    const double band = 0.5 * 0.1016;
+    std::set<std::uint32_t> want;
+    for (const auto& [c, iv] : brute_walk(g, p, std::cos(a), std::sin(a), rd.range)) want.insert(c);
+    std::size_t cone_cells = 0;
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) {
+        const dsc::Point2 c = g.center({x, y});
+        const double r = std::hypot(c.x - p.x, c.y - p.y);
+        const double off =
+            std::fabs(std::remainder(std::atan2(c.y - p.y, c.x - p.x) - a, 2 * std::numbers::pi));
+        if (r <= rd.range + band && off <= 2.0 * kDeg) {
+          const std::uint32_t idx = g.index({x, y});
+          want.insert(idx);
+          ++cone_cells;
+          ASSERT_TRUE(cells.count(idx)) << i;
+          const bool occ = r >= rd.range - band;
+          EXPECT_EQ(cells.at(idx).o > 0.0F, occ) << i;
+        }
+      }
+    }
+    EXPECT_GT(cone_cells, 0U);
+    EXPECT_EQ(cells.size(), want.size()) << i;
+  }
+}
+
+TEST(LaserBeam, TraitsFromParameters) {
+  auto model = make_laser({{"angular_resolution", 1.0}, {"update_rate", 4.7}});
+  const dsc::SensorTraits t = model->traits();
+  EXPECT_DOUBLE_EQ(t.angular_resolution_deg, 1.0);
+  EXPECT_DOUBLE_EQ(t.range_resolution_cm, 1.0);
+  EXPECT_DOUBLE_EQ(t.update_rate_hz, 4.7);
+  EXPECT_DOUBLE_EQ(t.max_range_m, 80.0);
+}
+
+}  // namespace
