@@ -1,0 +1,16 @@
+# End-to-end tests of the dsconflict CLI: each test_*.cpp runs the built
+# program as a user would (exit codes, messages, result folders).
+file(GLOB DSC_INTEGRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${DSC_INTEGRATION_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  set(target integration_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE dsconflict_core GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    DSC_CLI="$<TARGET_FILE:dsconflict>"
+    DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  dsc_target_flags(${target})
+  add_dependencies(${target} dsconflict)
+  gtest_discover_tests(${target} PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+endforeach()
