@@ -17,3 +17,11 @@ foreach(src ${DSC_UNIT_TESTS})
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Simulator tests (tools/sim) also link the simulator library.
+foreach(src ${DSC_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^test_sim_")
+    target_link_libraries(${name} PRIVATE dsconflict_sim)
+  endif()
+endforeach()

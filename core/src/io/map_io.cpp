@@ -1,0 +1,356 @@
+// map_server YAML + PGM/PNG maps and label-map resampling (see dsc/map_io.hpp).
+#include "dsc/map_io.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "dsc/error.hpp"
+#include "dsc/image.hpp"
+
+namespace dsc {
+
+std::size_t LabelMap::count(CellLabel label) const noexcept {
+  return static_cast<std::size_t>(std::count(labels.begin(), labels.end(), label));
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+Location at(const fs::path& file, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.is_null()) return Location{file.string(), 0, 0};
+  return Location{file.string(), m.line + 1, m.column + 1};
+}
+
+double as_number(const fs::path& file, const YAML::Node& n, const char* key) {
+  if (!n.IsScalar()) throw DataError(at(file, n), std::string(key) + " must be a number");
+  try {
+    const double v = n.as<double>();
+    if (!std::isfinite(v)) throw YAML::Exception(n.Mark(), "not finite");
+    return v;
+  } catch (const YAML::Exception&) {
+    throw DataError(at(file, n), std::string(key) + " must be a finite number, got '" +
+                                     n.Scalar() + "'");
+  }
+}
+
+// ---- PGM -------------------------------------------------------------------
+
+// Reads the next header token of a PGM file, skipping whitespace and '#'
+// comments. Returns false at end of file.
+bool pgm_token(std::istream& in, std::string& tok) {
+  tok.clear();
+  int c = in.get();
+  while (c != EOF) {
+    if (c == '#') {
+      while (c != EOF && c != '\n') c = in.get();
+    } else if (std::isspace(c) != 0) {
+      c = in.get();
+    } else {
+      break;
+    }
+  }
+  while (c != EOF && std::isspace(c) == 0 && c != '#') {
+    tok.push_back(static_cast<char>(c));
+    c = in.get();
+  }
+  if (c == '#') in.unget();
+  return !tok.empty();
+}
+
+long pgm_int(std::istream& in, const fs::path& path, const char* what, long lo, long hi) {
+  std::string tok;
+  if (!pgm_token(in, tok)) {
+    throw DataError(Location{path.string()}, std::string("truncated PGM: missing ") + what);
+  }
+  long v = 0;
+  std::size_t used = 0;
+  try {
+    v = std::stol(tok, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != tok.size() || v < lo || v > hi) {
+    throw DataError(Location{path.string()},
+                    std::string("bad PGM ") + what + " '" + tok + "' (expected " +
+                        std::to_string(lo) + ".." + std::to_string(hi) + ")");
+  }
+  return v;
+}
+
+std::uint8_t scale_to_8bit(long v, long maxval) {
+  if (maxval == 255) return static_cast<std::uint8_t>(v);
+  return static_cast<std::uint8_t>(std::lround(static_cast<double>(v) * 255.0 /
+                                               static_cast<double>(maxval)));
+}
+
+void require_writable(const std::ostream& out, const fs::path& path) {
+  if (!out) throw DataError(Location{path.string()}, "cannot write file");
+}
+
+std::string format_double(double v) {
+  // Shortest round-trip form, so written maps read back to the same numbers.
+  char buf[64];
+  for (int prec = 6; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+void write_yaml(const fs::path& yaml_path, const fs::path& image_name, const GridGeometry& g,
+                const char* mode) {
+  std::ofstream y(yaml_path, std::ios::binary);
+  if (!y) throw DataError(Location{yaml_path.string()}, "cannot create file");
+  y << "image: " << image_name.string() << "\n"
+    << "mode: " << mode << "\n"
+    << "resolution: " << format_double(g.resolution()) << "\n"
+    << "origin: [" << format_double(g.origin().x) << ", " << format_double(g.origin().y)
+    << ", 0.0]\n"
+    << "negate: 0\n"
+    << "occupied_thresh: 0.65\n"
+    << "free_thresh: 0.196\n";
+  y.flush();
+  require_writable(y, yaml_path);
+}
+
+}  // namespace
+
+GrayImage read_pgm(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(Location{path.string()}, "cannot open PGM file");
+  std::string magic;
+  if (!pgm_token(in, magic) || (magic != "P5" && magic != "P2")) {
+    throw DataError(Location{path.string()}, "not a PGM file (expected P5 or P2 magic)");
+  }
+  GrayImage img;
+  img.width = static_cast<int>(pgm_int(in, path, "width", 1, 1L << 20));
+  img.height = static_cast<int>(pgm_int(in, path, "height", 1, 1L << 20));
+  const long maxval = pgm_int(in, path, "maxval", 1, 65535);
+  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  img.pixels.resize(n);
+  if (magic == "P5") {
+    // Exactly one whitespace byte separates maxval from the raster; pgm_token
+    // consumed it already.
+    const std::size_t bpp = maxval > 255 ? 2 : 1;
+    std::vector<unsigned char> raw(n * bpp);
+    in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+    if (static_cast<std::size_t>(in.gcount()) != raw.size()) {
+      throw DataError(Location{path.string()},
+                      "truncated PGM raster: expected " + std::to_string(raw.size()) +
+                          " bytes, got " + std::to_string(in.gcount()));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      long v = bpp == 1 ? raw[i] : (static_cast<long>(raw[2 * i]) << 8) | raw[2 * i + 1];
+      if (v > maxval) {
+        throw DataError(Location{path.string()}, "PGM pixel value above maxval");
+      }
+      img.pixels[i] = scale_to_8bit(v, maxval);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      img.pixels[i] = scale_to_8bit(pgm_int(in, path, "pixel value", 0, maxval), maxval);
+    }
+  }
+  return img;
+}
+
+void write_pgm(const fs::path& path, const GrayImage& image) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw DataError(Location{path.string()}, "cannot create PGM file");
+  out << "P5\n# written by dsconflict\n" << image.width << ' ' << image.height << "\n255\n";
+  out.write(reinterpret_cast<const char*>(image.pixels.data()),
+            static_cast<std::streamsize>(image.pixels.size()));
+  out.flush();
+  require_writable(out, path);
+}
+
+MapServerMap read_map_server(const fs::path& yaml_path) {
+  YAML::Node root;
+  try {
+    std::ifstream in(yaml_path);
+    if (!in) throw DataError(Location{yaml_path.string()}, "cannot open map YAML file");
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw DataError(Location{yaml_path.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (!root.IsMap()) throw DataError(at(yaml_path, root), "map YAML must be a mapping");
+  static const std::set<std::string> known = {"image",   "resolution", "origin",
+                                              "negate",  "occupied_thresh", "free_thresh",
+                                              "mode"};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (known.count(key) == 0) {
+      throw DataError(at(yaml_path, kv.first),
+                      "unknown map_server key '" + key +
+                          "' (known: image, resolution, origin, negate, occupied_thresh, "
+                          "free_thresh, mode)");
+    }
+  }
+  auto need = [&](const char* key) {
+    YAML::Node n = root[key];
+    if (!n) throw DataError(at(yaml_path, root), std::string("missing map_server key '") + key + "'");
+    return n;
+  };
+  MapServerMap out;
+  const YAML::Node image = need("image");
+  if (!image.IsScalar() || image.Scalar().empty()) {
+    throw DataError(at(yaml_path, image), "image must be a file name");
+  }
+  const double resolution = as_number(yaml_path, need("resolution"), "resolution");
+  if (!(resolution > 0.0)) throw DataError(at(yaml_path, root["resolution"]), "resolution must be > 0");
+  const YAML::Node origin = need("origin");
+  if (!origin.IsSequence() || origin.size() != 3) {
+    throw DataError(at(yaml_path, origin), "origin must be a list [x, y, yaw]");
+  }
+  const double ox = as_number(yaml_path, origin[0], "origin x");
+  const double oy = as_number(yaml_path, origin[1], "origin y");
+  const double yaw = as_number(yaml_path, origin[2], "origin yaw");
+  if (yaw != 0.0) {
+    throw DataError(at(yaml_path, origin[2]), "origin yaw must be 0 (rotated maps are not supported)");
+  }
+  MapServerParams& p = out.params;
+  p.occupied_thresh = as_number(yaml_path, need("occupied_thresh"), "occupied_thresh");
+  p.free_thresh = as_number(yaml_path, need("free_thresh"), "free_thresh");
+  if (p.occupied_thresh < 0.0 || p.occupied_thresh > 1.0 || p.free_thresh < 0.0 ||
+      p.free_thresh > p.occupied_thresh) {
+    throw DataError(at(yaml_path, root["free_thresh"]),
+                    "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+  }
+  const YAML::Node negate = need("negate");
+  const double neg = as_number(yaml_path, negate, "negate");
+  if (neg != 0.0 && neg != 1.0) throw DataError(at(yaml_path, negate), "negate must be 0 or 1");
+  p.negate = neg == 1.0;
+  if (const YAML::Node mode = root["mode"]) {
+    p.mode = mode.IsScalar() ? mode.Scalar() : std::string();
+    if (p.mode != "trinary" && p.mode != "scale" && p.mode != "raw") {
+      throw DataError(at(yaml_path, mode), "mode must be trinary, scale or raw");
+    }
+  }
+
+  fs::path img_path = image.Scalar();
+  if (img_path.is_relative()) img_path = yaml_path.parent_path() / img_path;
+  out.image_path = img_path;
+  GrayImage gray;
+  std::vector<std::uint8_t> alpha;
+  const std::string ext = img_path.extension().string();
+  if (ext == ".png" || ext == ".PNG") {
+    const RgbImage rgb = read_png(img_path, &alpha);
+    gray.width = rgb.width;
+    gray.height = rgb.height;
+    gray.pixels.resize(static_cast<std::size_t>(rgb.width) * static_cast<std::size_t>(rgb.height));
+    for (std::size_t i = 0; i < gray.pixels.size(); ++i) {
+      // map_server averages the colour channels (integer division).
+      const int sum = rgb.rgb[3 * i] + rgb.rgb[3 * i + 1] + rgb.rgb[3 * i + 2];
+      gray.pixels[i] = static_cast<std::uint8_t>(sum / 3);
+    }
+  } else {
+    gray = read_pgm(img_path);
+  }
+
+  const GridGeometry g(gray.width, gray.height, resolution, Point2{ox, oy});
+  out.map = LabelMap(g);
+  out.pixels.resize(g.cell_count());
+  for (int row = 0; row < gray.height; ++row) {
+    const int y = gray.height - 1 - row;  // file row 0 is the top
+    for (int x = 0; x < gray.width; ++x) {
+      const std::size_t src = static_cast<std::size_t>(row) * static_cast<std::size_t>(gray.width) +
+                              static_cast<std::size_t>(x);
+      const std::uint32_t dst = g.index(CellCoord{x, y});
+      const std::uint8_t v = gray.pixels[src];
+      out.pixels[dst] = v;
+      CellLabel label = CellLabel::unknown;
+      if (!alpha.empty() && alpha[src] == 0 && p.mode != "raw") {
+        label = CellLabel::unknown;
+      } else if (p.mode == "raw") {
+        if (v <= 100) {
+          const double occ = v / 100.0;
+          label = occ > p.occupied_thresh ? CellLabel::occupied
+                  : occ < p.free_thresh   ? CellLabel::free
+                                          : CellLabel::unknown;
+        }
+      } else {
+        const double occ = p.negate ? v / 255.0 : (255.0 - v) / 255.0;
+        label = occ > p.occupied_thresh ? CellLabel::occupied
+                : occ < p.free_thresh   ? CellLabel::free
+                                        : CellLabel::unknown;
+      }
+      out.map.labels[dst] = label;
+    }
+  }
+  return out;
+}
+
+void write_map_server(const LabelMap& map, const fs::path& yaml_path) {
+  const GridGeometry& g = map.geometry;
+  if (map.labels.size() != g.cell_count()) {
+    throw Error("write_map_server: label count does not match the geometry");
+  }
+  fs::path pgm = yaml_path;
+  pgm.replace_extension(".pgm");
+  GrayImage img;
+  img.width = g.width();
+  img.height = g.height();
+  img.pixels.resize(g.cell_count());
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const CellLabel l = map.labels[g.index(CellCoord{x, y})];
+      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) * static_cast<std::size_t>(g.width()) +
+                 static_cast<std::size_t>(x)] =
+          l == CellLabel::occupied ? 0 : l == CellLabel::free ? 254 : 205;
+    }
+  }
+  write_pgm(pgm, img);
+  write_yaml(yaml_path, pgm.filename(), g, "trinary");
+}
+
+void write_map_server_probability(const GridGeometry& g, std::span<const float> p_occupied,
+                                  const fs::path& yaml_path) {
+  if (p_occupied.size() != g.cell_count()) {
+    throw Error("write_map_server_probability: value count does not match the geometry");
+  }
+  fs::path pgm = yaml_path;
+  pgm.replace_extension(".pgm");
+  GrayImage img;
+  img.width = g.width();
+  img.height = g.height();
+  img.pixels.resize(g.cell_count());
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const float p = p_occupied[g.index(CellCoord{x, y})];
+      std::uint8_t v = 205;
+      if (!std::isnan(p)) {
+        const double c = std::clamp(static_cast<double>(p), 0.0, 1.0);
+        v = static_cast<std::uint8_t>(std::lround((1.0 - c) * 255.0));
+      }
+      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) * static_cast<std::size_t>(g.width()) +
+                 static_cast<std::size_t>(x)] = v;
+    }
+  }
+  write_pgm(pgm, img);
+  write_yaml(yaml_path, pgm.filename(), g, "scale");
+}
+
+LabelMap resample(const LabelMap& source, const GridGeometry& target) {
+  LabelMap out(target);
+  const GridGeometry& s = source.geometry;
+  for (int y = 0; y < target.height(); ++y) {
+    for (int x = 0; x < target.width(); ++x) {
+      const CellCoord sc = s.cell_of(target.center(CellCoord{x, y}));
+      if (s.contains(sc)) out.labels[target.index(CellCoord{x, y})] = source.labels[s.index(sc)];
+    }
+  }
+  return out;
+}
+
+}  // namespace dsc

@@ -1,0 +1,124 @@
+// `dsconflict simulate WORLD --seed S --out DIR`: simulates one run of a world
+// file and writes DIR/<world>-s<seed>.dsclog (sonar ring + laser, dsclog 1)
+// and the truth map DIR/<world>-truth.{yaml,pgm,png} (map_server + PNG) on the
+// paper's grid (28 m square, 0.1016 m cells, centred on the start). Files are
+// written under temporary names and renamed at the end.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "dsc/error.hpp"
+#include "dsc/image.hpp"
+#include "dsc/map_io.hpp"
+#include "dsc/sim/simulator.hpp"
+#include "dsc/sim/world.hpp"
+
+namespace dsc::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SimulateArgs {
+  std::string world;
+  std::uint64_t seed = 1;
+  std::string out = ".";
+  double grid_size = 28.0;
+  double resolution = 0.1016;
+  double odom_trans = 0.0;
+  double odom_rot = 0.0;
+  bool no_sonar = false;
+  bool no_laser = false;
+  double laser_resolution_deg = 0.5;
+  double laser_max_range = 80.0;
+  bool quiet = false;
+};
+
+void commit(const fs::path& tmp, const fs::path& final_path) {
+  std::error_code ec;
+  fs::rename(tmp, final_path, ec);
+  if (ec) throw DataError(Location{final_path.string()}, "cannot rename output: " + ec.message());
+}
+
+void run_simulate(const SimulateArgs& a) {
+  const sim::World world = sim::load_world(a.world);
+  sim::SimOptions opt;
+  opt.odometry_translation = a.odom_trans;
+  opt.odometry_rotation = a.odom_rot;
+  opt.sonar.enabled = !a.no_sonar;
+  opt.laser.enabled = !a.no_laser;
+  opt.laser.resolution = a.laser_resolution_deg * 3.14159265358979323846 / 180.0;
+  opt.laser.physics.max_range = a.laser_max_range;
+  if (a.laser_max_range <= 8.0) opt.laser.quantum = 0.001;  // SICK mm mode
+
+  const fs::path dir = a.out;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw DataError(Location{dir.string()}, "cannot create output folder: " + ec.message());
+
+  const std::string stem = world.name + "-s" + std::to_string(a.seed);
+  const fs::path log_path = dir / (stem + ".dsclog");
+  const fs::path log_tmp = dir / (stem + ".dsclog.tmp");
+  std::size_t scans = 0;
+  {
+    std::ofstream out(log_tmp, std::ios::binary);
+    if (!out) throw DataError(Location{log_tmp.string()}, "cannot create file");
+    scans = sim::write_log(world, opt, a.seed, out);
+    out.flush();
+    if (!out) throw DataError(Location{log_tmp.string()}, "cannot write file");
+  }
+
+  const LabelMap truth = sim::truth_map(world, sim::default_geometry(world, a.grid_size, a.resolution));
+  const fs::path tdir = dir / (".truth-" + stem + ".tmp");
+  fs::create_directories(tdir, ec);
+  write_map_server(truth, tdir / (world.name + "-truth.yaml"));
+  write_png(tdir / (world.name + "-truth.png"), render_truth(truth));
+  for (const char* ext : {".yaml", ".pgm", ".png"}) {
+    const std::string name = world.name + "-truth" + ext;
+    commit(tdir / name, dir / name);
+  }
+  fs::remove(tdir, ec);
+  commit(log_tmp, log_path);
+  if (!a.quiet) {
+    fmt::print("{}: {} scans -> {}; truth map {} ({} occupied, {} free cells)\n", a.world, scans,
+               log_path.string(), (dir / (world.name + "-truth.yaml")).string(),
+               truth.count(CellLabel::occupied), truth.count(CellLabel::free));
+  }
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  auto* cmd = app.add_subcommand("simulate", "Simulate a run in a world file: dsclog + truth map");
+  cmd->add_option("world", args->world, "World file (YAML), e.g. configs/worlds/narrow.yaml")
+      ->required();
+  cmd->add_option("--seed", args->seed, "Random seed of the run")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_option("--grid-size", args->grid_size, "Truth map side (m)")->capture_default_str();
+  cmd->add_option("--resolution", args->resolution, "Truth map cell size (m)")
+      ->capture_default_str();
+  cmd->add_option("--odometry-translation", args->odom_trans,
+                  "Odometry noise: σ of distance as a fraction of distance")
+      ->capture_default_str();
+  cmd->add_option("--odometry-rotation", args->odom_rot,
+                  "Odometry noise: σ of heading change per metre (rad/m)")
+      ->capture_default_str();
+  cmd->add_option("--laser-resolution", args->laser_resolution_deg, "Laser beam spacing (deg)")
+      ->check(CLI::IsMember({0.25, 0.5, 1.0}))
+      ->capture_default_str();
+  cmd->add_option("--laser-max-range", args->laser_max_range,
+                  "Laser range mode: 80 (cm mode) or 8 (mm mode)")
+      ->check(CLI::IsMember({8.0, 80.0}))
+      ->capture_default_str();
+  cmd->add_flag("--no-sonar", args->no_sonar, "Leave the sonar ring out");
+  cmd->add_flag("--no-laser", args->no_laser, "Leave the laser out");
+  cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
+  cmd->callback([args]() { run_simulate(*args); });
+}
+
+}  // namespace dsc::cli

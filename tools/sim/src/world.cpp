@@ -1,0 +1,166 @@
+// World files: strict YAML -> dsc::sim::World (schema in docs/simulator.md).
+#include "dsc/sim/world.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "dsc/error.hpp"
+#include "dsc/yaml_reader.hpp"
+
+namespace dsc::sim {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Default critical incidence angles (docs/simulator.md §Sonar).
+constexpr double kSmoothCriticalDeg = 3.0;
+constexpr double kRoughCriticalDeg = 80.0;
+
+Point2 point_of(const yaml::Value& v) {
+  const std::vector<double> xy = v.as_double_list();
+  if (xy.size() != 2) v.fail("expected a point [x, y] in metres");
+  return Point2{xy[0], xy[1]};
+}
+
+Material read_material(const std::string& name, yaml::MapReader m) {
+  Material mat;
+  mat.name = name;
+  {
+    yaml::MapReader s = m.map("sonar");
+    const std::string surface = s.get_choice("surface", "smooth", {"smooth", "rough"});
+    mat.sonar.rough = surface == "rough";
+    mat.sonar.critical_angle =
+        s.get_double("critical_angle_deg", mat.sonar.rough ? kRoughCriticalDeg : kSmoothCriticalDeg,
+                     0.0, 90.0) *
+        kDeg;
+    s.finish();
+  }
+  {
+    yaml::MapReader l = m.map("laser");
+    const std::string type = l.get_choice("type", "opaque", {"opaque", "glass"});
+    mat.laser.glass = type == "glass";
+    if (mat.laser.glass) {
+      mat.laser.return_cone = l.required("return_cone_deg").as_double_in(0.0, 90.0) * kDeg;
+      mat.laser.pass_probability = l.required("pass_probability").as_double_in(0.0, 1.0);
+    }
+    l.finish();
+  }
+  m.finish();
+  return mat;
+}
+
+World read_world(const YAML::Node& root, const std::string& file) {
+  yaml::MapReader r(root, file);
+  World w;
+  const long long version = r.required("world").as_int();
+  if (version != 1) r.fail("unsupported world format version " + std::to_string(version) + " (expected 1)");
+  w.name = r.required("name").as_string();
+  w.description = r.get_string("description", "");
+
+  yaml::MapReader mats = r.map("materials");
+  for (const std::string& key : mats.keys()) {
+    w.materials.push_back(read_material(key, yaml::MapReader(mats.required(key))));
+  }
+  mats.finish();
+  if (w.materials.empty()) mats.fail("a world needs at least one material");
+
+  auto material_of = [&](const yaml::Value& v) {
+    const std::string name = v.as_string();
+    for (std::uint32_t i = 0; i < w.materials.size(); ++i) {
+      if (w.materials[i].name == name) return i;
+    }
+    std::string known;
+    for (const Material& m : w.materials) known += (known.empty() ? "" : ", ") + m.name;
+    v.fail("unknown material '" + name + "' (defined: " + known + ")");
+  };
+
+  for (const yaml::Value& item : r.required("walls").as_sequence()) {
+    yaml::MapReader wr(item);
+    const std::uint32_t mat = material_of(wr.required("material"));
+    std::vector<Point2> pts;
+    if (wr.has("polyline")) {
+      const yaml::Value pl = wr.required("polyline");
+      for (const yaml::Value& p : pl.as_sequence()) pts.push_back(point_of(p));
+      if (pts.size() < 2) pl.fail("a polyline needs at least two points");
+    } else {
+      pts.push_back(point_of(wr.required("from")));
+      pts.push_back(point_of(wr.required("to")));
+    }
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      if (std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y) < 1e-6) {
+        wr.fail("wall segment of zero length");
+      }
+      w.walls.push_back(Wall{pts[i], pts[i + 1], mat});
+    }
+    wr.finish();
+  }
+
+  if (auto free = r.optional("free")) {
+    for (const yaml::Value& poly : free->as_sequence()) {
+      std::vector<Point2> pts;
+      for (const yaml::Value& p : poly.as_sequence()) pts.push_back(point_of(p));
+      if (pts.size() < 3) poly.fail("a free region is a polygon of at least three points");
+      w.free_regions.push_back(std::move(pts));
+    }
+  }
+
+  yaml::MapReader t = r.map("trajectory");
+  Trajectory& tr = w.trajectory;
+  tr.start = point_of(t.required("start"));
+  tr.heading = t.get_double("heading_deg", 0.0, -360.0, 360.0) * kDeg;
+  tr.distance = t.get_double("distance_m", 6.0, 0.01, 1000.0);
+  tr.speed = t.get_double("speed_mps", 0.3, 0.01, 5.0);
+  tr.speed_variation = t.get_double("speed_variation", 0.1, 0.0, 0.9);
+  tr.lateral_wobble = t.get_double("lateral_wobble_m", 0.05, 0.0, 10.0);
+  tr.heading_wobble = t.get_double("heading_wobble_deg", 2.0, 0.0, 45.0) * kDeg;
+  t.finish();
+  r.finish();
+  w.validate();
+  return w;
+}
+
+}  // namespace
+
+std::uint32_t World::material_index(const std::string& material) const {
+  for (std::uint32_t i = 0; i < materials.size(); ++i) {
+    if (materials[i].name == material) return i;
+  }
+  throw Error("world '" + name + "' has no material '" + material + "'");
+}
+
+void World::validate() const {
+  const Location where{file.string(), 0, 0};
+  if (materials.empty()) throw ConfigError(where, "world has no materials");
+  for (const Material& m : materials) {
+    if (!(m.sonar.critical_angle >= 0.0 && m.sonar.critical_angle <= std::numbers::pi / 2)) {
+      throw ConfigError(where, "material '" + m.name + "': sonar critical angle outside 0..90°");
+    }
+    if (m.laser.glass && !(m.laser.pass_probability >= 0.0 && m.laser.pass_probability <= 1.0)) {
+      throw ConfigError(where, "material '" + m.name + "': pass_probability outside 0..1");
+    }
+  }
+  for (const Wall& wl : walls) {
+    if (wl.material >= materials.size()) throw ConfigError(where, "wall with an unknown material");
+    if (!std::isfinite(wl.a.x + wl.a.y + wl.b.x + wl.b.y) ||
+        std::hypot(wl.b.x - wl.a.x, wl.b.y - wl.a.y) < 1e-6) {
+      throw ConfigError(where, "degenerate wall segment");
+    }
+  }
+  if (!(trajectory.distance > 0.0) || !(trajectory.speed > 0.0) ||
+      !(trajectory.speed_variation >= 0.0 && trajectory.speed_variation < 1.0)) {
+    throw ConfigError(where, "trajectory needs distance > 0, speed > 0, 0 <= speed_variation < 1");
+  }
+}
+
+World load_world(const std::filesystem::path& path) {
+  const YAML::Node root = yaml::load_file(path);
+  World w = read_world(root, path.string());
+  w.file = path;
+  return w;
+}
+
+World parse_world(const std::string& yaml_text, const std::string& name) {
+  return read_world(yaml::load_string(yaml_text, name), name);
+}
+
+}  // namespace dsc::sim
