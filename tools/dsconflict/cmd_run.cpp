@@ -1,17 +1,113 @@
-// `dsconflict run CONFIG`: the main job (DESIGN §6, §8).
+// `dsconflict run CONFIG`: the main job (DESIGN §6, §8). Results are written to
+// a hidden temporary folder beside the output folder and renamed into place
+// only when everything succeeded, so no half-written result folder is left.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+
 #include "commands.hpp"
 #include "dsc/config.hpp"
+#include "dsc/error.hpp"
+#include "dsc/experiment.hpp"
+#include "sources.hpp"
+
+namespace fs = std::filesystem;
 
 namespace dsc::cli {
 
+namespace {
+
+// Removes a temporary folder unless released.
+class TempDir {
+ public:
+  explicit TempDir(fs::path p) : path_(std::move(p)) {}
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  ~TempDir() {
+    if (!path_.empty()) {
+      std::error_code ec;
+      fs::remove_all(path_, ec);
+    }
+  }
+  void release() { path_.clear(); }
+
+ private:
+  fs::path path_;
+};
+
+struct RunArgs {
+  std::string config;
+  std::string data_dir;
+  std::string out;
+  int jobs = 0;
+  bool quiet = false;
+};
+
+void run(const RunArgs& args) {
+  LoadOptions opts;
+  if (!args.data_dir.empty()) opts.data_dir = args.data_dir;
+  Config config = load_config(args.config, opts);
+  if (!args.out.empty()) config.output.dir = args.out;
+  const ResolvedPlugins plugins = resolve_plugins(config, PluginRegistry::instance());
+  const RunInputs inputs = make_run_inputs(config);
+  const std::vector<RunJob> jobs = plan_runs(config, inputs);
+
+  const fs::path final_dir = fs::absolute(config.output.dir).lexically_normal();
+  const fs::path parent = final_dir.parent_path();
+  fs::create_directories(parent);
+  const std::string stem = final_dir.filename().string();
+  const fs::path tmp = parent / ("." + stem + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  TempDir guard(tmp);
+
+  std::size_t points = 0;
+  for (const auto& i : plugins.indicators) points += i.point_count();
+  if (!args.quiet) {
+    fmt::print(stderr, "dsconflict: {} run{}, {} indicator{} ({} parameter points), {} sample{} each\n",
+               jobs.size(), jobs.size() == 1 ? "" : "s", plugins.indicators.size(),
+               plugins.indicators.size() == 1 ? "" : "s", points, config.sampling.count,
+               config.sampling.count == 1 ? "" : "s");
+  }
+  RunOptions ro;
+  ro.jobs = args.jobs;
+  ro.progress = !args.quiet;
+  ro.image_dir = tmp / "runs";
+  ro.images = config.output.images;
+  ro.maps = config.output.maps;
+  const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
+  write_results(tmp, config, plugins, results);
+
+  // Swap into place: the old results (if any) are removed only after the new
+  // ones are complete.
+  const fs::path old = parent / ("." + stem + ".old-" + std::to_string(::getpid()));
+  const bool had_old = fs::exists(final_dir);
+  if (had_old) fs::rename(final_dir, old);
+  fs::rename(tmp, final_dir);
+  guard.release();
+  if (had_old) fs::remove_all(old);
+
+  if (!args.quiet) {
+    std::ifstream summary(final_dir / "summary.md");
+    std::cout << summary.rdbuf();
+    fmt::print("\nResults: {}\n", final_dir.string());
+  }
+}
+
+}  // namespace
+
 void add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Run an experiment config");
-  auto file = std::make_shared<std::string>();
-  cmd->add_option("config", *file, "Experiment config (YAML)")->required();
-  cmd->callback([file]() {
-    const Config config = load_config(*file);
-    (void)resolve_plugins(config, PluginRegistry::instance());
-  });
+  auto* cmd = app.add_subcommand("run", "Run an experiment config and write its result folder");
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("config", args->config, "Experiment config (YAML)")->required();
+  cmd->add_option("--data-dir", args->data_dir, "Folder that ${data_dir} stands for");
+  cmd->add_option("--out", args->out, "Result folder (default: output.dir of the config)");
+  cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress or summary output");
+  cmd->callback([args]() { run(*args); });
 }
 
 }  // namespace dsc::cli

@@ -1,0 +1,113 @@
+// Experiments (DESIGN §6): runs, the sampling schedule, sweeps and results.
+//
+// A *run* (RunJob) is one scan source (a log, or a world + seed) replayed
+// with one sensor — or with several fused into one grid — into a fresh fusion
+// grid, observed by every configured indicator. Every `every_m` metres of
+// travel after the first `first_m` the state is *sampled*: the map Error
+// against the truth map (if any) and, for every indicator and every point of
+// its sweep, the conflict score and the number of suspect cells. The sweep is
+// evaluated on the accumulated state; no data is replayed.
+//
+// Runs are independent and run in parallel; each run's result depends only on
+// its inputs, so results are identical for any number of threads.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsc/config.hpp"
+#include "dsc/map_io.hpp"
+#include "dsc/scan.hpp"
+
+namespace dsc {
+
+// How runs get their scans and truth maps. The CLI wires in the log readers
+// and the simulator; tests may pass their own.
+struct RunInputs {
+  // Opens the scans of a run entry (seed: the world seed; 0 for logs).
+  std::function<std::unique_ptr<ScanSource>(const RunConfig&, std::uint64_t seed)> open_source;
+  // The truth map of a run entry on the run's grid, if it has one.
+  std::function<std::optional<LabelMap>(const RunConfig&, std::uint64_t seed,
+                                        const GridGeometry&)>
+      truth;
+};
+
+struct RunJob {
+  std::size_t entry = 0;         // index into Config::runs
+  std::string name;              // e.g. "narrow-s3-sonar"
+  std::uint64_t seed = 0;
+  std::vector<std::size_t> sensors;  // indices into Config::sensors
+};
+
+// Expands the run entries into jobs: seeds × (each sensor, or all fused).
+// Opens each source once to learn its devices. Throws ConfigError if a
+// listed sensor's device is missing from the source.
+[[nodiscard]] std::vector<RunJob> plan_runs(const Config& config, const RunInputs& inputs);
+
+struct IndicatorSample {
+  std::vector<double> score;           // one per sweep point
+  std::vector<std::uint32_t> suspect;  // suspect cells, one per sweep point
+};
+
+struct Sample {
+  int index = 0;
+  double distance_m = 0.0;  // travel when the sample was taken
+  std::uint64_t scans = 0;
+  std::uint64_t readings = 0;
+  std::uint64_t cell_updates = 0;
+  std::uint64_t observed_cells = 0;  // cells updated at least once
+  std::optional<double> error;       // Eq. 2, if the run has a truth map
+  std::uint64_t truth_cells = 0;     // cells counted by Error
+  std::vector<IndicatorSample> indicators;  // parallel to ResolvedPlugins::indicators
+};
+
+struct RunResult {
+  RunJob job;
+  GridGeometry geometry;
+  std::vector<Sample> samples;
+  double distance_m = 0.0;  // total travel replayed
+  std::uint64_t scans = 0;
+  std::uint64_t readings = 0;
+  std::uint64_t cell_updates = 0;
+  std::uint64_t clamped_updates = 0;
+  std::uint64_t skipped_readings = 0;  // invalid ranges (below min range, not finite)
+  bool has_truth = false;
+  // Suspect cells of each indicator at its default point, final state.
+  std::vector<std::uint32_t> final_suspect;
+  double seconds = 0.0;  // wall time of the run (informational, not in results)
+};
+
+struct RunOptions {
+  int jobs = 0;          // worker threads; 0 = all cores
+  bool progress = true;  // progress lines on stderr
+  // Where each run writes its pictures and maps (a folder per run), or empty.
+  std::filesystem::path image_dir;
+  bool images = true;
+  bool maps = true;
+};
+
+// Replays one job. Writes images/maps of the final state into
+// options.image_dir / job.name if set.
+[[nodiscard]] RunResult run_job(const Config& config, const ResolvedPlugins& plugins,
+                                const RunInputs& inputs, const RunJob& job,
+                                const RunOptions& options);
+
+// Runs all jobs in parallel (results in job order).
+[[nodiscard]] std::vector<RunResult> run_all(const Config& config, const ResolvedPlugins& plugins,
+                                             const RunInputs& inputs,
+                                             const std::vector<RunJob>& jobs,
+                                             const RunOptions& options);
+
+// Writes the result folder: config.yaml (copy), samples.csv, summary.md,
+// summary.csv, manifest.json, and the per-run image folders already written
+// to `dir`/runs. Used by the CLI on a temporary folder that it renames at the
+// end (no half-written result folder is ever left under the final name).
+void write_results(const std::filesystem::path& dir, const Config& config,
+                   const ResolvedPlugins& plugins, const std::vector<RunResult>& results);
+
+}  // namespace dsc

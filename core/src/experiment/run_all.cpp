@@ -1,0 +1,55 @@
+// Running every job of an experiment in parallel (DESIGN §6).
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+
+#include "dsc/experiment.hpp"
+
+namespace dsc {
+
+std::vector<RunResult> run_all(const Config& config, const ResolvedPlugins& plugins,
+                               const RunInputs& inputs, const std::vector<RunJob>& jobs,
+                               const RunOptions& options) {
+  std::vector<RunResult> results(jobs.size());
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::atomic<std::size_t> done{0};
+  std::mutex print;
+  const int threads = options.jobs > 0 ? options.jobs : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    // One task per job; each job writes only its own slot, so the results do
+    // not depend on the number of threads or the order jobs finish in.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                          try {
+                            results[i] = run_job(config, plugins, inputs, jobs[i], options);
+                          } catch (...) {
+                            errors[i] = std::current_exception();
+                          }
+                          const std::size_t n = ++done;
+                          if (options.progress) {
+                            std::lock_guard lock(print);
+                            const RunResult& r = results[i];
+                            std::fprintf(stderr, "[%zu/%zu] %s: %.2f m, %llu scans, %zu samples, %.2f s%s\n",
+                                         n, jobs.size(), jobs[i].name.c_str(), r.distance_m,
+                                         static_cast<unsigned long long>(r.scans),
+                                         r.samples.size(), r.seconds,
+                                         errors[i] ? " — FAILED" : "");
+                          }
+                        }
+                      },
+                      tbb::simple_partitioner());
+  });
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);  // the first failing job, in job order
+  }
+  return results;
+}
+
+}  // namespace dsc
