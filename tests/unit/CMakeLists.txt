@@ -1,5 +1,5 @@
 # Every tests/unit/test_*.cpp is one GoogleTest executable, labelled "core" if
-# its name starts with test_core_ (those also run under ASan/UBSan).
+# its name starts with test_core_ (those also run under ASan/UBSan), else "unit".
 file(GLOB DSC_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${DSC_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -11,11 +11,14 @@ foreach(src ${DSC_UNIT_TESTS})
     DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   dsc_target_flags(${name})
-  set(labels unit)
+  # One label per test: gtest_discover_tests writes PROPERTIES unquoted into
+  # set_tests_properties, so the list "unit;core" became LABELS unit plus a
+  # stray word, and `ctest -L core` (preset asan-core) found no tests at all.
+  set(label unit)
   if(name MATCHES "^test_core_")
-    list(APPEND labels core)
+    set(label core)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # Simulator tests (tools/sim) also link the simulator library.
