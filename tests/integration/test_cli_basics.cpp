@@ -34,8 +34,8 @@ TEST(Cli, ValidateRejectsABrokenConfigWithFileLineColumn) {
                                "runs: [{world: w.yaml}]\n");
   const auto r = run_cli("validate '" + cfg.string() + "'");
   EXPECT_EQ(r.status, 2) << r.output;
-  // The value -3 is at line 2, column 61.
-  EXPECT_NE(r.output.find("broken.yaml:2:61: sensors[0].params.max_range: value -3 is out of the range"),
+  // The value -3 is at line 2, column 59 (1-based).
+  EXPECT_NE(r.output.find("broken.yaml:2:59: sensors[0].params.max_range: value -3 is out of the range"),
             std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line: " << r.output;
