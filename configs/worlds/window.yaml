@@ -38,7 +38,7 @@ walls:
   - {from: [0, -1.0], to: [0, 1.0], material: sheetrock}
   - {from: [27, -1.0], to: [27, 1.0], material: sheetrock}
   # outside: the facade of the building across the courtyard, 10 m beyond the windows
-  - {from: [-5, 11], to: [32, 11], material: brick}
+  - {from: [-40, 11], to: [70, 11], material: brick}
 free:
   - [[0, -1.0], [27, -1.0], [27, 1.0], [0, 1.0]]
 trajectory:
