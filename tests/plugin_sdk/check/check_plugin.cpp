@@ -1,0 +1,72 @@
+// check_plugin SO NAME: loads the plugin file SO through the installed
+// registry and runs the skeleton's indicator (mean Con of conflicting updates,
+// threshold swept) on hand-made updates. Exit 0 when the results are right.
+//
+//   cell 0: Con 0.5, 0 (quiet), 0.3 -> mean of conflicting = (0.5 + 0.3)/2 = 0.4
+//   cell 1: Con 0.2                 -> 0.2
+//   cell 2: quiet only              -> 0
+// At threshold 0.3: only cell 0 is suspect, value 0.4. At 0.2 (exactly cell
+// 1's value): cells 0 and 1. At 0.5: none.
+#include <dsc/error.hpp>
+#include <dsc/registry.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace {
+
+dsc::CellUpdate update(std::uint32_t cell, double con) {
+  dsc::CellUpdate u;
+  u.cell = cell;
+  u.con = con;
+  u.k = static_cast<float>(1.0 - std::exp(-con));
+  return u;
+}
+
+int check(bool ok, const char* what) {
+  std::printf("%s: %s\n", ok ? "ok" : "FAILED", what);
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: check_plugin SO NAME\n");
+    return 2;
+  }
+  try {
+    dsc::PluginRegistry& reg = dsc::PluginRegistry::instance();
+    const dsc::LoadedPlugin& p = reg.load_file(argv[1]);
+    int failures = 0;
+    failures += check(p.info->name == argv[2], "plugin name");
+    failures += check(p.info->kind == dsc::PluginKind::kIndicator, "kind is indicator");
+    failures += check(p.info->abi_version == DSC_PLUGIN_ABI_VERSION, "ABI version");
+    auto ind = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+    dsc::IndicatorContext ctx;
+    ctx.geometry = dsc::GridGeometry(3, 1, 0.1, dsc::Point2{0.0, 0.0});
+    ctx.sensors.push_back(dsc::SensorTraits{1.0, 1.0, 10.0, 8.0, 0.0});
+    ind->reset(ctx);
+    const std::vector<dsc::CellUpdate> updates = {update(0, 0.5), update(0, 0.0), update(0, 0.3),
+                                                  update(1, 0.2), update(2, 0.0)};
+    ind->observe(updates);
+    dsc::IndicatorMap m;
+    std::vector<double> point = {0.3};
+    ind->evaluate(dsc::ParamPoint{point}, m);
+    failures += check(m.suspect == std::vector<std::uint8_t>{1, 0, 0}, "suspect at 0.3");
+    failures += check(std::abs(m.value[0] - 0.4F) < 1e-6F, "value 0.4 at cell 0");
+    point = {0.2};
+    ind->evaluate(dsc::ParamPoint{point}, m);
+    failures += check(m.suspect == std::vector<std::uint8_t>{1, 1, 0}, "suspect at 0.2");
+    point = {0.5};
+    ind->evaluate(dsc::ParamPoint{point}, m);
+    failures += check(m.suspect == std::vector<std::uint8_t>{0, 0, 0}, "nothing at 0.5");
+    return failures == 0 ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "check_plugin: %s\n", e.what());
+    return 1;
+  }
+}

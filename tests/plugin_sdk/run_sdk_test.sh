@@ -1,0 +1,62 @@
+#!/bin/sh
+# Plugin SDK round trip; see CMakeLists.txt beside this file.
+# usage: run_sdk_test.sh BUILD_DIR WORK_DIR CHECK_SOURCE_DIR CMAKE CXX
+set -eu
+build=$1
+work=$2
+check_src=$3
+cmake=$4
+cxx=$5
+prefix=$work/prefix
+plugin=sdk_probe
+
+step() { printf '\n== %s\n' "$*"; }
+fail() { printf 'plugin_sdk: FAILED: %s\n' "$*" >&2; exit 1; }
+
+rm -rf "$work"
+mkdir -p "$work"
+
+step "install $build to $prefix"
+"$cmake" --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 ||
+  { cat "$work/install.log"; fail "cmake --install (is the whole project built?)"; }
+dsconflict=$prefix/bin/dsconflict
+[ -x "$dsconflict" ] || fail "no installed $dsconflict"
+[ -f "$prefix/lib/cmake/dsconflict/dsconflictConfig.cmake" ] || fail "no installed package config"
+
+step "scaffold with the installed dsconflict new-indicator"
+"$dsconflict" new-indicator "$plugin" --dir "$work/$plugin"
+[ -f "$work/$plugin/$plugin.cpp" ] || fail "new-indicator wrote no $plugin.cpp"
+[ -f "$work/$plugin/CMakeLists.txt" ] || fail "new-indicator wrote no CMakeLists.txt"
+if "$dsconflict" new-indicator "$plugin" --dir "$work/$plugin" 2> "$work/again.err"; then
+  fail "new-indicator overwrote existing files"
+fi
+grep -q "already exists" "$work/again.err" || fail "no 'already exists' message"
+
+step "build the plugin out of tree against the installed package"
+"$cmake" -S "$work/$plugin" -B "$work/$plugin/build" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix"
+"$cmake" --build "$work/$plugin/build"
+so=$work/$plugin/build/dsc_$plugin.so
+[ -f "$so" ] || fail "no $so"
+
+step "dsconflict plugins finds it through DSC_PLUGIN_PATH"
+DSC_PLUGIN_PATH="$work/$plugin/build" "$dsconflict" plugins > "$work/plugins.txt" 2>&1 ||
+  { cat "$work/plugins.txt"; fail "dsconflict plugins"; }
+grep -q "^indicator $plugin " "$work/plugins.txt" || { cat "$work/plugins.txt"; fail "not listed"; }
+grep -q "file: $so" "$work/plugins.txt" || { cat "$work/plugins.txt"; fail "listed from elsewhere"; }
+
+step "run it from a program built against the installed package"
+"$cmake" -S "$check_src" -B "$work/check" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix"
+"$cmake" --build "$work/check"
+"$work/check/check_plugin" "$so" "$plugin"
+
+step "install it into the prefix: found with no DSC_PLUGIN_PATH"
+"$cmake" --install "$work/$plugin/build" --prefix "$prefix"
+installed=$prefix/lib/dsconflict/plugins/dsc_$plugin.so
+[ -f "$installed" ] || fail "plugin not installed to $installed"
+env -u DSC_PLUGIN_PATH "$dsconflict" plugins > "$work/plugins2.txt" 2>&1 ||
+  { cat "$work/plugins2.txt"; fail "dsconflict plugins"; }
+grep -q "file: $installed" "$work/plugins2.txt" || { cat "$work/plugins2.txt"; fail "not found"; }
+
+printf '\nplugin_sdk: OK\n'
