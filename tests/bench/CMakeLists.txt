@@ -11,3 +11,6 @@ function(dsc_add_benchmark name)
 endfunction()
 
 dsc_add_benchmark(bench_fusion)
+dsc_add_benchmark(bench_sim)
+target_link_libraries(bench_sim PRIVATE dsconflict_sim)
+target_compile_definitions(bench_sim PRIVATE DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
