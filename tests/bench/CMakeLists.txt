@@ -11,6 +11,7 @@ function(dsc_add_benchmark name)
 endfunction()
 
 dsc_add_benchmark(bench_fusion)
+dsc_add_benchmark(bench_sensors)
 dsc_add_benchmark(bench_sim)
 target_link_libraries(bench_sim PRIVATE dsconflict_sim)
 target_compile_definitions(bench_sim PRIVATE DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

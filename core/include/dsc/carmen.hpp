@@ -1,0 +1,95 @@
+// CARMEN log reader (DESIGN §7), as a dsc::ScanSource. Documented in
+// docs/data.md.
+//
+// Reads old and new CARMEN logs, plain or gzip-compressed:
+//   FLASER n r1..rn x y θ odom_x odom_y odom_θ [ts host ts]      (front laser)
+//   RLASER  (same fields)                                          (rear laser)
+//   ROBOTLASERk type start fov res max_range acc rem_mode n r1..rn m rem1..remm
+//               lx ly lθ rx ry rθ tv rv fsd ssd turn_axis [ts host ts]
+//   RAWLASERk   type start fov res max_range acc rem_mode n r1..rn m rem1..remm [ts host ts]
+//   ODOM x y θ tv rv accel [ts host ts]                  (pose for RAWLASER scans)
+//   PARAM name value ...                          (robot_frontlaser_offset, ...)
+// Every other message (NEFF, SYNC, TRUEPOS, SONAR, ...) and '#' comments are
+// skipped. Laser k = 1 is the front laser (FLASER, ROBOTLASER1, RAWLASER1),
+// k = 2 the rear one (RLASER, ROBOTLASER2, RAWLASER2), k = 3, 4 more lasers;
+// each becomes one Device. For one laser the reader uses ROBOTLASERk if the
+// log has it, else FLASER/RLASER, else RAWLASERk (posed by the latest ODOM
+// line before it in file order; scans before the first ODOM are skipped).
+//
+// Poses: FLASER/RLASER/ROBOTLASER scans are posed by the logged LASER pose
+// (x y θ), with the device mounted at the robot origin, or — with
+// pose = kOdometry — by the odometry/robot pose, the laser mounted at
+// robot_frontlaser_offset (PARAM) ahead of it. Headings are wrapped to
+// (−π, π] (logs do not wrap them). File order is time order: the logs'
+// timestamps are unreliable (6 significant digits, zeros, wrapped) and are
+// only copied to Scan::time.
+//
+// Beam directions: FLASER/RLASER carry no angles; like CARMEN, the reader
+// assumes a SICK LMS: start −90°, and 1° (180/181 beams), 0.5° (360/361) or
+// 0.25° (400/401) steps, else 180°/(n − 1). ROBOTLASER/RAWLASER carry start
+// angle and resolution.
+//
+// The whole file is parsed by the constructor (devices() is then complete);
+// malformed input throws dsc::DataError naming file:line:col.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dsc/scan.hpp"
+
+namespace dsc {
+
+struct CarmenOptions {
+  enum class PoseSource { kLaser, kOdometry };
+  PoseSource pose = PoseSource::kLaser;
+  // A range ≥ this is "no echo". 0 = automatic: the max_range field of
+  // ROBOTLASER/RAWLASER messages, and kCarmenFlaserMaxRange for FLASER/RLASER.
+  double max_range_m = 0.0;
+  // A range below this is invalid (the replay drops it): SICK error codes.
+  double min_range_m = 0.01;
+  // The log's poses are corrected (SLAM) poses: Scan::robot_true = Scan::robot.
+  bool poses_corrected = false;
+};
+
+// FLASER lines carry no maximum range. The real logs mark "no return" with
+// 81.91 (8191 cm), 81.83/81.87 (SICK error codes), 51.05–51.16, 50.00 or
+// 32.767, while real returns above 32 m exist only outdoors (freiburg-campus,
+// up to ≈38 m). 32 m makes every sentinel a no-echo reading.
+inline constexpr double kCarmenFlaserMaxRange = 32.0;
+
+class CarmenReader final : public ScanSource {
+ public:
+  explicit CarmenReader(const std::filesystem::path& path, const CarmenOptions& options = {});
+  ~CarmenReader() override;
+
+  [[nodiscard]] const std::vector<Device>& devices() const override { return devices_; }
+  bool next(Scan& out) override;
+  [[nodiscard]] std::string description() const override { return path_.string(); }
+
+  // All scans, in file order (what next() walks through).
+  [[nodiscard]] const std::vector<Scan>& scans() const noexcept { return scans_; }
+  // Back to the first scan.
+  void rewind() noexcept { cursor_ = 0; }
+  // PARAM lines: name → value (the last one wins).
+  [[nodiscard]] const std::map<std::string, std::string>& params() const noexcept {
+    return params_;
+  }
+  // Messages that were read but not used (other lasers' duplicates, RAWLASER
+  // scans before the first ODOM, unknown message types).
+  [[nodiscard]] std::int64_t skipped_messages() const noexcept { return skipped_; }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<Device> devices_;
+  std::vector<Scan> scans_;
+  std::map<std::string, std::string> params_;
+  std::int64_t skipped_ = 0;
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace dsc
