@@ -251,11 +251,11 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     last = Point2{scan.robot.x, scan.robot.y};
     // Sample before integrating the first scan taken at or past the sample's
     // travel distance: the grid then holds every reading up to that point.
+    if (entry.max_distance_m && result.distance_m > *entry.max_distance_m) break;
+    if (entry.max_scans && static_cast<long long>(result.scans) >= *entry.max_scans) break;
     while (next_sample < sampling.count && result.distance_m >= sample_distance(next_sample)) {
       take_sample(next_sample++);
     }
-    if (entry.max_distance_m && result.distance_m > *entry.max_distance_m) break;
-    if (entry.max_scans && static_cast<long long>(result.scans) >= *entry.max_scans) break;
     if (scan.device >= devices.size()) {
       throw DataError(Location{source->description(), static_cast<int>(scan.source_line)},
                       "scan of unknown device " + std::to_string(scan.device));
