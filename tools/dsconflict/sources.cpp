@@ -2,11 +2,14 @@
 
 #include <fstream>
 
+#include "dsc/carmen.hpp"
 #include "dsc/error.hpp"
 #include "dsc/map_io.hpp"
 #include "dsc/own_log.hpp"
+#include "dsc/rig.hpp"
 #include "dsc/sim/simulator.hpp"
 #include "dsc/sim/world.hpp"
+#include "dsc/udacity.hpp"
 
 namespace fs = std::filesystem;
 
@@ -14,9 +17,12 @@ namespace dsc::cli {
 
 namespace {
 
-// The log format of a run entry: as configured, or guessed from the file.
+// The log format of a run entry: as configured, or guessed: a folder holding
+// measurement.txt is the udacity set, a file starting with "dsclog" is ours,
+// anything else is read as CARMEN.
 std::string log_format(const RunConfig& entry) {
   if (entry.format != "auto") return entry.format;
+  if (fs::is_directory(entry.path) && fs::exists(entry.path / "measurement.txt")) return "udacity";
   std::ifstream in(entry.path);
   std::string first;
   std::getline(in, first);
@@ -24,13 +30,55 @@ std::string log_format(const RunConfig& entry) {
   return "carmen";
 }
 
+// A source whose devices are replaced by a rig's devices of the same name
+// (mounting poses, range limits); the beam counts must agree.
+class RiggedSource final : public ScanSource {
+ public:
+  RiggedSource(std::unique_ptr<ScanSource> inner, const std::vector<Device>& rig,
+               const RunConfig& entry)
+      : inner_(std::move(inner)), devices_(inner_->devices()) {
+    for (const Device& r : rig) {
+      bool found = false;
+      for (Device& d : devices_) {
+        if (d.name != r.name) continue;
+        if (d.beams.size() != r.beams.size()) {
+          throw ConfigError(entry.where,
+                            "rig device '" + r.name + "' has " + std::to_string(r.beams.size()) +
+                                " beams but the log's has " + std::to_string(d.beams.size()));
+        }
+        d = r;
+        found = true;
+      }
+      if (!found) {
+        throw ConfigError(entry.where, "rig device '" + r.name + "' is not in the log " +
+                                           inner_->description());
+      }
+    }
+  }
+  const std::vector<Device>& devices() const override { return devices_; }
+  bool next(Scan& out) override { return inner_->next(out); }
+  std::string description() const override { return inner_->description(); }
+
+ private:
+  std::unique_ptr<ScanSource> inner_;
+  std::vector<Device> devices_;
+};
+
 std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
   if (!fs::exists(entry.path)) {
-    throw DataError(Location{entry.path.string()}, "log file does not exist");
+    throw DataError(Location{entry.path.string()}, "log does not exist");
   }
   const std::string format = log_format(entry);
-  if (format == "dsclog") return std::make_unique<OwnLogReader>(entry.path);
-  throw ConfigError(entry.where, "log format '" + format + "' is not supported by this build");
+  std::unique_ptr<ScanSource> source;
+  if (format == "dsclog") {
+    source = std::make_unique<OwnLogReader>(entry.path);
+  } else if (format == "udacity") {
+    source = std::make_unique<UdacitySonarReader>(entry.path);
+  } else {
+    source = std::make_unique<CarmenReader>(entry.path);
+  }
+  if (entry.rig) source = std::make_unique<RiggedSource>(std::move(source), load_rig(*entry.rig), entry);
+  return source;
 }
 
 }  // namespace
