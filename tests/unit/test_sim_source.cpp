@@ -101,9 +101,9 @@ TEST(SimSource, TrajectoryCoversSixMetresNearTheCentreLine) {
     for (double t = 0.0; t <= path.end_time(); t += 0.1) {
       const dsc::Pose2 p = path.pose(t);
       // |lateral − lateral(0)| ≤ 2 · 0.05 m; heading ≤ atan(slope) + 2°, slope
-      // ≤ 0.05·(0.7·2π/3 + 0.3·2π/1) = 0.167.
+      // ≤ 0.05·(0.7·2π/4 + 0.3·2π/2) = 0.1021 (shortest wavelengths 4 m, 2 m).
       EXPECT_LE(std::abs(p.y), 0.1 + 1e-12);
-      EXPECT_LE(std::abs(p.theta), std::atan(0.167) + 2.0 * kDeg);
+      EXPECT_LE(std::abs(p.theta), std::atan(0.1021) + 2.0 * kDeg);
     }
   }
 }

@@ -22,7 +22,8 @@ enum Stream : std::uint64_t { kPath = 1, kSonar = 2, kLaser = 3, kOdometry = 4 }
 
 // Rounding to the decimals the dsclog writer prints, so that the in-memory
 // source and a replayed log agree exactly (see simulator.hpp).
-double q(double v, double scale) noexcept { return std::round(v * scale) / scale; }
+// Adding 0.0 turns −0.0 into +0.0, so the log never prints "-0.0000".
+double q(double v, double scale) noexcept { return std::round(v * scale) / scale + 0.0; }
 Pose2 q_pose(const Pose2& p) noexcept { return Pose2{q(p.x, 1e4), q(p.y, 1e4), q(p.theta, 1e6)}; }
 
 double wrap_angle(double a) noexcept { return std::remainder(a, kTwoPi); }
@@ -155,9 +156,9 @@ RobotPath::RobotPath(const Trajectory& tr, std::uint64_t seed) : tr_(tr) {
   Rng rng(seed, kPath);
   tau_v_ = rng.uniform(4.0, 8.0);
   chi_v_ = rng.uniform(0.0, kTwoPi);
-  lam1_ = rng.uniform(3.0, 5.0);
+  lam1_ = rng.uniform(4.0, 8.0);
   phi1_ = rng.uniform(0.0, kTwoPi);
-  lam2_ = rng.uniform(1.0, 2.0);
+  lam2_ = rng.uniform(2.0, 3.0);
   phi2_ = rng.uniform(0.0, kTwoPi);
   tau1_ = rng.uniform(3.0, 6.0);
   psi1_ = rng.uniform(0.0, kTwoPi);
