@@ -134,6 +134,30 @@ TEST(Con, OfKIsLnOneOverOneMinusK) {
   EXPECT_EQ(dsc::con_of_k(1.5), dsc::con_of_k(1.0));  // beyond 1: still clamped
 }
 
+TEST(Con, NoConflictIsPositiveZero) {
+  // −ln(1) would be −0, which prints as "-0"; Con of no conflict is +0, also
+  // when k is so small that 1 − k rounds to 1.
+  EXPECT_FALSE(std::signbit(dsc::con_of_k(0.0)));
+  EXPECT_FALSE(std::signbit(dsc::con_of_k(1e-20)));
+  EXPECT_EQ(dsc::con_of_k(1e-20), 0.0);
+  EXPECT_FALSE(std::signbit(dempster(om(0.4), om(0.6)).con));
+}
+
+TEST(Dempster, WithoutConIsDempsterWithConZero) {
+  std::mt19937_64 rng(99);
+  for (int i = 0; i < 1000; ++i) {
+    const Mass a = random_mass(rng);
+    const Mass b = random_mass(rng);
+    const DempsterResult full = dempster(a, b);
+    const DempsterResult part = dsc::dempster_without_con(a, b);
+    EXPECT_EQ(part.mass, full.mass);
+    EXPECT_EQ(part.k, full.k);
+    EXPECT_EQ(part.clamped, full.clamped);
+    EXPECT_EQ(part.con, 0.0);
+    EXPECT_EQ(dsc::con_of_k(part.k), full.con);
+  }
+}
+
 // The precise property: k = a.O·b.E + a.E·b.O = 0, hence Con = 0, whenever
 // the two masses have no opposing focal elements (a.O·b.E = 0 and
 // a.E·b.O = 0). For two identical masses k = 2·a.O·a.E, so Con of identical

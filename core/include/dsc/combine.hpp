@@ -22,8 +22,13 @@ inline constexpr double kMinOneMinusK = 1e-12;
 }
 
 // Con = ln(1/(1−k)) (paper Eq. 1), with 1 − k clamped at kMinOneMinusK.
+// Computed as 0 − ln(max(1 − k, ε)); k = 0 (no conflict, most updates)
+// returns 0 without calling log. Both give +0 rather than −ln(1) = −0 when
+// there is no conflict, so no "-0" reaches sums, maxima or CSV files; every
+// other value is bit-identical to −ln(max(1 − k, ε)).
 [[nodiscard]] inline double con_of_k(double k) noexcept {
-  return -std::log(std::max(1.0 - k, kMinOneMinusK));
+  if (k == 0.0) return 0.0;
+  return 0.0 - std::log(std::max(1.0 - k, kMinOneMinusK));
 }
 
 struct DempsterResult {
@@ -43,10 +48,16 @@ struct DempsterResult {
 // that keeps receiving conflicting evidence (k ≈ 0.8 repeatedly) drifts
 // geometrically away from Σ = 1 (masses > 1 after a few dozen updates were
 // observed). Dividing by the survivors' own sum renormalizes each update.
-// Con uses k: Con = ln(1/max(1−k, kMinOneMinusK)); `clamped` is set when
-// 1 − k < kMinOneMinusK (near-total conflict). If nothing survived
+// Con uses k: Con = con_of_k(k) = ln(1/max(1−k, kMinOneMinusK)); `clamped` is
+// set when 1 − k < kMinOneMinusK (near-total conflict). If nothing survived
 // (e.g. {O:1} ⊕ {E:1}) the result is vacuous, mΘ = 1.
-[[nodiscard]] inline DempsterResult dempster(const Mass& a, const Mass& b) noexcept {
+[[nodiscard]] inline DempsterResult dempster(const Mass& a, const Mass& b) noexcept;
+
+// dempster() without Con (left 0): the masses, k and the clamp flag. For
+// callers that compute Con = con_of_k(k) later or not at all (the fusion grid
+// computes it after storing the states, so that nothing else is live across
+// the call to log).
+[[nodiscard]] inline DempsterResult dempster_without_con(const Mass& a, const Mass& b) noexcept {
   DempsterResult r;
   r.k = conflict_k(a, b);
   const double o = a.o * b.o + a.o * b.theta + a.theta * b.o;
@@ -54,12 +65,17 @@ struct DempsterResult {
   const double t = a.theta * b.theta;
   const double survived = o + e + t;  // = 1 − k
   r.clamped = 1.0 - r.k < kMinOneMinusK;
+  // Nothing survived (then o = e = t = 0): divide by 1 instead and put all
+  // mass on Θ — no belief. Selects, not a branch.
+  const bool none = !(survived > 0.0);
+  const double divisor = none ? 1.0 : survived;
+  r.mass = Mass{o / divisor, e / divisor, none ? 1.0 : t / divisor, 0.0};
+  return r;
+}
+
+inline DempsterResult dempster(const Mass& a, const Mass& b) noexcept {
+  DempsterResult r = dempster_without_con(a, b);
   r.con = con_of_k(r.k);
-  if (survived > 0.0) [[likely]] {
-    r.mass = Mass{o / survived, e / survived, t / survived, 0.0};
-  } else {
-    r.mass = Mass{};  // total conflict with no surviving product: no belief
-  }
   return r;
 }
 
