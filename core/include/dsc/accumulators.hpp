@@ -45,20 +45,19 @@ inline constexpr double kThresholdRelativeSlack = 1e-9;
 
 // Fills `out` for a per-cell-threshold indicator: for each cell i < cells,
 // v = f(i); suspect[i] = reaches(v, threshold); value[i] = suspect ? v : 0.
-// Returns the number of suspect cells.
+// Branch-free, so that the loop vectorizes when f does.
 template <class F>
-std::size_t threshold_map(std::size_t cells, double threshold, F&& f, IndicatorMap& out) {
+void threshold_map(std::size_t cells, double threshold, F&& f, IndicatorMap& out) {
   out.resize(cells);
   const double cut = threshold_cut(threshold);
-  std::size_t count = 0;
+  std::uint8_t* suspect = out.suspect.data();
+  float* value = out.value.data();
   for (std::size_t i = 0; i < cells; ++i) {
     const double v = f(i);
-    const bool s = v > 0.0 && v >= cut;
-    out.suspect[i] = s ? 1 : 0;
-    out.value[i] = s ? static_cast<float>(v) : 0.0F;
-    count += s ? 1U : 0U;
+    const bool s = (v > 0.0) & (v >= cut);
+    suspect[i] = static_cast<std::uint8_t>(s);
+    value[i] = s ? static_cast<float>(v) : 0.0F;
   }
-  return count;
 }
 
 // Throws dsc::PluginError naming `plugin` unless the point has `n` values.

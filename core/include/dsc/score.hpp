@@ -10,7 +10,7 @@
 //   mean_observed    Σ value / #cells updated at least once, 0 if none
 //   fraction_suspect #suspect cells / #cells of the grid, in [0, 1]
 //
-// Sums are taken in double, in cell order (deterministic).
+// Sums are taken in double in a fixed order (deterministic for any thread count).
 #pragma once
 
 #include <cstdint>

@@ -37,12 +37,24 @@ ScoreAggregation parse_score_aggregation(std::string_view name, const Location& 
 double conflict_score(const IndicatorMap& map, ScoreAggregation how,
                       std::span<const std::uint32_t> update_counts) {
   const std::size_t cells = map.value.size();
-  double sum = 0.0;
+  // Four partial sums over cells i ≡ 0, 1, 2, 3 (mod 4), added in a fixed
+  // order: deterministic, and not bound by the latency of one addition chain.
+  double part[4] = {0.0, 0.0, 0.0, 0.0};
   std::size_t suspect = 0;
-  for (std::size_t i = 0; i < cells; ++i) {
-    sum += static_cast<double>(map.value[i]);
-    suspect += map.suspect[i] != 0 ? 1U : 0U;
+  const float* value = map.value.data();
+  const std::uint8_t* mask = map.suspect.data();
+  std::size_t i = 0;
+  for (; i + 4 <= cells; i += 4) {
+    for (std::size_t j = 0; j < 4; ++j) {
+      part[j] += static_cast<double>(value[i + j]);
+      suspect += mask[i + j] != 0 ? 1U : 0U;
+    }
   }
+  for (; i < cells; ++i) {
+    part[0] += static_cast<double>(value[i]);
+    suspect += mask[i] != 0 ? 1U : 0U;
+  }
+  const double sum = (part[0] + part[1]) + (part[2] + part[3]);
   switch (how) {
     case ScoreAggregation::kMeanSuspect:
       return suspect == 0 ? 0.0 : sum / static_cast<double>(suspect);

@@ -1,0 +1,280 @@
+// Benchmarks of the eleven indicator plugins (issue 4, "Performance"):
+//  * BM_Fusion/<scan>       the fusion-grid update of one scan with CellUpdate
+//                           records (the reference cost);
+//  * BM_ObserveAll/<scan>   observe() of all eleven plugins on the same scan's
+//                           updates, one call per reading and plugin, as a run
+//                           makes them. Target: ≤ 2 × BM_Fusion.
+//  * BM_Evaluate/<plugin>   evaluate() of one parameter point (the plugin's
+//                           first default point: the lowest thresholds, the
+//                           most suspect cells) on the 276 × 276 grid after a
+//                           whole run. Target: < 100 µs, area < 1 ms.
+//  * BM_Score               conflict_score (mean_suspect) of one map.
+//
+// Workload (as bench_fusion.cpp): a robot drives 10 m along a 2.4 m wide
+// corridor, 100 poses 0.1 m apart; each pose a 361-beam laser scan over 180°
+// (empty evidence 0.3 along each ray, occupied 0.7 at the hit) and a 16-ping
+// sonar ring (Murphy's cone, R = 10 m, β = 15°). The plugins are loaded from
+// the build tree through the registry (plugin_search_path()). Items processed
+// are cell updates.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "dsc/fusion_grid.hpp"
+#include "dsc/indicator.hpp"
+#include "dsc/registry.hpp"
+#include "dsc/score.hpp"
+
+namespace {
+
+using dsc::CellEvidence;
+using dsc::CellUpdate;
+using dsc::GridGeometry;
+using dsc::Point2;
+
+constexpr int kPoses = 100;
+constexpr double kHalfWidth = 1.2;
+constexpr double kCorridorEnd = 12.0;
+constexpr double kPi = std::numbers::pi;
+
+const std::vector<std::string>& plugin_names() {
+  static const std::vector<std::string> names = {
+      "total",   "angular_resolution", "range_resolution", "update_rate",
+      "maximum_increase", "average", "average_sequence", "frequency",
+      "increase_frequency", "gambino", "area"};
+  return names;
+}
+
+double corridor_range(Point2 p, double a, double max_range) {
+  double r = max_range;
+  const double dx = std::cos(a);
+  const double dy = std::sin(a);
+  if (dy > 1e-12) r = std::min(r, (kHalfWidth - p.y) / dy);
+  if (dy < -1e-12) r = std::min(r, (-kHalfWidth - p.y) / dy);
+  if (dx > 1e-12) r = std::min(r, (kCorridorEnd - p.x) / dx);
+  return r;
+}
+
+std::vector<CellEvidence> sonar_cone(const GridGeometry& g, Point2 p, double axis, double s) {
+  constexpr double kR = 10.0;
+  constexpr double kBeta = 15.0 * kPi / 180.0;
+  constexpr double kTol = 0.5;
+  constexpr double kMaxOcc = 0.98;
+  const double reach = std::min(kR, s + kTol);
+  std::vector<CellEvidence> out;
+  const dsc::CellCoord lo = g.cell_of(Point2{p.x - reach, p.y - reach});
+  const dsc::CellCoord hi = g.cell_of(Point2{p.x + reach, p.y + reach});
+  for (int y = std::max(lo.y, 0); y <= std::min(hi.y, g.height() - 1); ++y) {
+    for (int x = std::max(lo.x, 0); x <= std::min(hi.x, g.width() - 1); ++x) {
+      const Point2 c = g.center(dsc::CellCoord{x, y});
+      const double r = std::hypot(c.x - p.x, c.y - p.y);
+      if (r > reach || r < 1e-9) continue;
+      const double alpha =
+          std::abs(std::remainder(std::atan2(c.y - p.y, c.x - p.x) - axis, 2.0 * kPi));
+      if (alpha > kBeta) continue;
+      const double w = ((kR - r) / kR + (kBeta - alpha) / kBeta) / 2.0;
+      CellEvidence ev;
+      ev.cell = g.index(dsc::CellCoord{x, y});
+      if (std::abs(r - s) <= kTol) {
+        ev.o = static_cast<float>(w * kMaxOcc);
+      } else {
+        ev.e = static_cast<float>(w);
+      }
+      out.push_back(ev);
+    }
+  }
+  return out;
+}
+
+std::vector<CellEvidence> laser_beam(const GridGeometry& g, Point2 p, double a, double s) {
+  std::vector<CellEvidence> out;
+  const double step = g.resolution() / 8.0;
+  const int n = static_cast<int>(s / step);
+  for (int i = 0; i <= n; ++i) {
+    const double t = i * step;
+    const auto cell = g.index_of(Point2{p.x + t * std::cos(a), p.y + t * std::sin(a)});
+    if (!cell) break;
+    if (!out.empty() && out.back().cell == *cell) continue;
+    out.push_back(CellEvidence{*cell, 0.0F, 0.3F});
+  }
+  if (!out.empty()) out.back() = CellEvidence{out.back().cell, 0.7F, 0.0F};
+  return out;
+}
+
+using Scan = std::vector<std::vector<CellEvidence>>;            // readings of one scan
+using ScanUpdates = std::vector<std::vector<CellUpdate>>;        // their updates
+
+struct Workload {
+  GridGeometry geometry = GridGeometry::centred(28.0, 0.1016, Point2{0.0, 0.0});
+  std::vector<Scan> laser, sonar;
+  std::vector<ScanUpdates> laser_updates, sonar_updates;  // recorded by a real run
+  std::size_t max_scan_cells = 0;
+
+  Workload() {
+    for (int i = 0; i < kPoses; ++i) {
+      const Point2 p{-3.0 + 0.1 * i, 0.05 * std::sin(0.3 * i)};
+      const double heading = 0.02 * std::sin(0.1 * i);
+      Scan ring;
+      for (int k = 0; k < 16; ++k) {
+        const double axis = heading + k * (2.0 * kPi / 16.0);
+        ring.push_back(sonar_cone(geometry, p, axis, corridor_range(p, axis, 10.0)));
+      }
+      Scan scan;
+      for (int k = 0; k <= 360; ++k) {
+        const double a = heading - kPi / 2.0 + k * (kPi / 360.0);
+        scan.push_back(laser_beam(geometry, p, a, corridor_range(p, a, 8.0)));
+      }
+      laser.push_back(std::move(scan));
+      sonar.push_back(std::move(ring));
+    }
+    record(laser, laser_updates);
+    record(sonar, sonar_updates);
+  }
+
+  void record(const std::vector<Scan>& scans, std::vector<ScanUpdates>& out) {
+    dsc::FusionGrid grid(geometry);
+    for (const Scan& scan : scans) {
+      ScanUpdates su;
+      std::size_t cells = 0;
+      std::uint32_t index = 0;
+      for (const auto& reading : scan) {
+        su.emplace_back();
+        grid.apply(0, index++, reading, su.back());
+        cells += reading.size();
+      }
+      max_scan_cells = std::max(max_scan_cells, cells);
+      out.push_back(std::move(su));
+    }
+  }
+};
+
+const Workload& workload() {
+  static const Workload w;
+  return w;
+}
+
+dsc::IndicatorContext context() {
+  dsc::IndicatorContext c;
+  c.geometry = workload().geometry;
+  c.sensors.push_back(dsc::SensorTraits{0.5, 1.0, 37.5, 8.0, 0.0});
+  return c;
+}
+
+std::unique_ptr<dsc::Indicator> make(const std::string& name) {
+  static const bool scanned = [] {
+    dsc::PluginRegistry::instance().scan(dsc::plugin_search_path());
+    return true;
+  }();
+  (void)scanned;
+  auto& reg = dsc::PluginRegistry::instance();
+  const auto& p = reg.find(dsc::PluginKind::kIndicator, name);
+  auto ind = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+  ind->reset(context());
+  return ind;
+}
+
+std::vector<double> first_point(const std::string& name) {
+  const auto& p = dsc::PluginRegistry::instance().find(dsc::PluginKind::kIndicator, name);
+  std::vector<double> point;
+  for (const auto& spec : p.info->schema.params) {
+    if (spec.swept) point.push_back(dsc::default_sweep(spec).front());
+  }
+  return point;
+}
+
+// state.range(0): 0 = laser scans, 1 = sonar rings.
+void BM_Fusion(benchmark::State& state) {
+  const Workload& w = workload();
+  const std::vector<Scan>& scans = state.range(0) == 0 ? w.laser : w.sonar;
+  dsc::FusionGrid grid(w.geometry);
+  std::vector<CellUpdate> out;
+  out.reserve(w.max_scan_cells);
+  std::size_t pose = 0;
+  std::int64_t updates = 0;
+  for (auto _ : state) {
+    out.clear();
+    std::uint32_t index = 0;
+    for (const auto& reading : scans[pose]) grid.apply(0, index++, reading, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    updates += static_cast<std::int64_t>(out.size());
+    if (++pose == scans.size()) {
+      pose = 0;
+      state.PauseTiming();
+      grid.reset();
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(updates);
+}
+
+void BM_ObserveAll(benchmark::State& state) {
+  const Workload& w = workload();
+  const std::vector<ScanUpdates>& scans = state.range(0) == 0 ? w.laser_updates : w.sonar_updates;
+  std::vector<std::unique_ptr<dsc::Indicator>> plugins;
+  for (const auto& n : plugin_names()) plugins.push_back(make(n));
+  const dsc::IndicatorContext ctx = context();
+  std::size_t pose = 0;
+  std::int64_t updates = 0;
+  for (auto _ : state) {
+    for (const auto& reading : scans[pose]) {
+      for (auto& p : plugins) p->observe(reading);
+      updates += static_cast<std::int64_t>(reading.size());
+    }
+    benchmark::ClobberMemory();
+    if (++pose == scans.size()) {
+      pose = 0;
+      state.PauseTiming();
+      for (auto& p : plugins) p->reset(ctx);
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(updates);
+}
+
+// state.range(0): index into plugin_names(); state after the whole laser run.
+void BM_Evaluate(benchmark::State& state) {
+  const std::string& name = plugin_names()[static_cast<std::size_t>(state.range(0))];
+  state.SetLabel(name);
+  auto ind = make(name);
+  for (const auto& scan : workload().laser_updates) {
+    for (const auto& reading : scan) ind->observe(reading);
+  }
+  const std::vector<double> point = first_point(name);
+  dsc::IndicatorMap map;
+  ind->evaluate(dsc::ParamPoint{point}, map);  // sizes the map once
+  std::size_t suspect = 0;
+  for (auto s : map.suspect) suspect += s;
+  for (auto _ : state) {
+    ind->evaluate(dsc::ParamPoint{point}, map);
+    benchmark::DoNotOptimize(map.value.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["suspect_cells"] = static_cast<double>(suspect);
+}
+
+void BM_Score(benchmark::State& state) {
+  auto ind = make("total");
+  for (const auto& scan : workload().laser_updates) {
+    for (const auto& reading : scan) ind->observe(reading);
+  }
+  const std::vector<double> point = {0.25};
+  dsc::IndicatorMap map;
+  ind->evaluate(dsc::ParamPoint{point}, map);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dsc::conflict_score(map, dsc::ScoreAggregation::kMeanSuspect));
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Fusion)->ArgName("sonar")->Arg(0)->Arg(1);
+BENCHMARK(BM_ObserveAll)->ArgName("sonar")->Arg(0)->Arg(1);
+BENCHMARK(BM_Evaluate)->ArgName("plugin")->DenseRange(0, 10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Score)->Unit(benchmark::kMicrosecond);
