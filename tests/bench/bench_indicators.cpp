@@ -1,9 +1,10 @@
 // Benchmarks of the eleven indicator plugins (issue 4, "Performance"):
 //  * BM_Fusion/<scan>       the fusion-grid update of one scan with CellUpdate
 //                           records (the reference cost);
-//  * BM_ObserveAll/<scan>   observe() of all eleven plugins on the same scan's
-//                           updates, one call per reading and plugin, as a run
-//                           makes them. Target: ≤ 2 × BM_Fusion.
+//  * BM_ObserveAll/<scan>/<batch>  observe() of all eleven plugins on the same
+//                           scan's updates, one call per reading and plugin or
+//                           one per scan and plugin (as the experiment runner
+//                           does). Target: ≤ 2 × BM_Fusion.
 //  * BM_Evaluate/<plugin>   evaluate() of one parameter point (the plugin's
 //                           first default point: the lowest thresholds, the
 //                           most suspect cells) on the 276 × 276 grid after a
@@ -222,10 +223,24 @@ void BM_ObserveAll(benchmark::State& state) {
   const dsc::IndicatorContext ctx = context();
   std::size_t pose = 0;
   std::int64_t updates = 0;
+  // state.range(1): 0 = one observe() per reading, 1 = one per scan (what the
+  // experiment runner does: the scan's updates in one buffer).
+  const bool per_scan = state.range(1) != 0;
+  std::vector<std::vector<CellUpdate>> joined;
+  for (const auto& scan : scans) {
+    joined.emplace_back();
+    for (const auto& reading : scan) joined.back().insert(joined.back().end(), reading.begin(),
+                                                          reading.end());
+  }
   for (auto _ : state) {
-    for (const auto& reading : scans[pose]) {
-      for (auto& p : plugins) p->observe(reading);
-      updates += static_cast<std::int64_t>(reading.size());
+    if (per_scan) {
+      for (auto& p : plugins) p->observe(joined[pose]);
+      updates += static_cast<std::int64_t>(joined[pose].size());
+    } else {
+      for (const auto& reading : scans[pose]) {
+        for (auto& p : plugins) p->observe(reading);
+        updates += static_cast<std::int64_t>(reading.size());
+      }
     }
     benchmark::ClobberMemory();
     if (++pose == scans.size()) {
@@ -275,6 +290,6 @@ void BM_Score(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Fusion)->ArgName("sonar")->Arg(0)->Arg(1);
-BENCHMARK(BM_ObserveAll)->ArgName("sonar")->Arg(0)->Arg(1);
+BENCHMARK(BM_ObserveAll)->ArgNames({"sonar", "per_scan"})->ArgsProduct({{0, 1}, {0, 1}});
 BENCHMARK(BM_Evaluate)->ArgName("plugin")->DenseRange(0, 10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Score)->Unit(benchmark::kMicrosecond);
