@@ -2,6 +2,9 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 
 #include <array>
 #include <cstdio>
@@ -36,7 +39,8 @@ inline CliResult run_cli(const std::string& args, const std::filesystem::path& c
 class TempFolder {
  public:
   explicit TempFolder(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("dsc_it_" + name)) {
+      : path_(std::filesystem::temp_directory_path() /
+              ("dsc_it_" + name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -4,6 +4,9 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
+
 #include <fstream>
 #include <iostream>
 
@@ -36,6 +39,11 @@ class TempDir {
  private:
   fs::path path_;
 };
+
+// Set by SIGINT/SIGTERM; runs poll it and stop, so the temporary result
+// folder is removed before the program exits.
+std::atomic<bool> g_cancel{false};
+extern "C" void on_signal(int /*sig*/) { g_cancel.store(true); }
 
 struct RunArgs {
   std::string config;
@@ -77,6 +85,12 @@ void run(const RunArgs& args) {
   ro.image_dir = tmp / "runs";
   ro.images = config.output.images;
   ro.maps = config.output.maps;
+  ro.cancel = &g_cancel;
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
   write_results(tmp, config, plugins, results);
 

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "dsc/error.hpp"
+#include "dsc/experiment.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"dsconflict: Dempster-Shafer conflict indicators for occupancy-grid mapping"};
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return dsc::cli::kExitBadInput;
+  } catch (const dsc::Interrupted&) {
+    std::fprintf(stderr, "dsconflict: interrupted; no results were written\n");
+    return 130;
   } catch (const dsc::Error& e) {
     std::fprintf(stderr, "dsconflict: error: %s\n", e.what());
     return dsc::cli::kExitBadInput;

@@ -12,6 +12,7 @@
 // its inputs, so results are identical for any number of threads.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "dsc/config.hpp"
+#include "dsc/error.hpp"
 #include "dsc/map_io.hpp"
 #include "dsc/scan.hpp"
 
@@ -89,6 +91,16 @@ struct RunOptions {
   std::filesystem::path image_dir;
   bool images = true;
   bool maps = true;
+  // If set and it becomes true, runs stop at their next scan by throwing
+  // dsc::Interrupted (the CLI sets it from SIGINT/SIGTERM).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Thrown by a run that was cancelled through RunOptions::cancel.
+class Interrupted : public Error {
+ public:
+  Interrupted();
+  ~Interrupted() override;
 };
 
 // Replays one job. Writes images/maps of the final state into

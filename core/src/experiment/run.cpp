@@ -140,6 +140,9 @@ void write_final_images(const fs::path& dir, const RunOptions& options, const Fu
 
 }  // namespace
 
+Interrupted::Interrupted() : Error("interrupted") {}
+Interrupted::~Interrupted() = default;
+
 RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const RunInputs& inputs,
                   const RunJob& job, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -245,6 +248,9 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   std::uint32_t reading_index = 0;
   auto last_progress = std::chrono::steady_clock::now();
   do {
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+      throw Interrupted();
+    }
     const double dx = scan.robot.x - last.x;
     const double dy = scan.robot.y - last.y;
     result.distance_m += std::sqrt(dx * dx + dy * dy);

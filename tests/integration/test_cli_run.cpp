@@ -1,0 +1,107 @@
+// `dsconflict run` end to end on the simulated narrow hallway: the result
+// folder, its row counts, thread-count invariance, and interruption.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli_util.hpp"
+
+namespace fs = std::filesystem;
+using dsc::test::run_cli;
+using dsc::test::TempFolder;
+
+namespace {
+
+std::string config_text(const std::string& out) {
+  return std::string("name: small\n"
+                     "sensors:\n"
+                     "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
+                     "indicators:\n"
+                     "  - {plugin: total}\n"
+                     "  - {plugin: gambino, params: {threshold: [1, 2]}}\n"
+                     "runs:\n"
+                     "  - {name: narrow, world: '") +
+         DSC_SOURCE_DIR + "/configs/worlds/narrow.yaml', seeds: [1, 2]}\n" +
+         "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\n"
+         "output: {dir: " + out + "}\n";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t lines(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+TEST(CliRun, WritesTheResultFolder) {
+  TempFolder t("run_small");
+  const fs::path cfg = t.write("small.yaml", config_text("out"));
+  const auto r = run_cli("run --quiet '" + cfg.string() + "'", t.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path out = t.path() / "out";
+  for (const char* f : {"samples.csv", "summary.csv", "summary.md", "manifest.json", "config.yaml"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  // 2 runs (seeds 1, 2; one sensor) × 3 samples × (20 total + 2 gambino points).
+  EXPECT_EQ(lines(slurp(out / "samples.csv")), 1U + 2U * 3U * 22U);
+  // summary.csv: 2 runs × 2 indicators.
+  EXPECT_EQ(lines(slurp(out / "summary.csv")), 1U + 2U * 2U);
+  for (const char* run : {"narrow-s1-sonar", "narrow-s2-sonar"}) {
+    for (const char* f : {"grid.png", "truth.png", "error.png", "conflict_total.png",
+                          "conflict_gambino.png", "grid.yaml", "grid.pgm"}) {
+      EXPECT_TRUE(fs::exists(out / "runs" / run / f)) << run << "/" << f;
+    }
+  }
+  EXPECT_NE(slurp(out / "manifest.json").find("\"plugin\": \"gambino\""), std::string::npos);
+}
+
+TEST(CliRun, ResultsAreIdenticalForAnyThreadCount) {
+  TempFolder t("run_jobs");
+  const fs::path cfg = t.write("small.yaml", config_text("out"));
+  ASSERT_EQ(run_cli("run --quiet --jobs 1 --out one '" + cfg.string() + "'", t.path()).status, 0);
+  ASSERT_EQ(run_cli("run --quiet --jobs 2 --out two '" + cfg.string() + "'", t.path()).status, 0);
+  const std::string a = slurp(t.path() / "one" / "samples.csv");
+  EXPECT_GT(a.size(), 1000U);
+  EXPECT_EQ(a, slurp(t.path() / "two" / "samples.csv"));
+  EXPECT_EQ(slurp(t.path() / "one" / "summary.csv"), slurp(t.path() / "two" / "summary.csv"));
+}
+
+TEST(CliRun, RerunReplacesTheOldResults) {
+  TempFolder t("run_rerun");
+  const fs::path cfg = t.write("small.yaml", config_text("out"));
+  ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
+  t.write("out/stale.txt", "old");
+  ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
+  EXPECT_FALSE(fs::exists(t.path() / "out" / "stale.txt"));
+  EXPECT_TRUE(fs::exists(t.path() / "out" / "samples.csv"));
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(t.path())) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 2U);  // small.yaml and out: no leftover temporary folders
+}
+
+TEST(CliRun, InterruptLeavesNoResultFolder) {
+  TempFolder t("run_interrupt");
+  // Long enough to be interrupted: the three hallways, many seeds.
+  std::string cfg = config_text("out");
+  const std::string seeds = "seeds: [1, 2]";
+  cfg.replace(cfg.find(seeds), seeds.size(), "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]");
+  const fs::path file = t.write("long.yaml", cfg);
+  const std::string cmd = "sh -c \"'" + std::string(DSC_CLI) + "' run --quiet --jobs 1 '" +
+                          file.string() + "' & p=\\$!; sleep 1; kill -INT \\$p; wait \\$p\"";
+  const int st = std::system(("cd '" + t.path().string() + "' && " + cmd + " >/dev/null 2>&1").c_str());
+  const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  if (code == 0) GTEST_SKIP() << "the run finished within 1 s; nothing to interrupt";
+  EXPECT_EQ(code, 130);
+  for (const auto& e : fs::directory_iterator(t.path())) {
+    EXPECT_EQ(e.path().filename(), "long.yaml") << "left behind: " << e.path();
+  }
+}
+
+}  // namespace
