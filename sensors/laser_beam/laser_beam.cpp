@@ -8,9 +8,11 @@
 //    within the tolerance band) gets {O: occupied_mass}; every earlier cell
 //    gets {E: empty_mass}. With tolerance 0 only the cell in which the beam
 //    ends is occupied.
-//  * A no-echo beam (flagged, or s ≥ max_range), or a beam longer than
-//    max_used_range, gives empty evidence along t ∈ [0, max_used_range] and
-//    no occupied evidence.
+//  * A no-echo beam (flagged, or s ≥ max_range) gives empty evidence along
+//    t ∈ [0, max_used_range] and no occupied evidence (`no_echo: free`), or
+//    no evidence at all (`no_echo: ignore`: a SICK "no return" may be glass
+//    or a dark surface rather than free space). A real return longer than
+//    max_used_range gives empty evidence up to max_used_range only.
 //  * Optional cone (cone_half_angle > 0): in addition, every cell whose
 //    centre lies in the cone of that half-angle around the beam, at distance
 //    r ≤ end of the walk, gets evidence by its centre distance: occupied if
@@ -33,6 +35,7 @@ class LaserBeam final : public SensorModel {
         max_range_(p.get("max_range")),
         max_used_range_(p.get("max_used_range")),
         min_range_(p.get("min_range")),
+        no_echo_free_(p.get_int("no_echo") == 0),
         cone_half_angle_(p.get("cone_half_angle") * std::numbers::pi / 180.0),
         angular_resolution_deg_(p.get("angular_resolution")),
         range_resolution_cm_(p.get("range_resolution")),
@@ -53,6 +56,8 @@ class LaserBeam final : public SensorModel {
         real_param("max_used_range", 15.0, 0.1, 1000.0, "m",
                    "no-echo and longer beams give empty evidence up to this distance only"),
         real_param("min_range", 0.0, 0.0, 10.0, "m", "ranges below this give no evidence"),
+        choice_param("no_echo", {"free", "ignore"}, 0,
+                     "no-echo beams: empty evidence up to max_used_range, or no evidence"),
         real_param("cone_half_angle", 0.0, 0.0, 45.0, "deg",
                    "0: the beam is a line; > 0: also the cells whose centres lie in this cone"),
         real_param("angular_resolution", 0.5, 0.001, 360.0, "deg",
@@ -83,7 +88,9 @@ class LaserBeam final : public SensorModel {
   void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const override {
     const double s = reading.range;
     if (!std::isfinite(s) || s < 0.0 || s < min_range_) return;
-    const bool hit = !reading.no_echo && s < max_range_ && s <= max_used_range_;
+    const bool no_echo = reading.no_echo || s >= max_range_;
+    if (no_echo && !no_echo_free_) return;
+    const bool hit = !no_echo && s <= max_used_range_;
     const double axis = reading.pose.theta + reading.bearing;
     const Point2 p{reading.pose.x, reading.pose.y};
     const double ux = std::cos(axis);
@@ -141,6 +148,7 @@ class LaserBeam final : public SensorModel {
   double max_range_;
   double max_used_range_;
   double min_range_;
+  bool no_echo_free_;
   double cone_half_angle_;
   double angular_resolution_deg_;
   double range_resolution_cm_;

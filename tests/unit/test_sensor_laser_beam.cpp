@@ -245,6 +245,20 @@ TEST(LaserBeam, NoEchoAndMaxUsedRange) {
   }
 }
 
+TEST(LaserBeam, NoEchoIgnored) {
+  // no_echo: ignore — a flagged beam or one at/after max_range gives nothing,
+  // a real return is unchanged (11 cells as in AxisAlignedHitByHand).
+  auto model = make_laser({{"no_echo", 1.0}, {"max_range", 30.0}});
+  const dsc::GridGeometry g(100, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize(beam(0.05, 0.35, 0.0, 1.0, true), ev);
+  model->rasterize(beam(0.05, 0.35, 0.0, 30.0), ev);
+  EXPECT_TRUE(ev.empty());
+  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  EXPECT_EQ(ev.size(), 11U);
+}
+
 TEST(LaserBeam, ConeModeEachCellOnceAndCoversWalk) {
   // cone_half_angle 2°: the evidence is the union of the cone's centre cells
   // and the walk cells, each once; cone cells at |r − s| ≤ max(tol, res/2)
