@@ -88,16 +88,18 @@ TEST(CliRun, RerunReplacesTheOldResults) {
 
 TEST(CliRun, InterruptLeavesNoResultFolder) {
   TempFolder t("run_interrupt");
-  // Long enough to be interrupted: the three hallways, many seeds.
+  // Long enough to be interrupted: 80 seeds, one thread (about 0.1 s each).
   std::string cfg = config_text("out");
   const std::string seeds = "seeds: [1, 2]";
-  cfg.replace(cfg.find(seeds), seeds.size(), "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]");
+  std::string many = "seeds: [1";
+  for (int i = 2; i <= 80; ++i) many += ", " + std::to_string(i);
+  cfg.replace(cfg.find(seeds), seeds.size(), many + "]");
   const fs::path file = t.write("long.yaml", cfg);
   const std::string cmd = "sh -c \"'" + std::string(DSC_CLI) + "' run --quiet --jobs 1 '" +
-                          file.string() + "' & p=\\$!; sleep 1; kill -INT \\$p; wait \\$p\"";
+                          file.string() + "' & p=\\$!; sleep 0.5; kill -INT \\$p; wait \\$p\"";
   const int st = std::system(("cd '" + t.path().string() + "' && " + cmd + " >/dev/null 2>&1").c_str());
   const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  if (code == 0) GTEST_SKIP() << "the run finished within 1 s; nothing to interrupt";
+  if (code == 0) GTEST_SKIP() << "the run finished within 0.5 s; nothing to interrupt";
   EXPECT_EQ(code, 130);
   for (const auto& e : fs::directory_iterator(t.path())) {
     EXPECT_EQ(e.path().filename(), "long.yaml") << "left behind: " << e.path();
