@@ -23,7 +23,9 @@ fs::path temp_dir() {
   return d;
 }
 
-void write_text(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+void write_text(const fs::path& p, const std::string& s) {
+  std::ofstream(p, std::ios::binary) << s;
+}
 
 TEST(MapIo, LabelMapRoundTripThroughMapServerFiles) {
   // 4 × 3 cells of 0.05 m at origin (−1.25, 2.5): one cell of each label in
@@ -160,9 +162,9 @@ TEST(MapIo, BadFilesAreErrorsWithLocation) {
                     "resolution must be a finite number");
   expect_yaml_error("image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\nnegate: 0\n" + ok_tail, 3,
                     "yaw must be 0");
-  expect_yaml_error("image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\ncolour: 3\n" +
-                        ok_tail,
-                    5, "unknown map_server key 'colour'");
+  expect_yaml_error(
+      "image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\ncolour: 3\n" + ok_tail, 5,
+      "unknown map_server key 'colour'");
   expect_yaml_error("image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 2\n" + ok_tail, 4,
                     "negate must be 0 or 1");
   const fs::path d = temp_dir();

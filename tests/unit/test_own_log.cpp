@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("dsc_test_own_log_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("dsc_test_own_log_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p, std::ios::binary) << text;
@@ -90,11 +91,11 @@ TEST(OwnLog, RoundTripKeepsDevicesPosesAndRanges) {
 }
 
 const std::string kHeader =
-    "dsclog 1\n"                        // 1
-    "# a comment\n"                     // 2
-    "device s sonar 2 0.15 6.5\n"       // 3
-    "beam s 0.24 0 0\n"                 // 4
-    "beam s -0.24 0 3.14159\n";         // 5
+    "dsclog 1\n"                   // 1
+    "# a comment\n"                // 2
+    "device s sonar 2 0.15 6.5\n"  // 3
+    "beam s 0.24 0 0\n"            // 4
+    "beam s -0.24 0 3.14159\n";    // 5
 
 // Expects `text` to fail with a DataError whose message starts with
 // "<file>:<line>" and contains `what`.
@@ -141,9 +142,10 @@ TEST(OwnLog, EmptyAndMissingFilesAreErrors) {
 }
 
 TEST(OwnLog, CrlfAndCommentsBetweenScansAreAccepted) {
-  dsc::OwnLogReader r(temp_file(
-      "crlf.dsclog", "dsclog 1\r\ndevice s sonar 1 0.15 6.5\r\nbeam s 0 0 0\r\n# c\r\n\r\n"
-                     "scan 1.5 s 1 2 3 - - - 2.5\r\n# between\r\nscan 2 s 0 0 0 4 5 6 6.5\r\n"));
+  dsc::OwnLogReader r(
+      temp_file("crlf.dsclog",
+                "dsclog 1\r\ndevice s sonar 1 0.15 6.5\r\nbeam s 0 0 0\r\n# c\r\n\r\n"
+                "scan 1.5 s 1 2 3 - - - 2.5\r\n# between\r\nscan 2 s 0 0 0 4 5 6 6.5\r\n"));
   dsc::Scan s;
   ASSERT_TRUE(r.next(s));
   EXPECT_EQ(s.ranges[0], 2.5F);

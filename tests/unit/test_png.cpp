@@ -22,8 +22,9 @@ TEST(Png, WrittenImageReadsBackPixelForPixel) {
   dsc::RgbImage img(5, 3);
   for (int y = 0; y < 3; ++y) {
     for (int x = 0; x < 5; ++x) {
-      img.set(x, y, {static_cast<std::uint8_t>(50 * x), static_cast<std::uint8_t>(100 * y),
-                     static_cast<std::uint8_t>(7 * x + y)});
+      img.set(x, y,
+              {static_cast<std::uint8_t>(50 * x), static_cast<std::uint8_t>(100 * y),
+               static_cast<std::uint8_t>(7 * x + y)});
     }
   }
   const fs::path p = temp_dir() / "a.png";

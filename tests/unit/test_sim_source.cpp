@@ -46,7 +46,8 @@ TEST(SimSource, ReplayedLogEqualsTheInMemorySource) {
   const World w = load_world(kWorlds / "window.yaml");
   SimOptions o;
   o.odometry_translation = 0.01;
-  const fs::path p = fs::temp_directory_path() / ("dsc_test_sim_" + std::to_string(::getpid()) + ".dsclog");
+  const fs::path p =
+      fs::temp_directory_path() / ("dsc_test_sim_" + std::to_string(::getpid()) + ".dsclog");
   {
     std::ofstream f(p, std::ios::binary);
     write_log(w, o, 11, f);
@@ -164,7 +165,8 @@ TEST(SimSource, LaserSeesThroughTheWindows) {
 
 TEST(SimWorld, StrictYamlErrorsNameTheLine) {
   const std::string good =
-      "world: 1\nname: t\nmaterials:\n  m:\n    sonar: {surface: smooth}\n    laser: {type: opaque}\n"
+      "world: 1\nname: t\nmaterials:\n  m:\n    sonar: {surface: smooth}\n    laser: {type: "
+      "opaque}\n"
       "walls:\n  - {from: [0, 0], to: [1, 0], material: m}\ntrajectory:\n  start: [0, 0]\n";
   const World w = parse_world(good, "good.yaml");
   EXPECT_EQ(w.walls.size(), 1U);

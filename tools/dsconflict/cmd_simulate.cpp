@@ -72,7 +72,8 @@ void run_simulate(const SimulateArgs& a) {
     if (!out) throw DataError(Location{log_tmp.string()}, "cannot write file");
   }
 
-  const LabelMap truth = sim::truth_map(world, sim::default_geometry(world, a.grid_size, a.resolution));
+  const LabelMap truth =
+      sim::truth_map(world, sim::default_geometry(world, a.grid_size, a.resolution));
   const fs::path tdir = dir / (".truth-" + stem + ".tmp");
   fs::create_directories(tdir, ec);
   write_map_server(truth, tdir / (world.name + "-truth.yaml"));

@@ -39,8 +39,8 @@ double as_number(const fs::path& file, const YAML::Node& n, const char* key) {
     if (!std::isfinite(v)) throw YAML::Exception(n.Mark(), "not finite");
     return v;
   } catch (const YAML::Exception&) {
-    throw DataError(at(file, n), std::string(key) + " must be a finite number, got '" +
-                                     n.Scalar() + "'");
+    throw DataError(at(file, n),
+                    std::string(key) + " must be a finite number, got '" + n.Scalar() + "'");
   }
 }
 
@@ -81,17 +81,17 @@ long pgm_int(std::istream& in, const fs::path& path, const char* what, long lo, 
     used = 0;
   }
   if (used != tok.size() || v < lo || v > hi) {
-    throw DataError(Location{path.string()},
-                    std::string("bad PGM ") + what + " '" + tok + "' (expected " +
-                        std::to_string(lo) + ".." + std::to_string(hi) + ")");
+    throw DataError(Location{path.string()}, std::string("bad PGM ") + what + " '" + tok +
+                                                 "' (expected " + std::to_string(lo) + ".." +
+                                                 std::to_string(hi) + ")");
   }
   return v;
 }
 
 std::uint8_t scale_to_8bit(long v, long maxval) {
   if (maxval == 255) return static_cast<std::uint8_t>(v);
-  return static_cast<std::uint8_t>(std::lround(static_cast<double>(v) * 255.0 /
-                                               static_cast<double>(maxval)));
+  return static_cast<std::uint8_t>(
+      std::lround(static_cast<double>(v) * 255.0 / static_cast<double>(maxval)));
 }
 
 void require_writable(const std::ostream& out, const fs::path& path) {
@@ -146,9 +146,9 @@ GrayImage read_pgm(const fs::path& path) {
     std::vector<unsigned char> raw(n * bpp);
     in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
     if (static_cast<std::size_t>(in.gcount()) != raw.size()) {
-      throw DataError(Location{path.string()},
-                      "truncated PGM raster: expected " + std::to_string(raw.size()) +
-                          " bytes, got " + std::to_string(in.gcount()));
+      throw DataError(Location{path.string()}, "truncated PGM raster: expected " +
+                                                   std::to_string(raw.size()) + " bytes, got " +
+                                                   std::to_string(in.gcount()));
     }
     for (std::size_t i = 0; i < n; ++i) {
       long v = bpp == 1 ? raw[i] : (static_cast<long>(raw[2 * i]) << 8) | raw[2 * i + 1];
@@ -185,9 +185,8 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
     throw DataError(Location{yaml_path.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
   if (!root.IsMap()) throw DataError(at(yaml_path, root), "map YAML must be a mapping");
-  static const std::set<std::string> known = {"image",   "resolution", "origin",
-                                              "negate",  "occupied_thresh", "free_thresh",
-                                              "mode"};
+  static const std::set<std::string> known = {"image",           "resolution",  "origin", "negate",
+                                              "occupied_thresh", "free_thresh", "mode"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (known.count(key) == 0) {
@@ -199,7 +198,8 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
   }
   auto need = [&](const char* key) {
     YAML::Node n = root[key];
-    if (!n) throw DataError(at(yaml_path, root), std::string("missing map_server key '") + key + "'");
+    if (!n)
+      throw DataError(at(yaml_path, root), std::string("missing map_server key '") + key + "'");
     return n;
   };
   MapServerMap out;
@@ -208,7 +208,8 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
     throw DataError(at(yaml_path, image), "image must be a file name");
   }
   const double resolution = as_number(yaml_path, need("resolution"), "resolution");
-  if (!(resolution > 0.0)) throw DataError(at(yaml_path, root["resolution"]), "resolution must be > 0");
+  if (!(resolution > 0.0))
+    throw DataError(at(yaml_path, root["resolution"]), "resolution must be > 0");
   const YAML::Node origin = need("origin");
   if (!origin.IsSequence() || origin.size() != 3) {
     throw DataError(at(yaml_path, origin), "origin must be a list [x, y, yaw]");
@@ -217,7 +218,8 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
   const double oy = as_number(yaml_path, origin[1], "origin y");
   const double yaw = as_number(yaml_path, origin[2], "origin yaw");
   if (yaw != 0.0) {
-    throw DataError(at(yaml_path, origin[2]), "origin yaw must be 0 (rotated maps are not supported)");
+    throw DataError(at(yaml_path, origin[2]),
+                    "origin yaw must be 0 (rotated maps are not supported)");
   }
   MapServerParams& p = out.params;
   p.occupied_thresh = as_number(yaml_path, need("occupied_thresh"), "occupied_thresh");
@@ -305,9 +307,11 @@ void write_map_server(const LabelMap& map, const fs::path& yaml_path) {
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {
       const CellLabel l = map.labels[g.index(CellCoord{x, y})];
-      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) * static_cast<std::size_t>(g.width()) +
-                 static_cast<std::size_t>(x)] =
-          l == CellLabel::occupied ? 0 : l == CellLabel::free ? 254 : 205;
+      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) *
+                     static_cast<std::size_t>(g.width()) +
+                 static_cast<std::size_t>(x)] = l == CellLabel::occupied ? 0
+                                                : l == CellLabel::free   ? 254
+                                                                         : 205;
     }
   }
   write_pgm(pgm, img);
@@ -333,7 +337,8 @@ void write_map_server_probability(const GridGeometry& g, std::span<const float> 
         const double c = std::clamp(static_cast<double>(p), 0.0, 1.0);
         v = static_cast<std::uint8_t>(std::lround((1.0 - c) * 255.0));
       }
-      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) * static_cast<std::size_t>(g.width()) +
+      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) *
+                     static_cast<std::size_t>(g.width()) +
                  static_cast<std::size_t>(x)] = v;
     }
   }

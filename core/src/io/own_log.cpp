@@ -54,7 +54,8 @@ class LineContext {
     if (r.ec != std::errc() || r.ptr != e) {
       fail(t, std::string(what) + " is not a number: '" + std::string(t.text) + "'");
     }
-    if (!std::isfinite(v)) fail(t, std::string(what) + " must be finite, got '" + std::string(t.text) + "'");
+    if (!std::isfinite(v))
+      fail(t, std::string(what) + " must be finite, got '" + std::string(t.text) + "'");
     return v;
   }
   long integer(const Token& t, const char* what, long lo, long hi) const {
@@ -185,8 +186,8 @@ OwnLogReader::OwnLogReader(const std::filesystem::path& path) : path_(path), in_
       }
       const long v = ctx.integer(toks[1], "version", 0, 1000000);
       if (v != kOwnLogVersion) {
-        ctx.fail(toks[1], "unsupported dsclog version " + std::to_string(v) + " (this reader: " +
-                              std::to_string(kOwnLogVersion) + ")");
+        ctx.fail(toks[1], "unsupported dsclog version " + std::to_string(v) +
+                              " (this reader: " + std::to_string(kOwnLogVersion) + ")");
       }
       have_magic = true;
     } else if (kw == "meta") {
@@ -229,7 +230,8 @@ OwnLogReader::OwnLogReader(const std::filesystem::path& path) : path_(path), in_
       const double y = ctx.number(toks[3], "Y");
       const double th = ctx.number(toks[4], "THETA");
       if (fan) {
-        if (!d.beams.empty()) ctx.fail(toks[0], "fan for device '" + d.name + "' that already has beams");
+        if (!d.beams.empty())
+          ctx.fail(toks[0], "fan for device '" + d.name + "' that already has beams");
         const double step = ctx.number(toks[5], "THETA_STEP");
         for (std::size_t i = 0; i < want; ++i) {
           d.beams.push_back(Pose2{x, y, th + static_cast<double>(i) * step});
@@ -306,7 +308,8 @@ bool OwnLogReader::next(Scan& out) {
     }
     out.time = ctx.number(toks[1], "TIME");
     out.device = static_cast<std::uint16_t>(di);
-    out.robot = Pose2{ctx.number(toks[3], "X"), ctx.number(toks[4], "Y"), ctx.number(toks[5], "THETA")};
+    out.robot =
+        Pose2{ctx.number(toks[3], "X"), ctx.number(toks[4], "Y"), ctx.number(toks[5], "THETA")};
     const bool t0 = toks[6].text == "-";
     const bool t1 = toks[7].text == "-";
     const bool t2 = toks[8].text == "-";

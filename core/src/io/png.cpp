@@ -23,18 +23,16 @@ RgbImage::RgbImage(int w, int h, Rgb fill) : width(w), height(h) {
 }
 
 Rgb RgbImage::pixel(int x, int y_from_top) const noexcept {
-  const std::size_t i =
-      (static_cast<std::size_t>(y_from_top) * static_cast<std::size_t>(width) +
-       static_cast<std::size_t>(x)) *
-      3U;
+  const std::size_t i = (static_cast<std::size_t>(y_from_top) * static_cast<std::size_t>(width) +
+                         static_cast<std::size_t>(x)) *
+                        3U;
   return Rgb{rgb[i], rgb[i + 1], rgb[i + 2]};
 }
 
 void RgbImage::set(int x, int y_from_top, Rgb c) noexcept {
-  const std::size_t i =
-      (static_cast<std::size_t>(y_from_top) * static_cast<std::size_t>(width) +
-       static_cast<std::size_t>(x)) *
-      3U;
+  const std::size_t i = (static_cast<std::size_t>(y_from_top) * static_cast<std::size_t>(width) +
+                         static_cast<std::size_t>(x)) *
+                        3U;
   rgb[i] = c[0];
   rgb[i + 1] = c[1];
   rgb[i + 2] = c[2];
@@ -69,14 +67,15 @@ std::uint8_t unit_to_byte(double v) {
 
 void write_png(const std::filesystem::path& path, const RgbImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != static_cast<std::size_t>(image.width) *
-                              static_cast<std::size_t>(image.height) * 3U) {
+      image.rgb.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3U) {
     throw Error("write_png: image size does not match its pixel buffer");
   }
   FilePtr f(std::fopen(path.c_str(), "wb"));
   if (!f) throw DataError(Location{path.string()}, "cannot create PNG file");
   PngErrorState st;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &st, on_png_error, on_png_warning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &st, on_png_error, on_png_warning);
   if (png == nullptr) throw DataError(Location{path.string()}, "libpng: out of memory");
   png_infop info = png_create_info_struct(png);
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
@@ -92,8 +91,9 @@ void write_png(const std::filesystem::path& path, const RgbImage& image) {
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y) {
     // libpng takes non-const row pointers but does not write through them.
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
-        image.rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) * 3U);
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(image.rgb.data() + static_cast<std::size_t>(y) *
+                                                     static_cast<std::size_t>(image.width) * 3U);
   }
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
@@ -109,7 +109,8 @@ RgbImage read_png(const std::filesystem::path& path, std::vector<std::uint8_t>* 
     throw DataError(Location{path.string()}, "not a PNG file");
   }
   PngErrorState st;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &st, on_png_error, on_png_warning);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &st, on_png_error, on_png_warning);
   if (png == nullptr) throw DataError(Location{path.string()}, "libpng: out of memory");
   png_infop info = png_create_info_struct(png);
   // Everything changed after setjmp lives behind this pointer (memory, not

@@ -52,8 +52,7 @@ SonarEcho trace_sonar(const RayCaster& caster, const Pose2& transducer,
   SonarEcho best{false, p.max_range, 0};
   const int n = std::max(p.rays, 1);
   for (int k = 0; k < n; ++k) {
-    const double off =
-        n == 1 ? 0.0 : -p.beam_half_angle + 2.0 * p.beam_half_angle * k / (n - 1);
+    const double off = n == 1 ? 0.0 : -p.beam_half_angle + 2.0 * p.beam_half_angle * k / (n - 1);
     const double a = transducer.theta + off;
     Point2 o{transducer.x, transducer.y};
     Point2 d{std::cos(a), std::sin(a)};

@@ -40,8 +40,10 @@ class SimSource final : public ScanSource {
         laser_rng_(seed, kLaser),
         odom_rng_(seed, kOdometry),
         devices_(sim_devices(options)) {
-    if (options.sonar.enabled && !(options.sonar.period > 0.0)) throw ConfigError("sonar period must be > 0");
-    if (options.laser.enabled && !(options.laser.period > 0.0)) throw ConfigError("laser period must be > 0");
+    if (options.sonar.enabled && !(options.sonar.period > 0.0))
+      throw ConfigError("sonar period must be > 0");
+    if (options.laser.enabled && !(options.laser.period > 0.0))
+      throw ConfigError("laser period must be > 0");
     std::uint16_t idx = 0;
     if (options.sonar.enabled) sonar_device_ = idx++;
     if (options.laser.enabled) laser_device_ = idx++;
@@ -52,8 +54,10 @@ class SimSource final : public ScanSource {
   [[nodiscard]] const std::vector<Device>& devices() const override { return devices_; }
 
   bool next(Scan& out) override {
-    const double ts = options_.sonar.enabled ? sonar_k_ * options_.sonar.period : std::numeric_limits<double>::infinity();
-    const double tl = options_.laser.enabled ? laser_k_ * options_.laser.period : std::numeric_limits<double>::infinity();
+    const double ts = options_.sonar.enabled ? sonar_k_ * options_.sonar.period
+                                             : std::numeric_limits<double>::infinity();
+    const double tl = options_.laser.enabled ? laser_k_ * options_.laser.period
+                                             : std::numeric_limits<double>::infinity();
     const double t = std::min(ts, tl);
     if (!(t <= path_.end_time())) return false;
     const bool sonar = ts <= tl;  // ties: sonar first (device order)
@@ -125,7 +129,8 @@ class SimSource final : public ScanSource {
     const LaserOptions& lo = options_.laser;
     ranges.resize(dev.beams.size());
     for (std::size_t i = 0; i < dev.beams.size(); ++i) {
-      const LaserEcho e = trace_laser(caster_, compose(robot, dev.beams[i]), lo.physics, laser_rng_);
+      const LaserEcho e =
+          trace_laser(caster_, compose(robot, dev.beams[i]), lo.physics, laser_rng_);
       const double noise = laser_rng_.normal();
       double r = lo.physics.max_range;
       if (e.echo) {
@@ -221,8 +226,8 @@ std::vector<Device> sim_devices(const SimOptions& o) {
     d.max_range_m = o.sonar.physics.max_range;
     for (int i = 0; i < o.sonar.transducers; ++i) {
       const double a = kTwoPi * i / o.sonar.transducers;
-      d.beams.push_back(q_pose(Pose2{o.sonar.ring_radius * std::cos(a),
-                                     o.sonar.ring_radius * std::sin(a), a}));
+      d.beams.push_back(
+          q_pose(Pose2{o.sonar.ring_radius * std::cos(a), o.sonar.ring_radius * std::sin(a), a}));
     }
     out.push_back(std::move(d));
   }
@@ -275,7 +280,8 @@ void walk_segment(const GridGeometry& g, Point2 a, Point2 b, F&& mark) {
   const int sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
   // Parameter t ∈ [0, 1] along the segment at which the next x / y cell
   // boundary is crossed.
-  auto next_boundary = [&](int cell, int step, double origin, double start, double delta) -> double {
+  auto next_boundary = [&](int cell, int step, double origin, double start,
+                           double delta) -> double {
     if (step == 0) return std::numeric_limits<double>::infinity();
     const double edge = origin + (cell + (step > 0 ? 1 : 0)) * res;
     return (edge - start) / delta;

@@ -53,7 +53,8 @@ World read_world(const YAML::Node& root, const std::string& file) {
   yaml::MapReader r(root, file);
   World w;
   const long long version = r.required("world").as_int();
-  if (version != 1) r.fail("unsupported world format version " + std::to_string(version) + " (expected 1)");
+  if (version != 1)
+    r.fail("unsupported world format version " + std::to_string(version) + " (expected 1)");
   w.name = r.required("name").as_string();
   w.description = r.get_string("description", "");
 

@@ -17,22 +17,22 @@ namespace dsc::sim {
 // on the Nomad 200's ring; sources in docs/simulator.md).
 struct SonarParams {
   double beam_half_angle = 12.5 * 3.14159265358979323846 / 180.0;  // radians (25° beam)
-  int rays = 25;               // rays traced across the beam, evenly spaced, edges included
-  double min_range = 0.15;     // metres: echoes sooner than this are blanked
-  double max_range = 6.5;      // metres: later echoes are lost; "no echo" reads max_range
-  int max_bounces = 2;         // specular bounces followed before a ray is given up
+  int rays = 25;            // rays traced across the beam, evenly spaced, edges included
+  double min_range = 0.15;  // metres: echoes sooner than this are blanked
+  double max_range = 6.5;   // metres: later echoes are lost; "no echo" reads max_range
+  int max_bounces = 2;      // specular bounces followed before a ray is given up
 };
 
 struct LaserParams {
-  double max_range = 80.0;     // metres (SICK LMS200 "cm mode"; 8 for "mm mode")
-  int max_glass_passes = 4;    // glass panes a beam may cross
+  double max_range = 80.0;   // metres (SICK LMS200 "cm mode"; 8 for "mm mode")
+  int max_glass_passes = 4;  // glass panes a beam may cross
 };
 
 // The first surface a ray hits, if any within max_distance.
 struct RayHit {
-  double distance = 0.0;      // metres along the ray
+  double distance = 0.0;  // metres along the ray
   std::uint32_t wall = 0;
-  double cos_incidence = 1.0; // |cos ψ|, ψ between the ray and the wall normal
+  double cos_incidence = 1.0;  // |cos ψ|, ψ between the ray and the wall normal
   Point2 point;
 };
 
@@ -62,9 +62,9 @@ class RayCaster {
 
 // Result of one sonar ping without noise.
 struct SonarEcho {
-  bool echo = false;     // false: nothing returned within [min_range, max_range]
-  double range = 0.0;    // metres (the one-way length of the echo path); max_range if no echo
-  int bounces = 0;       // specular bounces on the path of the reported echo
+  bool echo = false;   // false: nothing returned within [min_range, max_range]
+  double range = 0.0;  // metres (the one-way length of the echo path); max_range if no echo
+  int bounces = 0;     // specular bounces on the path of the reported echo
 };
 
 // Traces a fan of `rays` rays across ±beam_half_angle about the transducer
@@ -79,8 +79,8 @@ struct SonarEcho {
 // Result of one laser beam without range noise.
 struct LaserEcho {
   bool echo = false;
-  double range = 0.0;     // metres; max_range if no echo
-  int glass_passes = 0;   // panes crossed before the return
+  double range = 0.0;    // metres; max_range if no echo
+  int glass_passes = 0;  // panes crossed before the return
 };
 
 // Traces one laser beam along pose.theta: opaque surfaces return it; glass

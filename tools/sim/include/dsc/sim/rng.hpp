@@ -31,9 +31,7 @@ class Rng {
   Rng(std::uint64_t seed, std::uint64_t stream) : engine_(splitmix64(seed ^ splitmix64(stream))) {}
 
   // Uniform on [0, 1): (x >> 11) · 2^-53.
-  double uniform() noexcept {
-    return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  }
+  double uniform() noexcept { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   // Uniform on [lo, hi).
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
   // Standard normal, Box–Muller: r = sqrt(−2 ln(1 − u1)), z = r cos(2π u2),

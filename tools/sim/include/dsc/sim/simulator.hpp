@@ -28,23 +28,23 @@ namespace dsc::sim {
 
 struct SonarOptions {
   bool enabled = true;
-  int transducers = 16;            // evenly spaced around the ring, transducer 0 facing forward
-  double ring_radius = 0.24;       // metres from the robot centre (Nomad 200: ~0.46 m diameter)
+  int transducers = 16;       // evenly spaced around the ring, transducer 0 facing forward
+  double ring_radius = 0.24;  // metres from the robot centre (Nomad 200: ~0.46 m diameter)
   SonarParams physics;
-  double period = 0.32;            // s per ring cycle (8 firing pairs × 40 ms)
-  double noise_fraction = 0.01;    // σ of range noise as a fraction of range (Polaroid ±1 %)
-  double noise_floor = 0.005;      // metres, minimum σ
+  double period = 0.32;          // s per ring cycle (8 firing pairs × 40 ms)
+  double noise_fraction = 0.01;  // σ of range noise as a fraction of range (Polaroid ±1 %)
+  double noise_floor = 0.005;    // metres, minimum σ
 };
 
 struct LaserOptions {
   bool enabled = true;
-  double fov = 3.14159265358979323846;        // radians (180°), centred on the robot heading
+  double fov = 3.14159265358979323846;  // radians (180°), centred on the robot heading
   double resolution = 3.14159265358979323846 / 360.0;  // radians between beams (0.5°)
-  Pose2 mount{0.10, 0.0, 0.0};     // on top of the turret, just above the ring
+  Pose2 mount{0.10, 0.0, 0.0};                         // on top of the turret, just above the ring
   LaserParams physics;
-  double period = 0.2;             // s per scan (361 values over 38.4 kbaud ≈ 5 Hz)
-  double noise_sigma = 0.01;       // metres
-  double quantum = 0.01;           // metres (cm mode); 0.001 for mm mode
+  double period = 0.2;        // s per scan (361 values over 38.4 kbaud ≈ 5 Hz)
+  double noise_sigma = 0.01;  // metres
+  double quantum = 0.01;      // metres (cm mode); 0.001 for mm mode
 };
 
 struct SimOptions {
@@ -68,10 +68,10 @@ class RobotPath {
 
  private:
   Trajectory tr_;
-  double tau_v_, chi_v_;                  // speed variation period and phase
-  double lam1_, phi1_, lam2_, phi2_;      // lateral wobble wavelengths (m) and phases
-  double tau1_, psi1_, tau2_, psi2_;      // heading wobble periods (s) and phases
-  double lat0_ = 0.0;                     // lateral offset at s = 0 (subtracted)
+  double tau_v_, chi_v_;              // speed variation period and phase
+  double lam1_, phi1_, lam2_, phi2_;  // lateral wobble wavelengths (m) and phases
+  double tau1_, psi1_, tau2_, psi2_;  // heading wobble periods (s) and phases
+  double lat0_ = 0.0;                 // lateral offset at s = 0 (subtracted)
   double end_time_ = 0.0;
   [[nodiscard]] double lateral(double s) const noexcept;
   [[nodiscard]] double lateral_slope(double s) const noexcept;

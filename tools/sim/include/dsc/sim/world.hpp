@@ -19,8 +19,8 @@ namespace dsc::sim {
 // Smooth surfaces (painted sheetrock, glass) have a small critical angle,
 // rough ones (brick, cinder block) a large one.
 struct SonarSurface {
-  bool rough = false;          // informational; the physics uses critical_angle
-  double critical_angle = 0.0; // radians
+  bool rough = false;           // informational; the physics uses critical_angle
+  double critical_angle = 0.0;  // radians
 };
 
 // How a surface returns the laser. Opaque surfaces return every beam. Glass
@@ -54,12 +54,12 @@ struct Wall {
 // teleoperated robot does. The exact model is in docs/simulator.md.
 struct Trajectory {
   Point2 start;
-  double heading = 0.0;          // radians
-  double distance = 6.0;         // metres
-  double speed = 0.3;            // m/s
-  double speed_variation = 0.1;  // fraction of speed
-  double lateral_wobble = 0.05;  // metres
-  double heading_wobble = 0.035; // radians
+  double heading = 0.0;           // radians
+  double distance = 6.0;          // metres
+  double speed = 0.3;             // m/s
+  double speed_variation = 0.1;   // fraction of speed
+  double lateral_wobble = 0.05;   // metres
+  double heading_wobble = 0.035;  // radians
 };
 
 struct World {
