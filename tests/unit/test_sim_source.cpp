@@ -190,3 +190,30 @@ TEST(SimWorld, StrictYamlErrorsNameTheLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SimOptionsYaml, KeysOverrideDefaultsAndUnknownKeysFail) {
+  const YAML::Node n = dsc::yaml::load_string(
+      "sonar: {rays: 11, max_range_m: 5.0}\nlaser: {resolution_deg: 1.0, max_range_m: 8, "
+      "mount: [0.2, 0, 0]}\nodometry: {translation: 0.02}\n",
+      "opts.yaml");
+  const SimOptions o = read_sim_options(dsc::yaml::Value{n, "opts.yaml", ""});
+  EXPECT_EQ(o.sonar.physics.rays, 11);
+  EXPECT_DOUBLE_EQ(o.sonar.physics.max_range, 5.0);
+  EXPECT_DOUBLE_EQ(o.sonar.period, 0.32);  // default kept
+  EXPECT_NEAR(o.laser.resolution, std::numbers::pi / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(o.laser.mount.x, 0.2);
+  EXPECT_DOUBLE_EQ(o.odometry_translation, 0.02);
+  // 180° at 1°: 181 beams.
+  EXPECT_EQ(sim_devices(o)[1].beams.size(), 181U);
+  const YAML::Node bad = dsc::yaml::load_string("laser:\n  colour: red\n", "bad.yaml");
+  try {
+    (void)read_sim_options(dsc::yaml::Value{bad, "bad.yaml", ""});
+    ADD_FAILURE() << "no error";
+  } catch (const dsc::ConfigError& e) {
+    EXPECT_EQ(e.where().line, 2) << e.what();
+  }
+}
+
+}  // namespace

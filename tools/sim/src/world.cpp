@@ -1,10 +1,12 @@
-// World files: strict YAML -> dsc::sim::World (schema in docs/simulator.md).
+// World files and simulator options: strict YAML -> dsc::sim::World and
+// dsc::sim::SimOptions (schemas in docs/simulator.md).
 #include "dsc/sim/world.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "dsc/error.hpp"
+#include "dsc/sim/simulator.hpp"
 #include "dsc/yaml_reader.hpp"
 
 namespace dsc::sim {
@@ -162,6 +164,66 @@ World load_world(const std::filesystem::path& path) {
 
 World parse_world(const std::string& yaml_text, const std::string& name) {
   return read_world(yaml::load_string(yaml_text, name), name);
+}
+
+}  // namespace dsc::sim
+
+// ---- simulator options (declared in simulator.hpp) --------------------------
+
+namespace dsc::sim {
+
+SimOptions read_sim_options(const yaml::Value& value) {
+  SimOptions o;
+  yaml::MapReader r(value);
+  if (auto v = r.optional("sonar")) {
+    yaml::MapReader s(*v);
+    SonarOptions& so = o.sonar;
+    so.enabled = s.get_bool("enabled", so.enabled);
+    so.transducers = static_cast<int>(s.get_int("transducers", so.transducers, 1, 64));
+    so.ring_radius = s.get_double("ring_radius_m", so.ring_radius, 0.0, 5.0);
+    so.physics.beam_half_angle =
+        s.get_double("beam_half_angle_deg", so.physics.beam_half_angle / kDeg, 0.0, 90.0) * kDeg;
+    so.physics.rays = static_cast<int>(s.get_int("rays", so.physics.rays, 1, 1001));
+    so.physics.min_range = s.get_double("min_range_m", so.physics.min_range, 0.0, 100.0);
+    so.physics.max_range = s.get_double("max_range_m", so.physics.max_range, 0.01, 100.0);
+    so.physics.max_bounces =
+        static_cast<int>(s.get_int("max_bounces", so.physics.max_bounces, 0, 10));
+    so.period = s.get_double("period_s", so.period, 1e-3, 100.0);
+    so.noise_fraction = s.get_double("noise_fraction", so.noise_fraction, 0.0, 1.0);
+    so.noise_floor = s.get_double("noise_floor_m", so.noise_floor, 0.0, 10.0);
+    s.finish();
+    if (so.physics.min_range >= so.physics.max_range)
+      s.fail("sonar needs min_range_m < max_range_m");
+  }
+  if (auto v = r.optional("laser")) {
+    yaml::MapReader l(*v);
+    LaserOptions& lo = o.laser;
+    lo.enabled = l.get_bool("enabled", lo.enabled);
+    lo.fov = l.get_double("fov_deg", lo.fov / kDeg, 0.0, 360.0) * kDeg;
+    lo.resolution = l.get_double("resolution_deg", lo.resolution / kDeg, 0.01, 90.0) * kDeg;
+    if (auto m = l.optional("mount")) {
+      const std::vector<double> p = m->as_double_list();
+      if (p.size() != 3) m->fail("expected [x, y, theta_deg]");
+      lo.mount = Pose2{p[0], p[1], p[2] * kDeg};
+    }
+    lo.physics.max_range = l.get_double("max_range_m", lo.physics.max_range, 0.1, 1000.0);
+    lo.physics.max_glass_passes =
+        static_cast<int>(l.get_int("max_glass_passes", lo.physics.max_glass_passes, 0, 100));
+    lo.period = l.get_double("period_s", lo.period, 1e-3, 100.0);
+    lo.noise_sigma = l.get_double("noise_sigma_m", lo.noise_sigma, 0.0, 10.0);
+    lo.quantum = l.get_double("quantum_m", lo.quantum, 0.0, 1.0);
+    l.finish();
+  }
+  if (auto v = r.optional("odometry")) {
+    yaml::MapReader d(*v);
+    o.odometry_translation = d.get_double("translation", 0.0, 0.0, 1.0);
+    o.odometry_rotation = d.get_double("rotation", 0.0, 0.0, 10.0);
+    d.finish();
+  }
+  r.finish();
+  if (!o.sonar.enabled && !o.laser.enabled)
+    r.fail("at least one of sonar and laser must be enabled");
+  return o;
 }
 
 }  // namespace dsc::sim

@@ -23,6 +23,7 @@
 #include "dsc/scan.hpp"
 #include "dsc/sim/physics.hpp"
 #include "dsc/sim/world.hpp"
+#include "dsc/yaml_reader.hpp"
 
 namespace dsc::sim {
 
@@ -56,6 +57,17 @@ struct SimOptions {
   double odometry_translation = 0.0;
   double odometry_rotation = 0.0;
 };
+
+// Reads simulator options from a YAML map (strict: unknown keys and bad
+// values are dsc::ConfigError with file:line:col); absent keys keep the
+// defaults above. Keys (metres, degrees, seconds):
+//   sonar:    {enabled, transducers, ring_radius_m, beam_half_angle_deg, rays,
+//              min_range_m, max_range_m, max_bounces, period_s,
+//              noise_fraction, noise_floor_m}
+//   laser:    {enabled, fov_deg, resolution_deg, mount: [x, y, theta_deg],
+//              max_range_m, max_glass_passes, period_s, noise_sigma_m, quantum_m}
+//   odometry: {translation, rotation}
+[[nodiscard]] SimOptions read_sim_options(const yaml::Value& value);
 
 // The robot's true pose at time t (seconds from the start) for a trajectory
 // whose random shape is drawn from `seed`; also the time the run ends.
