@@ -77,9 +77,9 @@ class SonarCone final : public SensorModel {
     sector.axis = reading.pose.theta + reading.bearing;
     sector.half_angle = model_.half_angle;
     sector.radius = no_echo ? model_.max_range : std::min(model_.max_range, s + model_.tolerance);
-    const raster::MurphyParams& m = model_;
+    const raster::MurphyKernel mass_of(model_);
     raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double alpha) {
-      const raster::OccEmpty mass = raster::murphy_mass(m, s, r, alpha, no_echo);
+      const raster::OccEmpty mass = mass_of(s, r, alpha, no_echo);
       if (mass.o > 0.0 || mass.e > 0.0) {
         out.push_back(CellEvidence{cell, static_cast<float>(mass.o), static_cast<float>(mass.e)});
       }

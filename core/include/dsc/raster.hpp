@@ -344,4 +344,27 @@ struct OccEmpty {
   return {};
 }
 
+// murphy_mass for the hot loop: the caller guarantees r ≤ R and α ≤ β (the
+// cone's cells); the divisions by R and β are multiplications by their
+// precomputed inverses (results within a few ulps of murphy_mass).
+struct MurphyKernel {
+  explicit MurphyKernel(const MurphyParams& p)
+      : params(p),
+        inv_r(1.0 / p.max_range),
+        inv_beta(p.half_angle > 0.0 ? 1.0 / p.half_angle : 0.0) {}
+
+  [[nodiscard]] OccEmpty operator()(double s, double r, double alpha,
+                                    bool no_echo) const noexcept {
+    const double angular = params.half_angle > 0.0 ? (params.half_angle - alpha) * inv_beta : 1.0;
+    const double m = 0.5 * ((params.max_range - r) * inv_r + angular);
+    if (no_echo || r < s - params.tolerance) return OccEmpty{0.0, m};
+    if (r <= s + params.tolerance) return OccEmpty{m * params.max_occupied, 0.0};
+    return {};
+  }
+
+  MurphyParams params;
+  double inv_r;
+  double inv_beta;
+};
+
 }  // namespace dsc::raster
