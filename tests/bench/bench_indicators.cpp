@@ -5,6 +5,7 @@
 //                           scan's updates, one call per reading and plugin or
 //                           one per scan and plugin (as the experiment runner
 //                           does). Target: ≤ 2 × BM_Fusion.
+//  * BM_Observe/<plugin>  observe() of one plugin, one call per laser scan;
 //  * BM_Evaluate/<plugin>   evaluate() of one parameter point (the plugin's
 //                           first default point: the lowest thresholds, the
 //                           most suspect cells) on the 276 × 276 grid after a
@@ -24,6 +25,7 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,7 @@ constexpr int kPoses = 100;
 constexpr double kHalfWidth = 1.2;
 constexpr double kCorridorEnd = 12.0;
 constexpr double kPi = std::numbers::pi;
+constexpr std::size_t kChunk = 1024;  // updates per observe() call in per_scan:2
 
 const std::vector<std::string>& plugin_names() {
   static const std::vector<std::string> names = {
@@ -224,7 +227,9 @@ void BM_ObserveAll(benchmark::State& state) {
   std::size_t pose = 0;
   std::int64_t updates = 0;
   // state.range(1): 0 = one observe() per reading, 1 = one per scan (what the
-  // experiment runner does: the scan's updates in one buffer).
+  // experiment runner does: the scan's updates in one buffer), 2 = the scan's
+  // buffer in chunks of kChunk updates (each chunk stays in L1/L2 while all
+  // eleven plugins read it).
   const bool per_scan = state.range(1) != 0;
   std::vector<std::vector<CellUpdate>> joined;
   for (const auto& scan : scans) {
@@ -234,8 +239,13 @@ void BM_ObserveAll(benchmark::State& state) {
   }
   for (auto _ : state) {
     if (per_scan) {
-      for (auto& p : plugins) p->observe(joined[pose]);
-      updates += static_cast<std::int64_t>(joined[pose].size());
+      const std::span<const CellUpdate> all(joined[pose]);
+      const std::size_t chunk = state.range(1) == 1 ? all.size() : kChunk;
+      for (std::size_t at = 0; at < all.size(); at += chunk) {
+        const auto part = all.subspan(at, std::min(chunk, all.size() - at));
+        for (auto& p : plugins) p->observe(part);
+      }
+      updates += static_cast<std::int64_t>(all.size());
     } else {
       for (const auto& reading : scans[pose]) {
         for (auto& p : plugins) p->observe(reading);
@@ -247,6 +257,36 @@ void BM_ObserveAll(benchmark::State& state) {
       pose = 0;
       state.PauseTiming();
       for (auto& p : plugins) p->reset(ctx);
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(updates);
+}
+
+// observe() of one plugin on the laser scans, one call per scan.
+// state.range(0): index into plugin_names().
+void BM_Observe(benchmark::State& state) {
+  const std::string& name = plugin_names()[static_cast<std::size_t>(state.range(0))];
+  state.SetLabel(name);
+  const Workload& w = workload();
+  std::vector<std::vector<CellUpdate>> joined;
+  for (const auto& scan : w.laser_updates) {
+    joined.emplace_back();
+    for (const auto& reading : scan) joined.back().insert(joined.back().end(), reading.begin(),
+                                                          reading.end());
+  }
+  auto ind = make(name);
+  const dsc::IndicatorContext ctx = context();
+  std::size_t pose = 0;
+  std::int64_t updates = 0;
+  for (auto _ : state) {
+    ind->observe(joined[pose]);
+    updates += static_cast<std::int64_t>(joined[pose].size());
+    benchmark::ClobberMemory();
+    if (++pose == joined.size()) {
+      pose = 0;
+      state.PauseTiming();
+      ind->reset(ctx);
       state.ResumeTiming();
     }
   }
@@ -290,6 +330,7 @@ void BM_Score(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Fusion)->ArgName("sonar")->Arg(0)->Arg(1);
-BENCHMARK(BM_ObserveAll)->ArgNames({"sonar", "per_scan"})->ArgsProduct({{0, 1}, {0, 1}});
+BENCHMARK(BM_ObserveAll)->ArgNames({"sonar", "per_scan"})->ArgsProduct({{0, 1}, {0, 1, 2}});
+BENCHMARK(BM_Observe)->ArgName("plugin")->DenseRange(0, 10);
 BENCHMARK(BM_Evaluate)->ArgName("plugin")->DenseRange(0, 10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Score)->Unit(benchmark::kMicrosecond);
