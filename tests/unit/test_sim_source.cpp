@@ -98,12 +98,12 @@ TEST(SimSource, TrajectoryCoversSixMetresNearTheCentreLine) {
     EXPECT_NEAR(path.distance(path.end_time()), 6.0, 1e-9);
     const dsc::Pose2 p0 = path.pose(0.0);
     EXPECT_DOUBLE_EQ(p0.x, w.trajectory.start.x);
-    EXPECT_NEAR(p0.y, 0.0, 1e-12);  // starts on the centre line
+    EXPECT_LE(std::abs(p0.y), 0.05);  // starts within A of the centre line
     for (double t = 0.0; t <= path.end_time(); t += 0.1) {
       const dsc::Pose2 p = path.pose(t);
-      // |lateral − lateral(0)| ≤ 2 · 0.05 m; heading ≤ atan(slope) + 2°, slope
+      // |lateral| ≤ A = 0.05 m; heading ≤ atan(slope) + 2°, slope
       // ≤ 0.05·(0.7·2π/4 + 0.3·2π/2) = 0.1021 (shortest wavelengths 4 m, 2 m).
-      EXPECT_LE(std::abs(p.y), 0.1 + 1e-12);
+      EXPECT_LE(std::abs(p.y), 0.05 + 1e-12);
       EXPECT_LE(std::abs(p.theta), std::atan(0.1021) + 2.0 * kDeg);
     }
   }
@@ -127,8 +127,10 @@ TEST(SimSource, SmoothHallwayDefeatsTheObliqueTransducers) {
     if (s.device == 0) {
       ++rings;
       // Transducer 4 faces the left wall (y = 0.9) at ≈ normal incidence from
-      // 0.24 m off centre: 0.9 − 0.24 = 0.66 m, ± the 0.1 m lateral wobble.
-      if (std::abs(s.ranges[4] - 0.66) < 0.12) ++side_echo;
+      // 0.24 m off centre: 0.9 − 0.24 = 0.66 m, ± the 0.05 m lateral wobble
+      // (the fan's most normal ray reads the perpendicular distance whatever
+      // the heading wobble), ± 4.5σ of noise (σ = 1 % · 0.7 m = 7 mm): < 0.08.
+      if (std::abs(s.ranges[4] - 0.66) < 0.08) ++side_echo;
       // Transducers 2 and 6 (45°, 135°) meet the walls at ≈ 45°: mirrored
       // away, no echo (6.5 m).
       if (s.ranges[2] < 6.5F || s.ranges[6] < 6.5F) ++oblique_echo;

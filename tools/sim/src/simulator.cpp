@@ -169,8 +169,6 @@ RobotPath::RobotPath(const Trajectory& tr, std::uint64_t seed) : tr_(tr) {
   psi1_ = rng.uniform(0.0, kTwoPi);
   tau2_ = rng.uniform(1.0, 2.0);
   psi2_ = rng.uniform(0.0, kTwoPi);
-  lat0_ = 0.0;
-  lat0_ = lateral(0.0);
   // s(t) is strictly increasing (speed ≥ (1 − variation)·speed > 0): bisect
   // for s(T) = distance.
   double lo = 0.0;
@@ -189,11 +187,11 @@ double RobotPath::distance(double t) const noexcept {
          (t - eps * tau_v_ / kTwoPi * (std::cos(kTwoPi * t / tau_v_ + chi_v_) - std::cos(chi_v_)));
 }
 
-// Lateral offset y(s) = A (0.7 sin(2π s/λ1 + φ1) + 0.3 sin(2π s/λ2 + φ2)) − y0.
+// Lateral offset y(s) = A (0.7 sin(2π s/λ1 + φ1) + 0.3 sin(2π s/λ2 + φ2)): the
+// robot starts up to A off the centre line and weaves about it.
 double RobotPath::lateral(double s) const noexcept {
-  return tr_.lateral_wobble * (0.7 * std::sin(kTwoPi * s / lam1_ + phi1_) +
-                               0.3 * std::sin(kTwoPi * s / lam2_ + phi2_)) -
-         lat0_;
+  return tr_.lateral_wobble *
+         (0.7 * std::sin(kTwoPi * s / lam1_ + phi1_) + 0.3 * std::sin(kTwoPi * s / lam2_ + phi2_));
 }
 
 double RobotPath::lateral_slope(double s) const noexcept {

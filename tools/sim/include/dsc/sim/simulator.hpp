@@ -83,7 +83,6 @@ class RobotPath {
   double tau_v_, chi_v_;              // speed variation period and phase
   double lam1_, phi1_, lam2_, phi2_;  // lateral wobble wavelengths (m) and phases
   double tau1_, psi1_, tau2_, psi2_;  // heading wobble periods (s) and phases
-  double lat0_ = 0.0;                 // lateral offset at s = 0 (subtracted)
   double end_time_ = 0.0;
   [[nodiscard]] double lateral(double s) const noexcept;
   [[nodiscard]] double lateral_slope(double s) const noexcept;
