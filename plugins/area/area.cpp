@@ -6,10 +6,10 @@
 // (on Σ Con) × size (cells). Neighbourhood: `connectivity` 8 (default: edges
 // and corners, so a diagonal wall is one region) or 4 (edges only), fixed.
 // value = Σ Con on kept cells, 0 elsewhere.
+#include <cmath>
 #include <dsc/accumulators.hpp>
 #include <dsc/error.hpp>
 #include <dsc/plugin.hpp>
-#include <cmath>
 #include <string>
 
 namespace dsc::plugins {
@@ -18,8 +18,7 @@ class Area final : public Indicator {
  public:
   explicit Area(const ParamValues& fixed) : connectivity_(fixed.get_int("connectivity")) {
     if (connectivity_ != 4 && connectivity_ != 8) {
-      throw ConfigError("area: connectivity must be 4 or 8, got " +
-                        std::to_string(connectivity_));
+      throw ConfigError("area: connectivity must be 4 or 8, got " + std::to_string(connectivity_));
     }
   }
 
@@ -31,12 +30,12 @@ class Area final : public Indicator {
     ParamSpec size = swept_param("size", 50, 250, 50, 1.0, 1e9, "cells",
                                  "regions of fewer cells than this are removed");
     size.type = ParamType::kInteger;
-    s.params = {swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "",
-                            "total's threshold: a cell is a candidate when its total Con "
-                            "reaches this"),
-                size,
-                integer_param("connectivity", 8, 4, 8,
-                              "neighbourhood of the connected regions: 4 or 8")};
+    s.params = {
+        swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "",
+                    "total's threshold: a cell is a candidate when its total Con "
+                    "reaches this"),
+        size,
+        integer_param("connectivity", 8, 4, 8, "neighbourhood of the connected regions: 4 or 8")};
     return s;
   }
 
@@ -52,7 +51,8 @@ class Area final : public Indicator {
     expect_point_size(point, 2, "area");
     const double size = point[1];
     const auto min_size = size <= 0.0 ? std::size_t{0} : static_cast<std::size_t>(std::ceil(size));
-    threshold_map(sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
+    threshold_map(
+        sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
     keep_large_regions(out.suspect, width_, height_, connectivity_, min_size, out.scratch);
     for (std::size_t i = 0; i < out.value.size(); ++i) {
       if (out.suspect[i] == 0) out.value[i] = 0.0F;

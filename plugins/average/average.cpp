@@ -27,7 +27,8 @@ class Average final : public Indicator {
 
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "average");
-    threshold_map(acc_.size(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
+    threshold_map(
+        acc_.size(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
   }
 
  private:

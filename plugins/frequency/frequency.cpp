@@ -33,8 +33,9 @@ class Frequency final : public Indicator {
         counts_.size(), point[0],
         [this](std::size_t i) {
           const acc::UpdateCounts::Cell& c = counts_[i];
-          return c.updates == 0 ? 0.0
-                                : static_cast<double>(c.conflicting) / static_cast<double>(c.updates);
+          return c.updates == 0
+                     ? 0.0
+                     : static_cast<double>(c.conflicting) / static_cast<double>(c.updates);
         },
         out);
   }

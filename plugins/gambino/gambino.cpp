@@ -50,8 +50,8 @@ class Gambino final : public Indicator {
     const double belief = belief_cut_;
     const double increase = increase_cut_;
     events_.observe_if(updates, [belief, increase](const CellUpdate& u) {
-      const bool firm = static_cast<double>(u.o_before) >= belief ||
-                        static_cast<double>(u.e_before) >= belief;
+      const bool firm =
+          static_cast<double>(u.o_before) >= belief || static_cast<double>(u.e_before) >= belief;
       const double rise = static_cast<double>(u.phi_after) - static_cast<double>(u.phi_before);
       return firm && rise >= increase;
     });
@@ -60,8 +60,8 @@ class Gambino final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "gambino");
     threshold_map(
-        events_.size(), point[0],
-        [this](std::size_t i) { return static_cast<double>(events_[i]); }, out);
+        events_.size(), point[0], [this](std::size_t i) { return static_cast<double>(events_[i]); },
+        out);
   }
 
  private:

@@ -39,15 +39,14 @@ class IncreaseFrequency final : public Indicator {
 
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 2, "increase_frequency");
-    const std::size_t level = find_level(counts_.levels(), point[1], "increase_frequency",
-                                         "magnitude");
+    const std::size_t level =
+        find_level(counts_.levels(), point[1], "increase_frequency", "magnitude");
     threshold_map(
         counts_.size(), point[0],
         [this, level](std::size_t i) {
           const std::uint32_t n = counts_.updates(i);
           return n == 0 ? 0.0
-                        : static_cast<double>(counts_.at_least(i, level)) /
-                              static_cast<double>(n);
+                        : static_cast<double>(counts_.at_least(i, level)) / static_cast<double>(n);
         },
         out);
   }

@@ -49,9 +49,9 @@ constexpr std::size_t kChunk = 1024;  // updates per observe() call in per_scan:
 
 const std::vector<std::string>& plugin_names() {
   static const std::vector<std::string> names = {
-      "total",   "angular_resolution", "range_resolution", "update_rate",
-      "maximum_increase", "average", "average_sequence", "frequency",
-      "increase_frequency", "gambino", "area"};
+      "total",   "angular_resolution", "range_resolution", "update_rate",        "maximum_increase",
+      "average", "average_sequence",   "frequency",        "increase_frequency", "gambino",
+      "area"};
   return names;
 }
 
@@ -111,8 +111,8 @@ std::vector<CellEvidence> laser_beam(const GridGeometry& g, Point2 p, double a, 
   return out;
 }
 
-using Scan = std::vector<std::vector<CellEvidence>>;            // readings of one scan
-using ScanUpdates = std::vector<std::vector<CellUpdate>>;        // their updates
+using Scan = std::vector<std::vector<CellEvidence>>;       // readings of one scan
+using ScanUpdates = std::vector<std::vector<CellUpdate>>;  // their updates
 
 struct Workload {
   GridGeometry geometry = GridGeometry::centred(28.0, 0.1016, Point2{0.0, 0.0});
@@ -234,8 +234,8 @@ void BM_ObserveAll(benchmark::State& state) {
   std::vector<std::vector<CellUpdate>> joined;
   for (const auto& scan : scans) {
     joined.emplace_back();
-    for (const auto& reading : scan) joined.back().insert(joined.back().end(), reading.begin(),
-                                                          reading.end());
+    for (const auto& reading : scan)
+      joined.back().insert(joined.back().end(), reading.begin(), reading.end());
   }
   for (auto _ : state) {
     if (per_scan) {
@@ -272,8 +272,8 @@ void BM_Observe(benchmark::State& state) {
   std::vector<std::vector<CellUpdate>> joined;
   for (const auto& scan : w.laser_updates) {
     joined.emplace_back();
-    for (const auto& reading : scan) joined.back().insert(joined.back().end(), reading.begin(),
-                                                          reading.end());
+    for (const auto& reading : scan)
+      joined.back().insert(joined.back().end(), reading.begin(), reading.end());
   }
   auto ind = make(name);
   const dsc::IndicatorContext ctx = context();

@@ -29,11 +29,17 @@ namespace {
 
 // Paper Table 1 (the N columns of Tables 2–4): sweep points per indicator.
 const std::map<std::string, std::size_t>& table1() {
-  static const std::map<std::string, std::size_t> n = {
-      {"total", 20},           {"angular_resolution", 20}, {"range_resolution", 20},
-      {"update_rate", 20},     {"maximum_increase", 20},   {"average", 20},
-      {"average_sequence", 20}, {"frequency", 19},          {"increase_frequency", 76},
-      {"gambino", 20},         {"area", 100}};
+  static const std::map<std::string, std::size_t> n = {{"total", 20},
+                                                       {"angular_resolution", 20},
+                                                       {"range_resolution", 20},
+                                                       {"update_rate", 20},
+                                                       {"maximum_increase", 20},
+                                                       {"average", 20},
+                                                       {"average_sequence", 20},
+                                                       {"frequency", 19},
+                                                       {"increase_frequency", 76},
+                                                       {"gambino", 20},
+                                                       {"area", 100}};
   return n;
 }
 
@@ -41,8 +47,8 @@ constexpr int kW = 40;
 constexpr int kH = 30;
 
 IndicatorContext run_context() {
-  return test::context(kW, kH, {SensorTraits{15.0, 1.0, 2.0, 10.0, 0.0},
-                                SensorTraits{0.5, 5.0, 37.5, 8.0, 0.0}});
+  return test::context(
+      kW, kH, {SensorTraits{15.0, 1.0, 2.0, 10.0, 0.0}, SensorTraits{0.5, 5.0, 37.5, 8.0, 0.0}});
 }
 
 // Cell updates from the real fusion grid. Readings alternate between the two

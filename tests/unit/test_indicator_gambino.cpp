@@ -38,8 +38,8 @@ CellUpdate masses(std::uint32_t cell, float o_before, float e_before, float phi_
 // cell 2: mO 0.5, mE 0.5 both at the level, m∅ 0 -> 0.5           -> count 1
 // cell 3: never updated                                           -> count 0
 std::vector<CellUpdate> history() {
-  return {masses(0, 0.5F, 0.1F, 0.25F, 0.35F), masses(0, 0.49F, 0.3F, 0.35F, 0.55F),
-          masses(0, 0.1F, 0.7F, 0.55F, 0.6F),  masses(0, 0.2F, 0.6F, 0.6F, 0.9F),
+  return {masses(0, 0.5F, 0.1F, 0.25F, 0.35F),  masses(0, 0.49F, 0.3F, 0.35F, 0.55F),
+          masses(0, 0.1F, 0.7F, 0.55F, 0.6F),   masses(0, 0.2F, 0.6F, 0.6F, 0.9F),
           masses(1, 0.9F, 0.0F, 0.2F, 0.2999F), masses(2, 0.5F, 0.5F, 0.0F, 0.5F)};
 }
 

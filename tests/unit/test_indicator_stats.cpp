@@ -43,8 +43,8 @@ TEST(IndicatorAverage, MeanConPerUpdate) {
   ind->reset(context(4, 1));
   // cell 0: Con 0.1, 0.0, 0.2 -> (0.1 + 0 + 0.2)/3 = 0.1 (quiet updates count)
   // cell 1: one quiet update -> 0;  cell 2: one update Con 0.5 -> 0.5;  cell 3: none
-  const std::vector<CellUpdate> u = {update(0, 0.1), update(0, 0.0), update(1, 0.0),
-                                     update(0, 0.2), update(2, 0.5)};
+  const std::vector<CellUpdate> u = {update(0, 0.1), update(0, 0.0), update(1, 0.0), update(0, 0.2),
+                                     update(2, 0.5)};
   ind->observe(u);
   const double t01 = test::sweep_value("average", "threshold", 3);  // 0.025·4 = 0.1
   IndicatorMap m = evaluate(*ind, {t01});
@@ -66,10 +66,10 @@ TEST(IndicatorAverageSequence, LastRunOfConflictingUpdates) {
   // cell 2: 0.3, 0, 0.1, 0.3 -> last run {0.1, 0.3}: 0.2 (all-conflict mean 0.7/3
   //         and all-update mean 0.7/4 would differ)
   // cell 3: quiet updates only -> 0;  cell 4: never updated -> 0
-  const std::vector<CellUpdate> u = {
-      update(0, 0.4), update(1, 0.4), update(2, 0.3), update(3, 0.0), update(0, 0.6),
-      update(1, 0.6), update(2, 0.0), update(0, 0.0), update(1, 0.0), update(2, 0.1),
-      update(0, 0.2), update(1, 0.0), update(2, 0.3), update(3, 0.0)};
+  const std::vector<CellUpdate> u = {update(0, 0.4), update(1, 0.4), update(2, 0.3), update(3, 0.0),
+                                     update(0, 0.6), update(1, 0.6), update(2, 0.0), update(0, 0.0),
+                                     update(1, 0.0), update(2, 0.1), update(0, 0.2), update(1, 0.0),
+                                     update(2, 0.3), update(3, 0.0)};
   ind->observe(u);
   IndicatorMap m = evaluate(*ind, {0.2});
   EXPECT_EQ(m.suspect, (Mask{1, 1, 1, 0, 0}));

@@ -81,8 +81,8 @@ TEST(IndicatorTotal, DecimalSweepValueReachesEqualSum) {
 // cell 0 gets Con 0.5 from s0 and Con 0.25 from s1; cell 1 gets Con 0.25 from s1 only.
 class NormalizedTwoSensors : public ::testing::Test {
  protected:
-  IndicatorContext ctx = context(2, 1, {SensorTraits{1.0, 1.0, 5.0, 8.0, 0.0},
-                                        SensorTraits{0.5, 5.0, 40.0, 8.0, 0.0}});
+  IndicatorContext ctx = context(
+      2, 1, {SensorTraits{1.0, 1.0, 5.0, 8.0, 0.0}, SensorTraits{0.5, 5.0, 40.0, 8.0, 0.0}});
   std::vector<CellUpdate> updates = {update(0, 0.5, 0), update(0, 0.25, 1), update(1, 0.25, 1)};
 
   IndicatorMap run(const std::string& name, double threshold) {
@@ -126,8 +126,8 @@ TEST_F(NormalizedTwoSensors, UpdateRateInHertz) {
 
 TEST(IndicatorRangeResolution, EqualsTotalAtOneCentimetre) {
   // DESIGN §4: with both sensors at 1 cm range resolution, range_resolution == total.
-  const IndicatorContext ctx = context(3, 1, {SensorTraits{15.0, 1.0, 2.0, 10.0, 0.0},
-                                              SensorTraits{0.5, 1.0, 37.5, 8.0, 0.0}});
+  const IndicatorContext ctx = context(
+      3, 1, {SensorTraits{15.0, 1.0, 2.0, 10.0, 0.0}, SensorTraits{0.5, 1.0, 37.5, 8.0, 0.0}});
   const std::vector<CellUpdate> u = {update(0, 0.3, 0), update(0, 0.7, 1), update(1, 2.5, 1),
                                      update(2, 0.1, 0)};
   auto total = make("total");

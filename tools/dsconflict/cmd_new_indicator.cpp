@@ -57,7 +57,8 @@ std::string fill_in(std::string text, const std::string& key, const std::string&
   return text;
 }
 
-constexpr const char* kSourceTemplate = R"(// @NAME@ — a dsconflict indicator plugin (skeleton written by
+constexpr const char* kSourceTemplate =
+    R"(// @NAME@ — a dsconflict indicator plugin (skeleton written by
 // `dsconflict new-indicator @NAME@`; see docs/writing-an-indicator.md).
 //
 // Per-cell function (replace it with yours): the mean Con of the cell's
@@ -136,7 +137,8 @@ class @CLASS@ final : public dsc::Indicator {
 DSC_EXPORT_INDICATOR(my_plugins::@CLASS@, "@NAME@")
 )";
 
-constexpr const char* kCMakeTemplate = R"(# The dsconflict indicator plugin @NAME@ (written by `dsconflict new-indicator`).
+constexpr const char* kCMakeTemplate =
+    R"(# The dsconflict indicator plugin @NAME@ (written by `dsconflict new-indicator`).
 #
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<dsconflict install prefix>
 #   cmake --build build

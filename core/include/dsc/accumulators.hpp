@@ -87,9 +87,8 @@ enum class SensorTrait { kAngularResolutionDeg, kRangeResolutionCm, kUpdateRateH
 // parameters in all) takes in this run: context.sweep[index], or the default
 // sweep of `spec` when the context gives none. Throws dsc::ConfigError if the
 // context's sweep has the wrong number of lists or an empty list.
-[[nodiscard]] std::vector<double> prepared_sweep(const IndicatorContext& context,
-                                                 std::size_t index, std::size_t count,
-                                                 const ParamSpec& spec);
+[[nodiscard]] std::vector<double> prepared_sweep(const IndicatorContext& context, std::size_t index,
+                                                 std::size_t count, const ParamSpec& spec);
 
 // Index of `value` in `levels` (equal within 1e-9 relative), or throws
 // dsc::PluginError naming `plugin` and `param` and listing the levels.
@@ -244,9 +243,9 @@ class AtLeastCounts {
 class LastRun {
  public:
   struct Cell {
-    double sum = 0.0;         // Σ Con over the run
-    std::uint32_t length = 0; // updates in the run (0: no run yet)
-    std::uint32_t open = 0;   // 1 while the cell's last update was conflicting
+    double sum = 0.0;          // Σ Con over the run
+    std::uint32_t length = 0;  // updates in the run (0: no run yet)
+    std::uint32_t open = 0;    // 1 while the cell's last update was conflicting
   };
 
   void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }

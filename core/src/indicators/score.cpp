@@ -62,7 +62,8 @@ double conflict_score(const IndicatorMap& map, ScoreAggregation how,
       return cells == 0 ? 0.0 : sum / static_cast<double>(cells);
     case ScoreAggregation::kMeanObserved: {
       if (update_counts.size() != cells) {
-        throw std::invalid_argument("conflict_score(mean_observed) needs one update count per cell");
+        throw std::invalid_argument(
+            "conflict_score(mean_observed) needs one update count per cell");
       }
       std::size_t observed = 0;
       for (const std::uint32_t n : update_counts) observed += n != 0 ? 1U : 0U;

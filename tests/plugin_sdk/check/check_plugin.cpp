@@ -7,11 +7,10 @@
 //   cell 2: quiet only              -> 0
 // At threshold 0.3: only cell 0 is suspect, value 0.4. At 0.2 (exactly cell
 // 1's value): cells 0 and 1. At 0.5: none.
-#include <dsc/error.hpp>
-#include <dsc/registry.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <dsc/error.hpp>
+#include <dsc/registry.hpp>
 #include <exception>
 #include <string>
 #include <vector>
