@@ -71,14 +71,14 @@ class LaserBeam final : public SensorModel {
   }
 
   SensorTraits traits() const override {
-    return SensorTraits{angular_resolution_deg_, range_resolution_cm_, update_rate_hz_,
-                        max_range_, min_range_};
+    return SensorTraits{angular_resolution_deg_, range_resolution_cm_, update_rate_hz_, max_range_,
+                        min_range_};
   }
 
   void bind(const GridGeometry& g) override {
     geometry_ = g;
-    const double longest = std::min(max_range_ + tolerance_, max_used_range_ + tolerance_) +
-                           g.resolution();
+    const double longest =
+        std::min(max_range_ + tolerance_, max_used_range_ + tolerance_) + g.resolution();
     bound_ = raster::walk_cell_bound(g, longest);
     if (cone_half_angle_ > 0.0) bound_ += raster::cone_cell_bound(g, longest);
   }

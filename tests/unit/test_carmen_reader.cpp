@@ -151,7 +151,8 @@ TEST_F(CarmenTest, SickBeamCountsAndRearLaser) {
 }
 
 TEST_F(CarmenTest, RobotLaserPreferredRawLaserPosedByOdometry) {
-  // ROBOTLASER1: type start fov res maxr acc rem n r.. m rem.. lx ly lθ rx ry rθ tv rv fsd ssd ta ts h ts
+  // ROBOTLASER1: type start fov res maxr acc rem n r.. m rem.. lx ly lθ rx ry rθ tv rv fsd ssd ta
+  // ts h ts
   const std::string robot =
       "ROBOTLASER1 0 -1.0 2.0 1.0 50.0 0.01 0 3 1.0 2.0 3.0 0 "
       "5 6 0.1 4.9 6 0.1 0 0 0 0 0 7 h 7\n";
@@ -167,7 +168,7 @@ TEST_F(CarmenTest, RobotLaserPreferredRawLaserPosedByOdometry) {
   EXPECT_NEAR(r.devices()[0].beams[2].theta, 1.0, 1e-12);
   EXPECT_EQ(r.devices()[1].name, "laser3");
   EXPECT_DOUBLE_EQ(r.devices()[1].max_range_m, 8.0);
-  ASSERT_EQ(r.scans().size(), 3U);  // ROBOTLASER1, RAWLASER3 (posed), ROBOTLASER1
+  ASSERT_EQ(r.scans().size(), 3U);              // ROBOTLASER1, RAWLASER3 (posed), ROBOTLASER1
   EXPECT_DOUBLE_EQ(r.scans()[0].robot.x, 5.0);  // laser pose
   EXPECT_EQ(r.scans()[1].device, 1);
   EXPECT_DOUBLE_EQ(r.scans()[1].robot.x, 10.0);
@@ -178,8 +179,7 @@ TEST_F(CarmenTest, RobotLaserPreferredRawLaserPosedByOdometry) {
 TEST_F(CarmenTest, MalformedInputNamesFileAndLine) {
   const std::string ok = "FLASER 3 1.0 2.0 3.0 0 0 0 0 0 0 1 h 1\n";
   expect_error(write("trunc.log", ok + "FLASER 3 1.0 2.0\n"), 2, "truncated");
-  expect_error(write("nonnum.log", "FLASER 3 1.0 abc 3.0 0 0 0 0 0 0 1 h 1\n"), 1,
-               "not a number");
+  expect_error(write("nonnum.log", "FLASER 3 1.0 abc 3.0 0 0 0 0 0 0 1 h 1\n"), 1, "not a number");
   expect_error(write("count.log", "FLASER 3 1.0 2.0 3.0 4.0 0 0 0 0 0 0 1 h 1\n"), 1,
                "wrong beam count");
   expect_error(write("count2.log", ok + ok + "FLASER 2 1.0 2.0 0 0 0 0 0 0 1 h 1\n"), 3,
@@ -253,7 +253,8 @@ TEST(CarmenRealLogs, CorrectedScansAppearInRawLog) {
   bool found = false;
   for (const dsc::Scan& s : raw.scans()) {
     bool same = true;
-    for (std::size_t i = 0; i < c.size() && same; ++i) same = std::fabs(s.ranges[i] - c[i]) <= 0.011F;
+    for (std::size_t i = 0; i < c.size() && same; ++i)
+      same = std::fabs(s.ranges[i] - c[i]) <= 0.011F;
     if (same) {
       found = true;
       break;

@@ -75,13 +75,15 @@ void expect_config_error(const std::string& yaml, const std::string& where,
 }
 
 TEST(Rig, StrictErrors) {
-  expect_config_error("devices:\n  - name: s\n    max_range: 5\n    ring: {count: 4}\n    colour: red\n",
-                      "rig.yaml:", "colour");
+  expect_config_error(
+      "devices:\n  - name: s\n    max_range: 5\n    ring: {count: 4}\n    colour: red\n",
+      "rig.yaml:", "colour");
   expect_config_error("devices:\n  - name: s\n    max_range: 5\n", "rig.yaml:2", "exactly one");
-  expect_config_error("devices:\n  - name: l\n    max_range: 8\n    fan: {fov: 180, resolution: 0.7}\n",
-                      "rig.yaml:4", "whole multiple");
-  expect_config_error("devices:\n  - name: b\n    max_range: 8\n    beams: [[0, 0]]\n", "rig.yaml:4",
-                      "x, y, theta");
+  expect_config_error(
+      "devices:\n  - name: l\n    max_range: 8\n    fan: {fov: 180, resolution: 0.7}\n",
+      "rig.yaml:4", "whole multiple");
+  expect_config_error("devices:\n  - name: b\n    max_range: 8\n    beams: [[0, 0]]\n",
+                      "rig.yaml:4", "x, y, theta");
   expect_config_error(
       "devices:\n  - {name: a, max_range: 1, ring: {count: 2}}\n  - {name: a, max_range: 1, ring: "
       "{count: 2}}\n",

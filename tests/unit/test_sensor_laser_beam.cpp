@@ -51,8 +51,8 @@ std::map<std::uint32_t, dsc::CellEvidence> by_cell(const std::vector<dsc::CellEv
 // closed square by the slab method; the cell is crossed if the clipped
 // interval has positive length. Returns cell → (t_enter, t_exit).
 std::map<std::uint32_t, std::pair<double, double>> brute_walk(const dsc::GridGeometry& g,
-                                                              dsc::Point2 p, double ux,
-                                                              double uy, double T) {
+                                                              dsc::Point2 p, double ux, double uy,
+                                                              double T) {
   std::map<std::uint32_t, std::pair<double, double>> out;
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {

@@ -145,8 +145,7 @@ TEST(SmokeReal, UdacitySonarCone) {
   const fs::path dir = kData / "udacity-sonar";
   if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir;
   dsc::UdacitySonarReader source(dir);
-  auto model = make("dsc_sonar_cone.so",
-                    {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
+  auto model = make("dsc_sonar_cone.so", {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
   const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {8.5, -4.6});
   model->bind(g);
   dsc::FusionGrid grid(g);

@@ -70,7 +70,8 @@ std::map<std::uint32_t, Expected> brute_force(const dsc::GridGeometry& g, const 
       const double dy = c.y - rd.pose.y;
       const double r = std::hypot(dx, dy);
       const double a =
-          r == 0.0 ? 0.0 : std::fabs(std::remainder(std::atan2(dy, dx) - axis, 2 * std::numbers::pi));
+          r == 0.0 ? 0.0
+                   : std::fabs(std::remainder(std::atan2(dy, dx) - axis, 2 * std::numbers::pi));
       if (r > limit || a > beta) continue;
       const double m = ((R - r) / R + (beta - a) / beta) / 2.0;
       Expected ex;
@@ -143,8 +144,8 @@ TEST(SonarConeRasterize, FootprintEqualsBruteForce) {
       {0.1016, -2.05, 1.9, 2.9, 9.2, 15.0, false},     {0.1016, 1.0, 1.0, -1.2, 10.0, 15.0, false},
       {0.05, 0.013, 0.027, 4.4, 2.2, 12.5, false},     {0.2, -3.3, -4.1, -3.0, 5.5, 30.0, false},
       {0.25, 1.11, -0.77, 1.5707963, 7.7, 15.0, true}, {0.1016, 0.5, 0.5, 11.0, 0.3, 15.0, false},
-      {0.1, 13.0, 13.0, 0.785, 6.0, 20.0, false},  // partly outside the grid
-      {0.1, -0.04, 0.06, 3.14159, 4.0, 60.0, false},   // wide cone
+      {0.1, 13.0, 13.0, 0.785, 6.0, 20.0, false},     // partly outside the grid
+      {0.1, -0.04, 0.06, 3.14159, 4.0, 60.0, false},  // wide cone
   };
   for (const Case& c : cases) {
     const double R = 10.0;

@@ -20,7 +20,8 @@ class UdacityTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("dsc_udacity_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("dsc_udacity_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -321,9 +321,9 @@ namespace dsc::raster {
 // A reading without echo (no_echo) is Region II over the whole cone r ≤ R.
 // Inputs outside the cone (r > R or α > β) give the vacuous mass.
 struct MurphyParams {
-  double max_range = 10.0;                        // R, metres
+  double max_range = 10.0;                              // R, metres
   double half_angle = 15.0 * std::numbers::pi / 180.0;  // β, radians
-  double tolerance = 0.5;                         // metres
+  double tolerance = 0.5;                               // metres
   double max_occupied = 0.98;
 };
 
@@ -353,8 +353,7 @@ struct MurphyKernel {
         inv_r(1.0 / p.max_range),
         inv_beta(p.half_angle > 0.0 ? 1.0 / p.half_angle : 0.0) {}
 
-  [[nodiscard]] OccEmpty operator()(double s, double r, double alpha,
-                                    bool no_echo) const noexcept {
+  [[nodiscard]] OccEmpty operator()(double s, double r, double alpha, bool no_echo) const noexcept {
     const double angular = params.half_angle > 0.0 ? (params.half_angle - alpha) * inv_beta : 1.0;
     const double m = 0.5 * ((params.max_range - r) * inv_r + angular);
     if (no_echo || r < s - params.tolerance) return OccEmpty{0.0, m};

@@ -88,7 +88,8 @@ inline void split(const std::string& line, std::vector<Token>& out) {
     if (i >= n) break;
     const std::size_t start = i;
     while (i < n && line[i] != ' ' && line[i] != '\t') ++i;
-    out.push_back(Token{std::string_view(line).substr(start, i - start), static_cast<int>(start) + 1});
+    out.push_back(
+        Token{std::string_view(line).substr(start, i - start), static_cast<int>(start) + 1});
   }
 }
 

@@ -45,9 +45,9 @@ double guess_increment(long n) {
 
 struct BeamConfig {
   long beams = 0;
-  double start = 0.0;       // radians, first beam relative to the laser heading
-  double increment = 0.0;   // radians between beams
-  double max_range = 0.0;   // metres (ROBOTLASER/RAWLASER field; 0 for FLASER)
+  double start = 0.0;      // radians, first beam relative to the laser heading
+  double increment = 0.0;  // radians between beams
+  double max_range = 0.0;  // metres (ROBOTLASER/RAWLASER field; 0 for FLASER)
 };
 
 struct Pending {
@@ -92,10 +92,10 @@ long beam_count(const Fields& f, std::size_t i, std::string_view msg) {
 void expect_fields(const Fields& f, std::size_t a, std::size_t b, std::string_view msg, long n) {
   if (f.size() == a || f.size() == b) return;
   if (f.size() < a) f.require(a, msg);
-  f.fail(std::min(f.size(), b) - 1,
-         "wrong beam count: " + std::string(msg) + " declares " + std::to_string(n) +
-             " beams, so the line must have " + std::to_string(a) + " or " + std::to_string(b) +
-             " fields, found " + std::to_string(f.size()));
+  f.fail(std::min(f.size(), b) - 1, "wrong beam count: " + std::string(msg) + " declares " +
+                                        std::to_string(n) + " beams, so the line must have " +
+                                        std::to_string(a) + " or " + std::to_string(b) +
+                                        " fields, found " + std::to_string(f.size()));
 }
 
 }  // namespace
@@ -213,7 +213,8 @@ CarmenReader::CarmenReader(const std::filesystem::path& path, const CarmenOption
     const auto it = params_.find(name);
     if (it == params_.end()) return 0.0;
     double v = 0.0;
-    const auto [p, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
+    const auto [p, ec] =
+        std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
     return ec == std::errc() && std::isfinite(v) ? v : 0.0;
   };
 
@@ -259,13 +260,14 @@ CarmenReader::CarmenReader(const std::filesystem::path& path, const CarmenOption
       if (p.config.beams != c.beams) {
         throw DataError(Location{path_.string(), p.line, 0},
                         std::string("wrong beam count: ") + name + " has " +
-                            std::to_string(p.config.beams) + " beams, earlier scans of this laser " +
-                            std::to_string(c.beams));
+                            std::to_string(p.config.beams) +
+                            " beams, earlier scans of this laser " + std::to_string(c.beams));
       }
       if (std::fabs(p.config.start - c.start) > 1e-6 ||
           std::fabs(p.config.increment - c.increment) > 1e-9) {
-        throw DataError(Location{path_.string(), p.line, 0},
-                        std::string(name) + ": start angle or resolution differs from earlier scans");
+        throw DataError(
+            Location{path_.string(), p.line, 0},
+            std::string(name) + ": start angle or resolution differs from earlier scans");
       }
     }
     p.scan.device = static_cast<std::uint16_t>(device_of[k]);

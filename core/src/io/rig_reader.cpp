@@ -14,7 +14,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 Pose2 pose_triple(const yaml::Value& v) {
   const std::vector<double> p = v.as_double_list();
-  if (p.size() != 3) v.fail("expected [x, y, theta_deg], got " + std::to_string(p.size()) + " numbers");
+  if (p.size() != 3)
+    v.fail("expected [x, y, theta_deg], got " + std::to_string(p.size()) + " numbers");
   return Pose2{p[0], p[1], p[2] * kDeg};
 }
 
@@ -53,7 +54,8 @@ Device read_device(yaml::MapReader& m) {
     d.name = name;
     d.max_range_m = max_range;
     d.min_range_m = min_range;
-    for (const yaml::Value& b : beams.as_sequence()) d.beams.push_back(compose(mount, pose_triple(b)));
+    for (const yaml::Value& b : beams.as_sequence())
+      d.beams.push_back(compose(mount, pose_triple(b)));
     if (d.beams.empty()) beams.fail("expected at least one beam");
   }
   d.kind = kind;
