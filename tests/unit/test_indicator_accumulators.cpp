@@ -1,0 +1,156 @@
+// The shared helpers of dsc/accumulators.hpp: the suspect rule, connected
+// components, sweep preparation, sensor divisors. Cases worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dsc/accumulators.hpp"
+#include "dsc/error.hpp"
+
+namespace dsc {
+namespace {
+
+using Mask = std::vector<std::uint8_t>;
+
+TEST(SuspectRule, PositiveAndAtLeastTheThreshold) {
+  EXPECT_FALSE(reaches(0.0, 0.0));  // no conflict is never suspect
+  EXPECT_TRUE(reaches(1e-300, 0.0));
+  EXPECT_TRUE(reaches(0.5, 0.5));  // exactly at the threshold
+  EXPECT_FALSE(reaches(0.4999, 0.5));
+  EXPECT_FALSE(reaches(0.5 - 1e-8, 0.5));  // far outside the 1e-9 relative slack
+  // 19/20 against 0.05 + 18·0.05 (= 0.9500000000000001 in binary, not 0.95):
+  const double t = 0.05 + 18 * 0.05;
+  ASSERT_GT(t, 19.0 / 20.0);
+  EXPECT_TRUE(reaches(19.0 / 20.0, t));
+  EXPECT_FALSE(reaches(-1.0, -2.0));
+}
+
+TEST(SuspectRule, ThresholdMapWritesValuesOnSuspectCellsOnly) {
+  const std::vector<double> f = {0.0, 0.3, 0.25, 0.2, -0.5};
+  IndicatorMap m;
+  threshold_map(
+      f.size(), 0.25, [&](std::size_t i) { return f[i]; }, m);
+  EXPECT_EQ(m.suspect, (Mask{0, 1, 1, 0, 0}));
+  EXPECT_EQ(m.value, (std::vector<float>{0.0F, 0.3F, 0.25F, 0.0F, 0.0F}));
+}
+
+TEST(ConnectedComponents, OneRowRaster) {
+  std::vector<std::uint32_t> scratch;
+  Mask m = {1, 1, 0, 1, 1};
+  EXPECT_EQ(keep_large_regions(m, 5, 1, 8, 2, scratch), 4U);  // two regions of exactly 2
+  EXPECT_EQ(m, (Mask{1, 1, 0, 1, 1}));
+  EXPECT_EQ(keep_large_regions(m, 5, 1, 8, 3, scratch), 0U);
+  EXPECT_EQ(m, (Mask{0, 0, 0, 0, 0}));
+}
+
+TEST(ConnectedComponents, DiagonalIsConnectedOnlyWithEightNeighbours) {
+  // 3 × 3, the main diagonal (0,0), (1,1), (2,2): indices 0, 4, 8.
+  const Mask diag = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::vector<std::uint32_t> scratch;
+  Mask m = diag;
+  EXPECT_EQ(keep_large_regions(m, 3, 3, 8, 3, scratch), 3U);
+  EXPECT_EQ(m, diag);
+  m = diag;
+  EXPECT_EQ(keep_large_regions(m, 3, 3, 4, 2, scratch), 0U);
+  m = diag;
+  EXPECT_EQ(keep_large_regions(m, 3, 3, 4, 1, scratch), 3U);  // size 1 keeps everything
+  m = diag;
+  EXPECT_EQ(keep_large_regions(m, 3, 3, 4, 0, scratch), 3U);
+}
+
+TEST(ConnectedComponents, NoWrapAcrossRows) {
+  // 3 × 2: (2,0) is index 2 and (0,1) is index 3 — adjacent in memory, not in the grid.
+  Mask m = {0, 0, 1, 1, 0, 0};
+  std::vector<std::uint32_t> scratch;
+  EXPECT_EQ(keep_large_regions(m, 3, 2, 8, 2, scratch), 0U);
+  EXPECT_EQ(m, (Mask{0, 0, 0, 0, 0, 0}));
+}
+
+TEST(ConnectedComponents, NonzeroIsSetAndResultIsZeroOrOne) {
+  // A U shape of 5 cells on 3 × 2 (row 0: 7 0 9, row 1: 1 1 1) and min size 5.
+  Mask m = {1, 1, 1, 7, 0, 9};
+  std::vector<std::uint32_t> scratch;
+  EXPECT_EQ(keep_large_regions(m, 3, 2, 4, 5, scratch), 5U);
+  EXPECT_EQ(m, (Mask{1, 1, 1, 1, 0, 1}));
+}
+
+TEST(ConnectedComponents, BadConnectivityIsAPluginError) {
+  Mask m = {1};
+  std::vector<std::uint32_t> scratch;
+  EXPECT_THROW((void)keep_large_regions(m, 1, 1, 6, 1, scratch), PluginError);
+}
+
+TEST(Sweeps, PreparedSweepFromContextOrDefault) {
+  const ParamSpec magnitude = swept_param("magnitude", 0.5, 2.0, 0.5, 0.0, 10.0, "", "m");
+  IndicatorContext ctx;
+  EXPECT_EQ(prepared_sweep(ctx, 1, 2, magnitude), (std::vector<double>{0.5, 1.0, 1.5, 2.0}));
+  ctx.sweep = {{0.1}, {0.7, 0.3}};
+  EXPECT_EQ(prepared_sweep(ctx, 1, 2, magnitude), (std::vector<double>{0.7, 0.3}));
+  ctx.sweep = {{0.1}};
+  EXPECT_THROW((void)prepared_sweep(ctx, 1, 2, magnitude), ConfigError);
+  ctx.sweep = {{0.1}, {}};
+  EXPECT_THROW((void)prepared_sweep(ctx, 1, 2, magnitude), ConfigError);
+}
+
+TEST(Sweeps, FindLevelToleratesDecimalRounding) {
+  const std::vector<double> levels = {0.5, 0.1 + 0.2, 2.0};
+  EXPECT_EQ(find_level(levels, 0.3, "p", "magnitude"), 1U);
+  EXPECT_EQ(find_level(levels, 2.0, "p", "magnitude"), 2U);
+  try {
+    (void)find_level(levels, 1.0, "p", "magnitude");
+    FAIL() << "no exception";
+  } catch (const PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("magnitude = 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SensorDivisors, OnePerSensorAndPositive) {
+  IndicatorContext ctx;
+  ctx.sensors = {SensorTraits{15.0, 1.0, 2.0, 10.0, 0.0}, SensorTraits{0.5, 5.0, 37.5, 8.0, 0.0}};
+  EXPECT_EQ(sensor_divisors(ctx, SensorTrait::kAngularResolutionDeg, "x"),
+            (std::vector<double>{15.0, 0.5}));
+  EXPECT_EQ(sensor_divisors(ctx, SensorTrait::kRangeResolutionCm, "x"),
+            (std::vector<double>{1.0, 5.0}));
+  EXPECT_EQ(sensor_divisors(ctx, SensorTrait::kUpdateRateHz, "x"),
+            (std::vector<double>{2.0, 37.5}));
+  ctx.sensors[1].update_rate_hz = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)sensor_divisors(ctx, SensorTrait::kUpdateRateHz, "x"), DataError);
+  ctx.sensors[1].angular_resolution_deg = -1.0;
+  EXPECT_THROW((void)sensor_divisors(ctx, SensorTrait::kAngularResolutionDeg, "x"), DataError);
+}
+
+TEST(Accumulators, LastRunAndAtLeastCounts) {
+  // LastRun on one cell: 0.2, 0.4 (run, mean 0.3), 0 (closed, kept), 0.6 (new run).
+  acc::LastRun run;
+  run.reset(1);
+  CellUpdate u;
+  for (double con : {0.2, 0.4, 0.0}) {
+    u.con = con;
+    run.observe(std::span<const CellUpdate>(&u, 1));
+  }
+  EXPECT_DOUBLE_EQ(run.mean(0), 0.3);
+  u.con = 0.6;
+  run.observe(std::span<const CellUpdate>(&u, 1));
+  EXPECT_DOUBLE_EQ(run.mean(0), 0.6);
+
+  // AtLeastCounts, levels 1.0 and 0.5 (any order): Con 0.5, 1.0, 0.2.
+  acc::AtLeastCounts at;
+  const std::vector<double> levels = {1.0, 0.5};
+  at.reset(2, levels);
+  std::vector<CellUpdate> us(3);
+  us[0].con = 0.5;
+  us[1].con = 1.0;
+  us[2].con = 0.2;
+  for (auto& x : us) x.cell = 1;
+  at.observe(us);
+  EXPECT_EQ(at.updates(1), 3U);
+  EXPECT_EQ(at.at_least(1, 0), 1U);  // Con ≥ 1.0
+  EXPECT_EQ(at.at_least(1, 1), 2U);  // Con ≥ 0.5
+  EXPECT_EQ(at.updates(0), 0U);
+}
+
+}  // namespace
+}  // namespace dsc
