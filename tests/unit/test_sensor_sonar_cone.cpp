@@ -111,6 +111,31 @@ TEST(SonarConeMass, BookVectors) {
   EXPECT_NEAR(dsc::raster::murphy_mass(p, 10.0, 8.0, 0.0, true).e, 0.6, 1e-12);
 }
 
+TEST(SonarConeMass, KernelEqualsReferenceFormula) {
+  // The plugin's hot-loop mass function (MurphyKernel: inverses of R and β
+  // precomputed) gives the book vectors and agrees with murphy_mass to
+  // rounding over a grid of (s, r, α) inside the cone, echo and no echo.
+  const dsc::raster::MurphyParams p;
+  const dsc::raster::MurphyKernel k(p);
+  EXPECT_NEAR(k(6.0, 3.5, 0.0, false).e, 0.825, 1e-12);
+  EXPECT_NEAR(k(6.0, 6.0, 5.0 * kDeg, false).o, 0.98 * (0.4 + 10.0 / 15.0) / 2.0, 1e-12);
+  int checked = 0;
+  for (double s = 0.25; s < 10.0; s += 0.75) {
+    for (double r = 0.0; r <= 10.0; r += 0.125) {
+      for (double a = 0.0; a <= 15.0 * kDeg; a += 0.9 * kDeg) {
+        for (bool no_echo : {false, true}) {
+          const auto want = dsc::raster::murphy_mass(p, s, r, a, no_echo);
+          const auto got = k(s, r, a, no_echo);
+          ASSERT_NEAR(got.o, want.o, 1e-14);
+          ASSERT_NEAR(got.e, want.e, 1e-14);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 10000);
+}
+
 TEST(SonarConeRasterize, BookVectorsThroughPlugin) {
   auto model = make_sonar();
   // 0.5 m cells, origin (−15, −15): centres at −14.75 + 0.5·i, so the
