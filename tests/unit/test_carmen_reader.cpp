@@ -264,3 +264,50 @@ TEST(CarmenRealLogs, CorrectedScansAppearInRawLog) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CarmenTest, PairedSourceAlignsCorrectedPoses) {
+  // Raw log: three scans posed by odometry; corrected log: scans 1 and 3
+  // (ranges printed with 2 decimals), in another frame rotated by 90° and
+  // shifted. The first match (raw scan 1) defines T = raw₀ ∘ corrected₀⁻¹:
+  // raw₀ = (10, 0, 0), corrected₀ = (0, 0, π/2) → T maps corrected
+  // (0, 1, π/2) to (10 + 1, 0, 0): corrected moves +y, raw frame +x.
+  const std::string raw =
+      "FLASER 3 1.004 2.0 3.0 10 0 0 10 0 0 1 h 1\n"
+      "FLASER 3 5.0 5.0 5.0 10.5 0 0 10.5 0 0 2 h 2\n"
+      "FLASER 3 1.5 2.5 3.5 10.9 0.2 0 10.9 0.2 0 3 h 3\n";
+  const std::string cor =
+      "FLASER 3 1.00 2.00 3.00 0 0 1.5707963267948966 0 0 1.5707963267948966 1 h 1\n"
+      "FLASER 3 1.50 2.50 3.50 0 1 1.5707963267948966 0 1 1.5707963267948966 3 h 3\n";
+  dsc::CarmenPairedSource p(write("raw.log", raw), write("cor.log", cor));
+  EXPECT_EQ(p.matched(), 2U);
+  EXPECT_EQ(p.unmatched(), 0U);
+  ASSERT_EQ(p.scans().size(), 3U);
+  ASSERT_TRUE(p.scans()[0].robot_true.has_value());
+  EXPECT_NEAR(p.scans()[0].robot_true->x, 10.0, 1e-12);
+  EXPECT_FALSE(p.scans()[1].robot_true.has_value());
+  ASSERT_TRUE(p.scans()[2].robot_true.has_value());
+  EXPECT_NEAR(p.scans()[2].robot_true->x, 11.0, 1e-12);
+  EXPECT_NEAR(p.scans()[2].robot_true->y, 0.0, 1e-12);
+  EXPECT_NEAR(p.scans()[2].robot_true->theta, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(p.scans()[2].robot.x, 10.9);  // mapping still uses raw odometry
+  // drift: |(11, 0) − (10.9, 0.2)| = √(0.01 + 0.04) = 0.2236
+  EXPECT_NEAR(p.max_drift_m(), std::sqrt(0.05), 1e-9);
+}
+
+TEST(CarmenRealLogs, CsailRawPairedWithCorrected) {
+  const fs::path data = DSC_SHARED_DATA_DIR;
+  if (!fs::exists(data / "mit-csail")) GTEST_SKIP() << "no shared data at " << data;
+  dsc::CarmenPairedSource p(data / "mit-csail/mit-csail.clf",
+                            data / "mit-csail/csail-corrected.log.gz");
+  // README: all 406 corrected scans appear in the raw log; after aligning
+  // the first pose the raw odometry drifts up to about 23 m.
+  EXPECT_EQ(p.matched(), 406U);
+  EXPECT_EQ(p.unmatched(), 0U);
+  EXPECT_EQ(p.scans().size(), 1988U);
+  EXPECT_GT(p.max_drift_m(), 18.0);
+  EXPECT_LT(p.max_drift_m(), 28.0);
+}
+
+}  // namespace

@@ -92,4 +92,48 @@ class CarmenReader final : public ScanSource {
   std::size_t cursor_ = 0;
 };
 
+// A raw-odometry log paired with a SLAM-corrected log of the same run (e.g.
+// mit-csail.clf and csail-corrected.log.gz, where the corrected file keeps a
+// subset of the raw scans): every scan of the raw log, posed by its raw
+// odometry (Scan::robot), and — for the scans that also appear in the
+// corrected log — the corrected pose as Scan::robot_true, expressed in the
+// raw log's frame. Scans are matched by their ranges, never by timestamp: a
+// corrected scan matches the next raw scan (in file order, after the
+// previous match) whose ranges all agree within `range_tolerance_m` (the
+// corrected files print 2 decimals). The frames are aligned on the first
+// match: robot_true = T ∘ corrected with T = raw₀ ∘ corrected₀⁻¹.
+struct CarmenPairOptions {
+  CarmenOptions raw;        // how to read the raw log
+  CarmenOptions corrected;  // how to read the corrected log
+  double range_tolerance_m = 0.011;
+};
+
+class CarmenPairedSource final : public ScanSource {
+ public:
+  CarmenPairedSource(const std::filesystem::path& raw, const std::filesystem::path& corrected,
+                     const CarmenPairOptions& options = {});
+  ~CarmenPairedSource() override;
+
+  [[nodiscard]] const std::vector<Device>& devices() const override { return devices_; }
+  bool next(Scan& out) override;
+  [[nodiscard]] std::string description() const override { return description_; }
+
+  [[nodiscard]] const std::vector<Scan>& scans() const noexcept { return scans_; }
+  void rewind() noexcept { cursor_ = 0; }
+  // Corrected scans matched / not found in the raw log.
+  [[nodiscard]] std::size_t matched() const noexcept { return matched_; }
+  [[nodiscard]] std::size_t unmatched() const noexcept { return unmatched_; }
+  // The largest distance between the raw and the aligned corrected position.
+  [[nodiscard]] double max_drift_m() const noexcept { return max_drift_; }
+
+ private:
+  std::string description_;
+  std::vector<Device> devices_;
+  std::vector<Scan> scans_;
+  std::size_t matched_ = 0;
+  std::size_t unmatched_ = 0;
+  double max_drift_ = 0.0;
+  std::size_t cursor_ = 0;
+};
+
 }  // namespace dsc
