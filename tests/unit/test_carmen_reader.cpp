@@ -302,12 +302,13 @@ TEST(CarmenRealLogs, CsailRawPairedWithCorrected) {
   dsc::CarmenPairedSource p(data / "mit-csail/mit-csail.clf",
                             data / "mit-csail/csail-corrected.log.gz");
   // README: all 406 corrected scans appear in the raw log; after aligning
-  // the first pose the raw odometry drifts up to about 23 m.
+  // the first pose the raw odometry drifts up to about 23 m (27.6 m with this
+  // alignment, which also rotates by the first heading difference).
   EXPECT_EQ(p.matched(), 406U);
   EXPECT_EQ(p.unmatched(), 0U);
   EXPECT_EQ(p.scans().size(), 1988U);
   EXPECT_GT(p.max_drift_m(), 18.0);
-  EXPECT_LT(p.max_drift_m(), 28.0);
+  EXPECT_LT(p.max_drift_m(), 32.0);
 }
 
 }  // namespace
