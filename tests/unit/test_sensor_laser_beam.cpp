@@ -303,6 +303,18 @@ TEST(LaserBeam, ConeModeEachCellOnceAndCoversWalk) {
   }
 }
 
+TEST(LaserBeam, NonFinitePoseGivesNothing) {
+  auto model = make_laser({{"cone_half_angle", 1.0}});
+  const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  std::vector<dsc::CellEvidence> ev;
+  const double nan = std::nan("");
+  model->rasterize(beam(nan, 0.35, 0.0, 1.0), ev);
+  model->rasterize(beam(0.05, 0.35, nan, 1.0), ev);
+  model->rasterize(beam(0.05, 0.35, 0.0, nan), ev);
+  EXPECT_TRUE(ev.empty());
+}
+
 TEST(LaserBeam, TraitsFromParameters) {
   auto model = make_laser({{"angular_resolution", 1.0}, {"update_rate", 4.7}});
   const dsc::SensorTraits t = model->traits();

@@ -119,6 +119,7 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
   const double rho = s.radius;
   const double beta = s.half_angle;
   if (!(rho >= 0.0) || !(beta >= 0.0) || !std::isfinite(rho)) return;
+  if (!std::isfinite(s.apex.x) || !std::isfinite(s.apex.y) || !std::isfinite(s.axis)) return;
   const double res = g.resolution();
   const Point2 o = g.origin();
   const SectorTest test(s);
@@ -223,6 +224,9 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
 template <class F>
 void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double t_end, F&& f) {
   if (!(t_end > 0.0) || !std::isfinite(t_end)) return;
+  if (!std::isfinite(p0.x) || !std::isfinite(p0.y) || !std::isfinite(ux) || !std::isfinite(uy)) {
+    return;
+  }
   const double res = g.resolution();
   const Point2 o = g.origin();
   const double gx1 = o.x + g.width() * res;
