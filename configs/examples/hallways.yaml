@@ -25,7 +25,7 @@ sensors:
   - name: laser         # reads the simulator's device "laser" (SICK, 361 beams)
     plugin: laser_beam
     params:
-      max_range: 8.0      # SICK 8 m mode
+      max_range: 8.0      # SICK 8 m mode (the simulator is set to it in runs below)
       max_used_range: 8.0
       angular_resolution: 0.5
       update_rate: 5.0
@@ -33,9 +33,15 @@ sensors:
 indicators: all         # every indicator plugin found, default sweeps (Table 1)
 
 runs:
-  - {name: narrow, world: ../worlds/narrow.yaml, seeds: [1, 2, 3, 4, 5]}
-  - {name: wide, world: ../worlds/wide.yaml, seeds: [1, 2, 3, 4, 5]}
-  - {name: window, world: ../worlds/window.yaml, seeds: [1, 2, 3, 4, 5]}
+  # The simulated SICK runs in its 8 m mode (mm range resolution), as the
+  # laser_beam model above assumes; everything else at the simulator's
+  # defaults (docs/simulator.md).
+  - name: narrow
+    world: ../worlds/narrow.yaml
+    seeds: [1, 2, 3, 4, 5]
+    sim: &sick_8m_mode {laser: {max_range_m: 8.0, quantum_m: 0.001}}
+  - {name: wide, world: ../worlds/wide.yaml, seeds: [1, 2, 3, 4, 5], sim: *sick_8m_mode}
+  - {name: window, world: ../worlds/window.yaml, seeds: [1, 2, 3, 4, 5], sim: *sick_8m_mode}
 
 sampling:
   first_m: 1.0          # first sample after 1 m of travel

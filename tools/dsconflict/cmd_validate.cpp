@@ -5,6 +5,8 @@
 #include "commands.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
+#include "dsc/experiment.hpp"
+#include "sources.hpp"
 
 namespace dsc::cli {
 
@@ -35,12 +37,15 @@ void add_validate_command(CLI::App& app) {
       if (r.truth) check_exists(*r.truth, r.where, "truth map");
       if (r.rig) check_exists(*r.rig, r.where, "rig");
     }
+    // Open every source once, as a run would: this reads the logs and world
+    // files (and simulator options) and checks each sensor has its device.
+    const std::vector<RunJob> jobs = plan_runs(config, make_run_inputs(config));
     std::size_t points = 0;
     for (const auto& i : plugins.indicators) points += i.point_count();
-    fmt::print("{}: ok — {} sensor{}, {} indicator{} ({} parameter points), {} run entr{}\n",
-               *file, config.sensors.size(), config.sensors.size() == 1 ? "" : "s",
+    fmt::print("{}: ok — {} sensor{}, {} indicator{} ({} parameter points), {} run{}\n", *file,
+               config.sensors.size(), config.sensors.size() == 1 ? "" : "s",
                plugins.indicators.size(), plugins.indicators.size() == 1 ? "" : "s", points,
-               config.runs.size(), config.runs.size() == 1 ? "y" : "ies");
+               jobs.size(), jobs.size() == 1 ? "" : "s");
   });
 }
 

@@ -87,7 +87,8 @@ RunInputs make_run_inputs(const Config& /*config*/) {
   RunInputs in;
   in.open_source = [](const RunConfig& entry, std::uint64_t seed) -> std::unique_ptr<ScanSource> {
     if (entry.kind == RunConfig::Kind::kWorld) {
-      return sim::make_source(sim::load_world(entry.path), sim::SimOptions{}, seed);
+      const sim::SimOptions options = entry.sim ? sim::read_sim_options(*entry.sim) : sim::SimOptions{};
+      return sim::make_source(sim::load_world(entry.path), options, seed);
     }
     return open_log(entry);
   };

@@ -73,6 +73,9 @@ struct RunConfig {
   bool fuse = false;  // false: one run per sensor; true: all sensors into one grid
   std::optional<double> max_distance_m;        // stop after this much travel
   std::optional<long long> max_scans;          // stop after this many scans
+  // Worlds: simulator options as YAML (read by the simulator, which checks
+  // them strictly: docs/simulator.md). Absent = the simulator's defaults.
+  std::optional<yaml::Value> sim;
 };
 
 struct Config {

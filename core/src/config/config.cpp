@@ -170,6 +170,7 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
         } else {
           r.seeds.push_back(1);
         }
+        r.sim = rm.optional("sim");
       }
       r.name = rm.get_string("name", r.path.stem().string());
       if (auto t = rm.optional("truth")) r.truth = resolve_path(*t, dir, c.data_dir);
