@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -266,6 +267,57 @@ TEST(CarmenRealLogs, CorrectedScansAppearInRawLog) {
 }  // namespace
 
 namespace {
+
+TEST_F(CarmenTest, MutatedInputOnlyEverThrowsDataError) {
+  // 400 mutations (fixed seed) of a valid log with every message family —
+  // truncation, deleted or duplicated words, replaced characters — must
+  // either load or throw dsc::DataError, nothing else (and never crash).
+  const std::string base =
+      "PARAM robot_frontlaser_offset 0.25 1 h 1\n"
+      "ODOM 10 20 0.5 0 0 0 7 h 7\n"
+      "FLASER 3 1.00 2.50 81.91 1.0 2.0 0.5 0.9 1.9 0.4 100.5 host 0.1\n"
+      "ROBOTLASER1 0 -1.0 2.0 1.0 50.0 0.01 0 3 1.0 2.0 3.0 0 5 6 0.1 4.9 6 0.1 0 0 0 0 0 7 h 7\n"
+      "RAWLASER3 0 -0.5 1.0 0.5 8.0 0.01 0 3 1.5 2.5 3.5 1 9 7 h 7\n"
+      "RLASER 2 1.0 2.0 0 0 3.14 0 0 0 1 h 1\n";
+  std::mt19937 rng(2024);
+  const std::string junk = " \t\n-+.eE0123456789naif#xX";
+  int loaded = 0;
+  int rejected = 0;
+  for (int i = 0; i < 400; ++i) {
+    std::string t = base;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits && !t.empty(); ++e) {
+      const std::size_t at = rng() % t.size();
+      switch (rng() % 4) {
+        case 0:
+          t.resize(at);
+          break;
+        case 1:
+          t[at] = junk[rng() % junk.size()];
+          break;
+        case 2:
+          t.erase(at, 1 + rng() % 6);
+          break;
+        default: {
+          // Built with append(): GCC 12's -Wrestrict misfires on insert().
+          std::string u;
+          u.append(t, 0, at + 1).append(t, at, 1 + rng() % 6).append(t, at + 1);
+          t.swap(u);
+        }
+      }
+    }
+    const fs::path p = write(std::string("m").append(std::to_string(i)).append(".log"), t);
+    try {
+      dsc::CarmenReader r(p);
+      ++loaded;
+    } catch (const dsc::DataError& e) {
+      ++rejected;
+      EXPECT_EQ(std::string(e.what()).rfind(p.string(), 0), 0U) << e.what();
+    }
+  }
+  EXPECT_GT(loaded, 0);
+  EXPECT_GT(rejected, 0);
+}
 
 TEST_F(CarmenTest, PairedSourceAlignsCorrectedPoses) {
   // Raw log: three scans posed by odometry; corrected log: scans 1 and 3
