@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "dsc/error.hpp"
@@ -116,6 +117,25 @@ TEST(GridGeometry, NegativeCoordinatesFloorNotTruncate) {
   // (−0.3 + 2)/0.5 = 3.4 → 3.
   EXPECT_EQ(g.cell_of(Point2{-1.2, -0.3}), (CellCoord{2, 3}));
   EXPECT_EQ(*g.index_of(Point2{-1.2, -0.3}), 32U);
+}
+
+TEST(GridGeometry, FarAwayAndNanPointsAreOutsideWithoutUndefinedBehaviour) {
+  // 1e300 m is ~2e300 cells away: floor() of that does not fit an int, and
+  // converting it is undefined behaviour (x86 happens to give INT_MIN; GCC's
+  // -fsanitize=float-cast-overflow flags it); NaN likewise. cell_of maps
+  // both to INT_MIN explicitly, so they are simply outside the grid.
+  const GridGeometry g = small();
+  const double nan = std::nan("");
+  for (const Point2 p : {Point2{1e300, 0.0}, Point2{-1e300, 0.0}, Point2{0.0, 1e300},
+                         Point2{nan, 0.0}, Point2{0.0, nan}, Point2{INFINITY, -INFINITY}}) {
+    EXPECT_FALSE(g.contains(g.cell_of(p)));
+    EXPECT_FALSE(g.index_of(p).has_value());
+  }
+  EXPECT_EQ(g.cell_of(Point2{nan, 0.0}).x, std::numeric_limits<int>::min());
+  EXPECT_EQ(g.cell_of(Point2{nan, 0.0}).y, 4);  // the other axis is unaffected
+  // Large but representable cell numbers are kept exactly: 1e8 m is
+  // (1e8 + 2.5)/0.5 = 200000005 cells from the corner.
+  EXPECT_EQ(g.cell_of(Point2{1e8, 0.0}).x, 200000005);
 }
 
 TEST(GridGeometry, ContainsChecksAllFourSides) {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 namespace dsc {
@@ -70,10 +71,12 @@ class GridGeometry {
   }
 
   // The cell that contains world point p (cells are half-open [lo, hi)), which
-  // may lie outside the grid: check with contains().
+  // may lie outside the grid: check with contains(). A coordinate whose cell
+  // number does not fit an int (|x| beyond ~2·10^9 cells) or is NaN gives
+  // INT_MIN, which is outside every grid (converting it would be undefined).
   [[nodiscard]] CellCoord cell_of(Point2 p) const noexcept {
-    return CellCoord{static_cast<int>(std::floor((p.x - origin_.x) / resolution_)),
-                     static_cast<int>(std::floor((p.y - origin_.y) / resolution_))};
+    return CellCoord{to_cell(std::floor((p.x - origin_.x) / resolution_)),
+                     to_cell(std::floor((p.y - origin_.y) / resolution_))};
   }
   // The cell containing p, or nothing if p is outside the grid.
   [[nodiscard]] std::optional<std::uint32_t> index_of(Point2 p) const noexcept {
@@ -89,6 +92,12 @@ class GridGeometry {
   friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
 
  private:
+  static int to_cell(double f) noexcept {
+    constexpr double kLo = static_cast<double>(std::numeric_limits<int>::min());
+    constexpr double kHi = static_cast<double>(std::numeric_limits<int>::max());
+    return f >= kLo && f <= kHi ? static_cast<int>(f) : std::numeric_limits<int>::min();
+  }
+
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 1.0;
