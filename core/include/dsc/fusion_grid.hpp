@@ -12,10 +12,14 @@
 
 namespace dsc {
 
-struct CellState {
+// One cache line per cell: the two states are 64 bytes, and without the
+// alignment the vector's storage (malloc: 16-byte aligned) put every cell
+// across two cache lines.
+struct alignas(64) CellState {
   Mass shafer;  // normalized, m∅ = 0
   Mass smets;   // unnormalized; normalize(smets) == shafer
 };
+static_assert(sizeof(CellState) == 64, "CellState is meant to fill one cache line");
 
 class FusionGrid {
  public:
