@@ -11,6 +11,7 @@ function(dsc_add_plugin)
   endif()
   set(target dsc_${ARG_NAME})
   add_library(${target} MODULE ${ARG_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY DSC_PLUGIN_TARGETS ${target})
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME "dsc_${ARG_NAME}"
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(TARGET dsconflict_core)

@@ -8,8 +8,10 @@ function(dsc_target_flags target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(DSC_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined
-                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # float-cast-overflow is not part of GCC's -fsanitize=undefined.
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow
+                           -fno-sanitize-recover=undefined,float-cast-overflow
+                           -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow)
   endif()
 endfunction()

@@ -11,6 +11,7 @@ foreach(src ${DSC_INTEGRATION_TESTS})
     DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   dsc_target_flags(${target})
-  add_dependencies(${target} dsconflict)
+  get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)
+  add_dependencies(${target} dsconflict ${DSC_ALL_PLUGIN_TARGETS})
   gtest_discover_tests(${target} PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 endforeach()

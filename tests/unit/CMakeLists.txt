@@ -21,10 +21,13 @@ foreach(src ${DSC_UNIT_TESTS})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# Simulator tests (tools/sim) also link the simulator library.
+# Simulator tests (tools/sim) also link the simulator library; every test
+# may load the built plugins (and the registry fixtures), so it depends on them.
+get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)
 foreach(src ${DSC_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   if(name MATCHES "^test_sim_")
     target_link_libraries(${name} PRIVATE dsconflict_sim)
   endif()
+  add_dependencies(${name} ${DSC_ALL_PLUGIN_TARGETS})
 endforeach()
