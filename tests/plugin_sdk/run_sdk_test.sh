@@ -1,12 +1,13 @@
 #!/bin/sh
 # Plugin SDK round trip; see CMakeLists.txt beside this file.
-# usage: run_sdk_test.sh BUILD_DIR WORK_DIR CHECK_SOURCE_DIR CMAKE CXX
+# usage: run_sdk_test.sh BUILD_DIR WORK_DIR CHECK_SOURCE_DIR CMAKE CXX SOURCE_DIR
 set -eu
 build=$1
 work=$2
 check_src=$3
 cmake=$4
 cxx=$5
+source_dir=$6
 prefix=$work/prefix
 plugin=sdk_probe
 
@@ -50,6 +51,31 @@ step "run it from a program built against the installed package"
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix"
 "$cmake" --build "$work/check"
 "$work/check/check_plugin" "$so" "$plugin"
+
+step "dsconflict run with the plugin from the config's plugin_paths"
+cat > "$work/sdk_run.yaml" <<YAML
+version: 1
+name: sdk_run
+plugin_paths: [$plugin/build]
+sensors:
+  - name: laser
+    plugin: laser_beam
+    params: {max_range: 8.0, angular_resolution: 0.5, update_rate: 5.0}
+indicators:
+  - plugin: $plugin
+    params: {threshold: [0.1, 0.5]}
+  - plugin: total
+    params: {threshold: 0.25}
+runs:
+  - {name: narrow, world: $source_dir/configs/worlds/narrow.yaml, seeds: [1], max_distance_m: 2.0}
+sampling: {first_m: 1.0, every_m: 0.5, count: 3}
+output: {dir: results, images: false, maps: false}
+YAML
+env -u DSC_PLUGIN_PATH "$dsconflict" run "$work/sdk_run.yaml" --out "$work/results" -q -j 1
+samples=$work/results/samples.csv
+[ -f "$samples" ] || fail "no $samples"
+grep -q ",$plugin,threshold=0.1," "$samples" || { cat "$samples"; fail "no samples of $plugin"; }
+grep -q ",$plugin,threshold=0.5," "$samples" || { cat "$samples"; fail "no samples of $plugin"; }
 
 step "install it into the prefix: found with no DSC_PLUGIN_PATH"
 "$cmake" --install "$work/$plugin/build" --prefix "$prefix"
