@@ -18,6 +18,7 @@
 //    r ≤ end of the walk, gets evidence by its centre distance: occupied if
 //    |r − s| ≤ max(tolerance, resolution/2), else empty. A cell in both sets
 //    is taken from the cone, so each cell still gets one piece of evidence.
+//  * A mass of 0 makes that evidence vacuous; vacuous cells are not listed.
 #include <algorithm>
 #include <cmath>
 #include <dsc/plugin.hpp>
@@ -102,9 +103,10 @@ class LaserBeam final : public SensorModel {
       raster::walk_segment(geometry_, p, ux, uy, t_end,
                            [&](std::uint32_t cell, double /*t_in*/, double t_out) {
                              if (hit && t_out >= occupied_from) {
-                               out.push_back(CellEvidence{cell, occupied_, 0.0F});
+                               if (occupied_ > 0.0F)
+                                 out.push_back(CellEvidence{cell, occupied_, 0.0F});
                              } else {
-                               out.push_back(CellEvidence{cell, 0.0F, empty_});
+                               if (empty_ > 0.0F) out.push_back(CellEvidence{cell, 0.0F, empty_});
                              }
                            });
       return;
@@ -121,9 +123,9 @@ class LaserBeam final : public SensorModel {
     const double cone_occupied_from = s - band;
     raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double) {
       if (hit && r >= cone_occupied_from) {
-        out.push_back(CellEvidence{cell, occupied_, 0.0F});
+        if (occupied_ > 0.0F) out.push_back(CellEvidence{cell, occupied_, 0.0F});
       } else {
-        out.push_back(CellEvidence{cell, 0.0F, empty_});
+        if (empty_ > 0.0F) out.push_back(CellEvidence{cell, 0.0F, empty_});
       }
     });
     const raster::SectorTest test(sector);
@@ -134,9 +136,9 @@ class LaserBeam final : public SensorModel {
       double alpha = 0.0;
       if (test.test_cell(g, c.x, c.y, r, alpha)) return;  // already given by the cone
       if (hit && t_out >= occupied_from) {
-        out.push_back(CellEvidence{cell, occupied_, 0.0F});
+        if (occupied_ > 0.0F) out.push_back(CellEvidence{cell, occupied_, 0.0F});
       } else {
-        out.push_back(CellEvidence{cell, 0.0F, empty_});
+        if (empty_ > 0.0F) out.push_back(CellEvidence{cell, 0.0F, empty_});
       }
     });
   }

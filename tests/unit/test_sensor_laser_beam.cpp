@@ -224,6 +224,18 @@ TEST(LaserBeam, RandomBeamsHitCellAndWalk) {
   }
 }
 
+TEST(LaserBeam, ZeroMassIsNotListed) {
+  // empty_mass 0: the 10 crossed cells would get vacuous evidence and are
+  // left out; only the hit cell (10, 3) remains (cf. AxisAlignedHitByHand).
+  auto model = make_laser({{"empty_mass", 0.0}});
+  const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].cell, g.index({10, 3}));
+}
+
 TEST(LaserBeam, NoEchoAndMaxUsedRange) {
   // max_used_range 2.0: a no-echo beam (flag, or range ≥ max_range 80) from
   // x = 0.05 along +x gives empty evidence for t ∈ [0, 2], x ∈ [0.05, 2.05]:
