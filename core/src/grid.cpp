@@ -23,7 +23,12 @@ GridGeometry GridGeometry::centred(double size_m, double resolution, Point2 cent
   }
   // Round up to whole cells, tolerating size_m being an exact multiple that
   // floating point puts a hair above it.
-  const int n = static_cast<int>(std::ceil(size_m / resolution - 1e-9));
+  const double cells = std::ceil(size_m / resolution - 1e-9);
+  if (!(cells <= 65536.0)) {
+    throw Error("grid of " + std::to_string(size_m) + " m at " + std::to_string(resolution) +
+                " m per cell has more than 65536 cells per side");
+  }
+  const int n = static_cast<int>(cells);
   const double half = 0.5 * n * resolution;
   return GridGeometry(n, n, resolution, Point2{centre.x - half, centre.y - half});
 }

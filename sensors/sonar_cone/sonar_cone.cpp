@@ -6,7 +6,7 @@
 // around the beam axis, with the masses of dsc::raster::murphy_mass:
 // Region II (r < s − tolerance) empty, Region I (|r − s| ≤ tolerance)
 // occupied, nothing beyond. A reading at or beyond R, or flagged no_echo,
-// gives Region II over the whole cone (`no_echo: free`) or nothing
+// gives Region II over the cone out to min(R, range) (`no_echo: free`) or nothing
 // (`no_echo: ignore`). Every cell is visited once per reading.
 #include <cmath>
 #include <dsc/plugin.hpp>
@@ -76,7 +76,10 @@ class SonarCone final : public SensorModel {
     sector.apex = Point2{reading.pose.x, reading.pose.y};
     sector.axis = reading.pose.theta + reading.bearing;
     sector.half_angle = model_.half_angle;
-    sector.radius = no_echo ? model_.max_range : std::min(model_.max_range, s + model_.tolerance);
+    // No echo: the cone is known empty out to the range the device reported
+    // (its maximum) or R, whichever is shorter — never past what it can see.
+    sector.radius = no_echo ? std::min(model_.max_range, s)
+                            : std::min(model_.max_range, s + model_.tolerance);
     const raster::MurphyKernel mass_of(model_);
     raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double alpha) {
       const raster::OccEmpty mass = mass_of(s, r, alpha, no_echo);

@@ -224,6 +224,16 @@ TEST_F(ResolveTest, UnknownPluginListsWhatWasFoundAndWhere) {
   EXPECT_NE(msg.find(DSC_TEST_PLUGIN_DIR), std::string::npos) << msg;
 }
 
+TEST_F(ResolveTest, ConstructorChecksAreReportedAtTheConfigLocation) {
+  // connectivity 6 is inside the schema's integer range [4, 8] but the area
+  // plugin accepts only 4 or 8; the plugin use starts at line 4, column 14.
+  const std::string msg =
+      resolve_error("indicators: [{plugin: area, params: {connectivity: 6}}]\n");
+  EXPECT_NE(msg.find("x.yaml:4:14: plugin 'area' refuses its parameters:"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("connectivity must be 4 or 8, got 6"), std::string::npos) << msg;
+}
+
 TEST_F(ResolveTest, DefaultPointIsTheSchemaDefault) {
   const dsc::ResolvedPlugins r = resolve("indicators: [{plugin: total}]\n");
   // total's schema default is its first sweep value, 0.25.

@@ -62,7 +62,9 @@ std::map<std::uint32_t, Expected> brute_force(const dsc::GridGeometry& g, const 
   std::map<std::uint32_t, Expected> out;
   const double s = rd.range;
   const double axis = rd.pose.theta + rd.bearing;
-  const double limit = no_echo ? R : std::min(R, s + tol);
+  // No echo: empty out to the reported range (the device's maximum) or R,
+  // whichever is shorter.
+  const double limit = no_echo ? std::min(R, s) : std::min(R, s + tol);
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {
       const dsc::Point2 c = g.center({x, y});
@@ -285,10 +287,14 @@ TEST(SonarConeRasterize, NoEchoFreeOrIgnored) {
   for (const auto& e : ev) EXPECT_EQ(e.o, 0.0F);
   const auto want = brute_force(g, reading_at(0.0, 0.0, 0.0, 6.5), 6.5, 15 * kDeg, 0.5, 0.98, true);
   EXPECT_EQ(ev.size(), want.size());
-  // The flag alone has the same effect for a short range.
+  // The flag alone makes a no-echo reading of a shorter range (a device whose
+  // maximum, 2 m here, is below R): empty evidence out to 2 m only.
   std::vector<dsc::CellEvidence> ev2;
   free_model->rasterize(reading_at(0.0, 0.0, 0.0, 2.0, true), ev2);
-  EXPECT_EQ(ev2.size(), ev.size());
+  for (const auto& e : ev2) EXPECT_EQ(e.o, 0.0F);
+  EXPECT_EQ(ev2.size(),
+            brute_force(g, reading_at(0.0, 0.0, 0.0, 2.0), 6.5, 15 * kDeg, 0.5, 0.98, true).size());
+  EXPECT_LT(ev2.size(), ev.size() / 5);  // (2/6.5)² of the cone's area
 
   auto ignore_model = make_sonar({{"max_range", 6.5}, {"no_echo", 1.0}});
   ignore_model->bind(g);

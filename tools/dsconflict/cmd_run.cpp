@@ -62,13 +62,27 @@ void run(const RunArgs& args) {
   const RunInputs inputs = make_run_inputs(config);
   const std::vector<RunJob> jobs = plan_runs(config, inputs);
 
-  const fs::path final_dir = fs::absolute(config.output.dir).lexically_normal();
+  // The result folder. An existing one is replaced only if it holds earlier
+  // results (a manifest.json): anything else at that path is the user's.
+  fs::path final_dir = fs::absolute(config.output.dir).lexically_normal();
+  if (final_dir.filename().empty()) final_dir = final_dir.parent_path();  // "dir/"
+  const Location out_where{final_dir.string()};
+  std::error_code ec;
+  const bool exists = fs::exists(final_dir, ec);
+  const bool is_dir = exists && fs::is_directory(final_dir, ec);
+  if (exists && (!is_dir || (!fs::exists(final_dir / "manifest.json", ec) &&
+                             !fs::is_empty(final_dir, ec)))) {
+    throw DataError(out_where, "exists and is not a dsconflict result folder (no manifest.json); "
+                               "refusing to replace it — choose another output folder");
+  }
   const fs::path parent = final_dir.parent_path();
-  fs::create_directories(parent);
   const std::string stem = final_dir.filename().string();
   const fs::path tmp = parent / ("." + stem + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
+  fs::create_directories(parent, ec);
+  if (ec) throw DataError(Location{parent.string()}, "cannot create folder: " + ec.message());
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) throw DataError(Location{tmp.string()}, "cannot create folder: " + ec.message());
   TempDir guard(tmp);
 
   std::size_t points = 0;
@@ -98,10 +112,17 @@ void run(const RunArgs& args) {
   // ones are complete.
   const fs::path old = parent / ("." + stem + ".old-" + std::to_string(::getpid()));
   const bool had_old = fs::exists(final_dir);
-  if (had_old) fs::rename(final_dir, old);
-  fs::rename(tmp, final_dir);
+  if (had_old) {
+    fs::rename(final_dir, old, ec);
+    if (ec) throw DataError(out_where, "cannot move the old results aside: " + ec.message());
+  }
+  fs::rename(tmp, final_dir, ec);
+  if (ec) {
+    if (had_old) fs::rename(old, final_dir);  // put the old results back
+    throw DataError(out_where, "cannot move the results into place: " + ec.message());
+  }
   guard.release();
-  if (had_old) fs::remove_all(old);
+  if (had_old) fs::remove_all(old, ec);
 
   if (!args.quiet) {
     std::ifstream summary(final_dir / "summary.md");

@@ -1,6 +1,8 @@
 // dsconflict — the command-line front end (DESIGN §8).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
 
 #include "commands.hpp"
 #include "dsc/error.hpp"
@@ -32,6 +34,14 @@ int main(int argc, char** argv) {
   } catch (const dsc::Error& e) {
     std::fprintf(stderr, "dsconflict: error: %s\n", e.what());
     return dsc::cli::kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file-system problem with a path the user gave (unwritable folder, …).
+    std::fprintf(stderr, "dsconflict: error: %s: %s\n", e.path1().string().c_str(),
+                 e.code().message().c_str());
+    return dsc::cli::kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "dsconflict: error: out of memory\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dsconflict: internal error: %s\n", e.what());
     return 1;

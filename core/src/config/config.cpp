@@ -328,6 +328,23 @@ ResolvedPlugin resolve_plugin_use(const PluginUse& use, const LoadedPlugin& plug
   return r;
 }
 
+namespace {
+
+// Constructs the plugin once with its fixed values, so that checks a plugin
+// makes in its constructor (beyond its schema) are reported by validate and
+// at the config's location, not in the middle of a run.
+void try_construct(const ResolvedPlugin& r, const Location& where) {
+  try {
+    if (r.plugin->create_indicator != nullptr) (void)r.plugin->create_indicator(r.fixed);
+    if (r.plugin->create_sensor != nullptr) (void)r.plugin->create_sensor(r.fixed);
+  } catch (const std::exception& e) {
+    throw ConfigError(where, "plugin '" + r.plugin->info->name + "' refuses its parameters: " +
+                                 e.what());
+  }
+}
+
+}  // namespace
+
 ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) {
   registry.scan(plugin_search_path(config.plugin_paths));
   ResolvedPlugins out;
@@ -340,6 +357,7 @@ ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) 
   };
   for (const SensorConfig& s : config.sensors) {
     out.sensors.push_back(resolve_plugin_use(s.model, find(s.model, PluginKind::kSensorModel)));
+    try_construct(out.sensors.back(), s.model.where);
   }
   if (config.all_indicators) {
     for (const LoadedPlugin* p : registry.plugins()) {
@@ -351,6 +369,7 @@ ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) 
   }
   for (const PluginUse& use : config.indicators) {
     out.indicators.push_back(resolve_plugin_use(use, find(use, PluginKind::kIndicator)));
+    try_construct(out.indicators.back(), use.where);
   }
   return out;
 }

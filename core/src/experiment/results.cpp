@@ -129,7 +129,14 @@ void write_results(const fs::path& dir, const Config& config, const ResolvedPlug
                   {"type", "debug"}
 #endif
     };
-    m["score"] = config.evaluation.score;
+    m["evaluation"] = {{"score", config.evaluation.score},
+                       {"error_threshold", config.evaluation.error_threshold
+                                               ? nlohmann::json(*config.evaluation.error_threshold)
+                                               : nlohmann::json("kmeans")},
+                       {"binarize", config.evaluation.binarize},
+                       {"binarize_level", config.evaluation.binarize_level},
+                       {"baddeley_c", config.evaluation.baddeley_c},
+                       {"baddeley_x", config.evaluation.baddeley_x}};
     m["sampling"] = {{"first_m", config.sampling.first_m},
                      {"every_m", config.sampling.every_m},
                      {"count", config.sampling.count}};

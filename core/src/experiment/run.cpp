@@ -184,8 +184,14 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     }
     models.push_back(std::move(model));
   }
-  std::size_t max_beams = 0;
-  for (const Device& d : devices) max_beams = std::max(max_beams, d.beams.size());
+  // The most updates one scan can make: beams × the cells one reading of its
+  // model can touch, over the devices this run reads.
+  std::size_t max_scan_updates = 0;
+  for (std::size_t d = 0; d < devices.size(); ++d) {
+    if (device_sensor[d] < 0) continue;
+    const SensorModel& m = *models[static_cast<std::size_t>(device_sensor[d])];
+    max_scan_updates = std::max(max_scan_updates, devices[d].beams.size() * m.max_cells_per_reading());
+  }
 
   std::vector<IndicatorState> indicators(plugins.indicators.size());
   for (std::size_t i = 0; i < indicators.size(); ++i) {
@@ -205,7 +211,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   std::vector<CellEvidence> evidence;
   evidence.reserve(max_cells);
   std::vector<CellUpdate> updates;
-  updates.reserve(max_cells * std::max<std::size_t>(max_beams, 1));
+  updates.reserve(max_scan_updates);
 
   const SamplingConfig& sampling = config.sampling;
   const auto sample_distance = [&](int j) { return sampling.first_m + j * sampling.every_m; };
