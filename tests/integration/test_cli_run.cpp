@@ -86,6 +86,30 @@ TEST(CliRun, RerunReplacesTheOldResults) {
   EXPECT_EQ(entries, 2U);  // small.yaml and out: no leftover temporary folders
 }
 
+TEST(CliRun, RefusesToReplaceAFolderThatIsNotAResultFolder) {
+  TempFolder t("run_refuse");
+  const fs::path cfg = t.write("small.yaml", config_text("out"));
+  fs::create_directories(t.path() / "mine");
+  t.write("mine/thesis.tex", "precious");
+  t.write("victim.txt", "precious");
+  for (const char* out : {"mine", "victim.txt"}) {
+    const auto r = run_cli("run --quiet --out " + std::string(out) + " '" + cfg.string() + "'",
+                           t.path());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("is not a dsconflict result folder"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(slurp(t.path() / "mine" / "thesis.tex"), "precious");
+  EXPECT_EQ(slurp(t.path() / "victim.txt"), "precious");
+}
+
+TEST(CliRun, OutputFolderWithATrailingSlash) {
+  TempFolder t("run_slash");
+  const fs::path cfg = t.write("small.yaml", config_text("out"));
+  const auto r = run_cli("run --quiet --out res/ '" + cfg.string() + "'", t.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(t.path() / "res" / "manifest.json"));
+}
+
 TEST(CliRun, InterruptLeavesNoResultFolder) {
   TempFolder t("run_interrupt");
   // Long enough to be interrupted: 80 seeds, one thread (about 0.1 s each).

@@ -55,6 +55,9 @@ void run_simulate(const SimulateArgs& a) {
   opt.laser.physics.max_range = a.laser_max_range;
   if (a.laser_max_range <= 8.0) opt.laser.quantum = 0.001;  // SICK mm mode
 
+  // The grid first: bad --grid-size/--resolution fail before anything is written.
+  const GridGeometry geometry = sim::default_geometry(world, a.grid_size, a.resolution);
+
   const fs::path dir = a.out;
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -63,21 +66,27 @@ void run_simulate(const SimulateArgs& a) {
   const std::string stem = world.name + "-s" + std::to_string(a.seed);
   const fs::path log_path = dir / (stem + ".dsclog");
   const fs::path log_tmp = dir / (stem + ".dsclog.tmp");
-  std::size_t scans = 0;
-  {
-    std::ofstream out(log_tmp, std::ios::binary);
-    if (!out) throw DataError(Location{log_tmp.string()}, "cannot create file");
-    scans = sim::write_log(world, opt, a.seed, out);
-    out.flush();
-    if (!out) throw DataError(Location{log_tmp.string()}, "cannot write file");
-  }
-
-  const LabelMap truth =
-      sim::truth_map(world, sim::default_geometry(world, a.grid_size, a.resolution));
   const fs::path tdir = dir / (".truth-" + stem + ".tmp");
-  fs::create_directories(tdir, ec);
-  write_map_server(truth, tdir / (world.name + "-truth.yaml"));
-  write_png(tdir / (world.name + "-truth.png"), render_truth(truth));
+  std::size_t scans = 0;
+  LabelMap truth;
+  try {
+    {
+      std::ofstream out(log_tmp, std::ios::binary);
+      if (!out) throw DataError(Location{log_tmp.string()}, "cannot create file");
+      scans = sim::write_log(world, opt, a.seed, out);
+      out.flush();
+      if (!out) throw DataError(Location{log_tmp.string()}, "cannot write file");
+    }
+    truth = sim::truth_map(world, geometry);
+    fs::create_directories(tdir, ec);
+    write_map_server(truth, tdir / (world.name + "-truth.yaml"));
+    write_png(tdir / (world.name + "-truth.png"), render_truth(truth));
+  } catch (...) {
+    // Leave nothing half-written behind.
+    fs::remove(log_tmp, ec);
+    fs::remove_all(tdir, ec);
+    throw;
+  }
   for (const char* ext : {".yaml", ".pgm", ".png"}) {
     const std::string name = world.name + "-truth" + ext;
     commit(tdir / name, dir / name);
@@ -100,9 +109,12 @@ void add_simulate_command(CLI::App& app) {
       ->required();
   cmd->add_option("--seed", args->seed, "Random seed of the run")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--grid-size", args->grid_size, "Truth map side (m)")->capture_default_str();
+  cmd->add_option("--grid-size", args->grid_size, "Truth map side (m)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10000.0));
   cmd->add_option("--resolution", args->resolution, "Truth map cell size (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 100.0));
   cmd->add_option("--odometry-translation", args->odom_trans,
                   "Odometry noise: σ of distance as a fraction of distance")
       ->capture_default_str();
