@@ -144,6 +144,45 @@ TEST(Conformance, AllElevenPluginsAreBuiltWithTable1Sweeps) {
   }
 }
 
+// Paper Table 1, row by row: each swept parameter's range and step.
+TEST(Conformance, SweepsAreTable1RangesAndSteps) {
+  struct Row {
+    const char* plugin;
+    const char* param;
+    double min, max, step;
+  };
+  const Row rows[] = {
+      {"area", "threshold", 0.25, 5.0, 0.25},
+      {"area", "size", 50, 250, 50},
+      {"average", "threshold", 0.025, 0.5, 0.025},
+      {"average_sequence", "threshold", 0.05, 1.0, 0.05},
+      {"frequency", "threshold", 0.05, 0.95, 0.05},
+      {"gambino", "threshold", 0.5, 10.0, 0.5},
+      {"increase_frequency", "threshold", 0.05, 0.95, 0.05},
+      {"increase_frequency", "magnitude", 0.5, 2.0, 0.5},
+      {"maximum_increase", "threshold", 0.1, 2.0, 0.1},
+      {"angular_resolution", "threshold", 0.025, 0.5, 0.025},
+      {"range_resolution", "threshold", 0.25, 5.0, 0.25},
+      {"update_rate", "threshold", 0.025, 0.5, 0.025},
+      {"total", "threshold", 0.25, 5.0, 0.25},
+  };
+  for (const Row& row : rows) {
+    SCOPED_TRACE(std::string(row.plugin) + "." + row.param);
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& p : test::plugin(row.plugin).info->schema.params) {
+      if (p.name == row.param) spec = &p;
+    }
+    ASSERT_NE(spec, nullptr);
+    EXPECT_TRUE(spec->swept);
+    EXPECT_DOUBLE_EQ(spec->sweep_min, row.min);
+    EXPECT_DOUBLE_EQ(spec->sweep_max, row.max);
+    EXPECT_DOUBLE_EQ(spec->sweep_step, row.step);
+    const std::vector<double> v = default_sweep(*spec);
+    EXPECT_DOUBLE_EQ(v.front(), row.min);
+    EXPECT_DOUBLE_EQ(v.back(), row.max);
+  }
+}
+
 TEST(Conformance, SchemasAreWellFormed) {
   for (const LoadedPlugin* p : indicator_plugins()) {
     SCOPED_TRACE(p->info->name);
