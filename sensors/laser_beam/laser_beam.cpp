@@ -100,13 +100,20 @@ class LaserBeam final : public SensorModel {
     const double t_end = hit ? s + tolerance_ : max_used_range_;
 
     if (!(cone_half_angle_ > 0.0)) {
+      // Copies of the masses and flags in locals: the closure then holds no
+      // reference that a store into `out` (floats) could alias, so they stay
+      // in registers along the walk.
+      const float occupied = occupied_;
+      const float empty = empty_;
+      const bool list_occupied = hit && occupied > 0.0F;
+      const bool list_empty = empty > 0.0F;
       raster::walk_segment(geometry_, p, ux, uy, t_end,
-                           [&](std::uint32_t cell, double /*t_in*/, double t_out) {
+                           [&out, hit, occupied_from, occupied, empty, list_occupied, list_empty](
+                               std::uint32_t cell, double /*t_in*/, double t_out) {
                              if (hit && t_out >= occupied_from) {
-                               if (occupied_ > 0.0F)
-                                 out.push_back(CellEvidence{cell, occupied_, 0.0F});
-                             } else {
-                               if (empty_ > 0.0F) out.push_back(CellEvidence{cell, 0.0F, empty_});
+                               if (list_occupied) out.push_back(CellEvidence{cell, occupied, 0.0F});
+                             } else if (list_empty) {
+                               out.push_back(CellEvidence{cell, 0.0F, empty});
                              }
                            });
       return;

@@ -221,8 +221,14 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
 // p0 + t·(ux, uy), t ∈ [0, t_end], crosses over a positive length, in order
 // of increasing t. (ux, uy) must be a unit vector, so t is a distance in
 // metres from p0. The segment is first clipped to the grid rectangle.
+//
+// Always inlined: f is called once per cell, and only when the walk is
+// inlined into its caller do f's captured state (an output cursor, masses,
+// flags) live in registers; called out of line, every capture is reloaded
+// through the closure pointer and an output cursor makes a store/reload
+// round trip through memory on every cell.
 template <class F>
-void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double t_end, F&& f) {
+[[gnu::always_inline]] inline void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double t_end, F&& f) {
   if (!(t_end > 0.0) || !std::isfinite(t_end)) return;
   if (!std::isfinite(p0.x) || !std::isfinite(p0.y) || !std::isfinite(ux) || !std::isfinite(uy)) {
     return;
@@ -265,43 +271,59 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
   const double inv_ux = step_x != 0 ? 1.0 / ux : 0.0;
   const double inv_uy = step_y != 0 ? 1.0 / uy : 0.0;
   // t at which the segment crosses the next vertical / horizontal cell line,
-  // recomputed from the cell index at each step (no accumulated rounding).
-  const auto next_x = [&](long c) {
-    if (step_x == 0) return inf;
-    return (o.x + static_cast<double>(step_x > 0 ? c + 1 : c) * res - p0.x) * inv_ux;
-  };
-  const auto next_y = [&](long c) {
-    if (step_y == 0) return inf;
-    return (o.y + static_cast<double>(step_y > 0 ? c + 1 : c) * res - p0.y) * inv_uy;
-  };
-  double t_max_x = next_x(cx);
-  double t_max_y = next_y(cy);
-  const auto width = static_cast<std::uint32_t>(g.width());
-  const long w = g.width();
-  const long h = g.height();
+  // recomputed from the line's index at each step (no accumulated rounding):
+  //   t_max_x = (o.x + line_x·res − p0.x) / ux,
+  // line_x = cx + 1 when stepping right, cx when stepping left. line_x is kept
+  // as a double; it is an integer far below 2^53, so stepping it by ±1 is
+  // exact and t_max_x is bit for bit (o.x + double(line)·res − p0.x)·(1/ux).
+  // An axis the segment does not move along has t_max = ∞ and is never
+  // stepped: stepping x needs t_max_x ≤ t_max_y, i.e. t_max_x finite, since
+  // the loop ends before stepping once min(t_max_x, t_max_y) ≥ t1 (finite).
+  double line_x = static_cast<double>(cx + (step_x > 0 ? 1 : 0));
+  double line_y = static_cast<double>(cy + (step_y > 0 ? 1 : 0));
+  const auto crossing_x = [&] { return (o.x + line_x * res - p0.x) * inv_ux; };
+  const auto crossing_y = [&] { return (o.y + line_y * res - p0.y) * inv_uy; };
+  double t_max_x = step_x != 0 ? crossing_x() : inf;
+  double t_max_y = step_y != 0 ? crossing_y() : inf;
+  const auto step_line_x = static_cast<double>(step_x);
+  const auto step_line_y = static_cast<double>(step_y);
+  // cx and cy start inside the grid and move by ±1, so they leave it exactly
+  // when they reach these values (rounding at the clipped end).
+  const long stop_x = step_x > 0 ? static_cast<long>(g.width()) : -1;
+  const long stop_y = step_y > 0 ? static_cast<long>(g.height()) : -1;
+  // Linear cell index cy·width + cx, updated with the steps.
+  const long width = static_cast<long>(g.width());
+  const long step_index_y = step_y * width;
+  long index = cy * width + cx;
 
   double t_in = t0;
   while (true) {
     const double t_next = std::min(t_max_x, t_max_y);
     const double t_out = std::min(t_next, t1);
-    if (t_out > t_in) {
-      f(static_cast<std::uint32_t>(cy) * width + static_cast<std::uint32_t>(cx), t_in, t_out);
-    }
+    if (t_out > t_in) f(static_cast<std::uint32_t>(index), t_in, t_out);
     if (t_next >= t1) break;
     // Step to the next cell; on an exact tie step diagonally.
     if (t_max_x <= t_max_y) {
       const bool both = t_max_x == t_max_y;
       cx += step_x;
-      t_max_x = next_x(cx);
+      index += step_x;
+      line_x += step_line_x;
+      t_max_x = crossing_x();
+      if (cx == stop_x) break;
       if (both) {
         cy += step_y;
-        t_max_y = next_y(cy);
+        index += step_index_y;
+        line_y += step_line_y;
+        t_max_y = crossing_y();
+        if (cy == stop_y) break;
       }
     } else {
       cy += step_y;
-      t_max_y = next_y(cy);
+      index += step_index_y;
+      line_y += step_line_y;
+      t_max_y = crossing_y();
+      if (cy == stop_y) break;
     }
-    if (cx < 0 || cy < 0 || cx >= w || cy >= h) break;
     t_in = t_next;
   }
 }
