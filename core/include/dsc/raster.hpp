@@ -228,7 +228,8 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
 // through the closure pointer and an output cursor makes a store/reload
 // round trip through memory on every cell.
 template <class F>
-[[gnu::always_inline]] inline void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double t_end, F&& f) {
+[[gnu::always_inline]] inline void walk_segment(const GridGeometry& g, Point2 p0, double ux,
+                                                double uy, double t_end, F&& f) {
   if (!(t_end > 0.0) || !std::isfinite(t_end)) return;
   if (!std::isfinite(p0.x) || !std::isfinite(p0.y) || !std::isfinite(ux) || !std::isfinite(uy)) {
     return;
