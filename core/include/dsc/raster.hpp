@@ -221,15 +221,8 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
 // p0 + t·(ux, uy), t ∈ [0, t_end], crosses over a positive length, in order
 // of increasing t. (ux, uy) must be a unit vector, so t is a distance in
 // metres from p0. The segment is first clipped to the grid rectangle.
-//
-// Always inlined: f is called once per cell, and only when the walk is
-// inlined into its caller do f's captured state (an output cursor, masses,
-// flags) live in registers; called out of line, every capture is reloaded
-// through the closure pointer and an output cursor makes a store/reload
-// round trip through memory on every cell.
 template <class F>
-[[gnu::always_inline]] inline void walk_segment(const GridGeometry& g, Point2 p0, double ux,
-                                                double uy, double t_end, F&& f) {
+void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double t_end, F&& f) {
   if (!(t_end > 0.0) || !std::isfinite(t_end)) return;
   if (!std::isfinite(p0.x) || !std::isfinite(p0.y) || !std::isfinite(ux) || !std::isfinite(uy)) {
     return;
