@@ -93,80 +93,13 @@ inline CellResult combine_cell(CellState& c, const CellEvidence& ev) noexcept {
   return CellResult{k, 1.0 - k < kMinOneMinusK};
 }
 
-// combine_cell() for two different cells at once, one cell per lane: every
-// lane performs exactly combine_cell's scalar operations in the same order,
-// so the results are bit-identical to two combine_cell() calls (in either
-// order, as the cells differ). Two cells per instruction halve the
-// instruction count per update, and with it the reorder-window space each
-// update's dependency chain (loads, products, the division) occupies.
-// Precondition: &c0 != &c1. Returns the number of clamped updates (0–2).
-inline unsigned combine_two_cells(CellState& c0, const CellEvidence& ev0, CellState& c1,
-                                  const CellEvidence& ev1) noexcept {
-  const V2 one = {1.0, 1.0};
-  const V2 zero = {0.0, 0.0};
-  const V2 bo = {ev0.o, ev1.o};
-  const V2 be = {ev0.e, ev1.e};
-  const V2 bt = one - bo - be;  // as CellEvidence::mass()
-
-  // Shafer (Dempster, combine.hpp). All loads precede all stores.
-  const V2 a0 = load_pair(c0.shafer, kOE);
-  const V2 a1 = load_pair(c1.shafer, kOE);
-  const V2 ao = {a0[0], a1[0]};
-  const V2 ae = {a0[1], a1[1]};
-  const V2 at = {c0.shafer.theta, c1.shafer.theta};
-  const V2 s0 = load_pair(c0.smets, kOE);
-  const V2 s1 = load_pair(c1.smets, kOE);
-  const V2 s0_tail = load_pair(c0.smets, kThetaEmpty);
-  const V2 s1_tail = load_pair(c1.smets, kThetaEmpty);
-
-  const V2 k = ao * be + ae * bo;
-  const V2 o = ao * bo + ao * bt + at * bo;
-  const V2 e = ae * be + ae * bt + at * be;
-  const V2 t = at * bt;
-  const V2 survived = o + e + t;
-  const auto some = survived > zero;  // lane mask; false: nothing survived
-  const V2 divisor = some ? survived : one;
-  const V2 qo = o / divisor;
-  const V2 qe = e / divisor;
-  const V2 qt = some ? t / divisor : one;
-  store_pair(c0.shafer, kOE, V2{qo[0], qe[0]});
-  store_pair(c1.shafer, kOE, V2{qo[1], qe[1]});
-  c0.shafer.theta = qt[0];
-  c1.shafer.theta = qt[1];
-
-  // Smets (smets(), combine.hpp, with b.∅ = 0).
-  const V2 so = {s0[0], s1[0]};
-  const V2 se = {s0[1], s1[1]};
-  const V2 st = {s0_tail[0], s1_tail[0]};
-  const V2 sphi = {s0_tail[1], s1_tail[1]};
-  const V2 phi = sphi + so * be + se * bo;
-  const V2 no = so * bo + so * bt + st * bo;
-  const V2 ne = se * be + se * bt + st * be;
-  const V2 nt = st * bt;
-  store_pair(c0.smets, kOE, V2{no[0], ne[0]});
-  store_pair(c1.smets, kOE, V2{no[1], ne[1]});
-  store_pair(c0.smets, kThetaEmpty, V2{nt[0], phi[0]});
-  store_pair(c1.smets, kThetaEmpty, V2{nt[1], phi[1]});
-
-  const auto clamped = (one - k) < V2{kMinOneMinusK, kMinOneMinusK};  // lanes: 0 or −1
-  return static_cast<unsigned>(-(clamped[0] + clamped[1]));
-}
-
-// Two entries for one cell (outside the contract), combined one after the
-// other. Out of line, so that the pair loop's register allocation does not
-// have to serve this path too.
-[[gnu::noinline]] unsigned combine_in_order(CellState& c, const CellEvidence& first,
-                                            const CellEvidence& second) noexcept {
-  const unsigned a = combine_cell(c, first).clamped ? 1U : 0U;
-  return a + (combine_cell(c, second).clamped ? 1U : 0U);
-}
-
 // A reading's cells are scattered over a grid of several MB (a laser beam
-// steps by a whole row, 64·width bytes, per y step), so many updates miss L1
-// and L2. The evidence list says which cells come next: the state line and
-// the update counter of the cell kPrefetchAhead entries ahead are requested
-// for writing while the current cells are combined. (A hint only; results do
-// not depend on it. Measured: about 3% of apply's time on the 361-beam scan.)
+// steps by a whole row, 64·width bytes, per y step), so most updates miss L1
+// and many miss L2; the loop is bound by that latency, not by arithmetic.
+// The evidence list says which cells come next: the state line and the
+// update counter of the cell kPrefetchAhead entries ahead are requested for
+// writing while the current cell is combined. (A hint only; results do not
+// depend on it.)
 constexpr std::size_t kPrefetchAhead = 16;
 inline void prefetch_cell(const CellState* cells, const std::uint32_t* counts,
                           std::uint32_t cell) noexcept {
@@ -214,14 +147,7 @@ std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
   return evidence.size();
 }
 
-// Compiled twice, for baseline x86-64 (SSE2) and for AVX2, and chosen once at
-// load time (GCC/Clang function multiversioning, an ifunc): the three-operand
-// AVX forms drop the register copies that two-operand SSE2 needs around every
-// product, about 20% of the loop's instructions. Both versions perform the
-// same IEEE operations in the same order (no FMA: -ffp-contract=off), so the
-// results are bit-identical whichever runs.
-__attribute__((target_clones("avx2", "default"))) void FusionGrid::apply(
-    std::span<const CellEvidence> evidence) noexcept {
+void FusionGrid::apply(std::span<const CellEvidence> evidence) noexcept {
   // Local copies of the storage pointers: combine_cell's stores (memcpy, i.e.
   // through unsigned char) could otherwise alias the vectors' own members and
   // force a reload of both pointers per cell.
@@ -230,26 +156,10 @@ __attribute__((target_clones("avx2", "default"))) void FusionGrid::apply(
   const CellEvidence* const ev = evidence.data();
   const std::size_t n = evidence.size();
   std::uint64_t clamped = 0;
-  std::size_t i = 0;
-  // Pairs of entries; a pair naming one cell twice (which the contract
-  // excludes) is still combined in order, one entry after the other.
-  for (; i + 1 < n; i += 2) {
-    if (i + kPrefetchAhead + 1 < n) {
-      prefetch_cell(cells, counts, ev[i + kPrefetchAhead].cell);
-      prefetch_cell(cells, counts, ev[i + kPrefetchAhead + 1].cell);
-    }
-    const std::uint32_t i0 = ev[i].cell;
-    const std::uint32_t i1 = ev[i + 1].cell;
-    if (i0 == i1) [[unlikely]] {
-      clamped += combine_in_order(cells[i0], ev[i], ev[i + 1]);
-    } else {
-      clamped += combine_two_cells(cells[i0], ev[i], cells[i1], ev[i + 1]);
-    }
-    ++counts[i0];
-    ++counts[i1];
-  }
-  if (i < n) {
-    clamped += combine_cell(cells[ev[i].cell], ev[i]).clamped ? 1U : 0U;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kPrefetchAhead < n) prefetch_cell(cells, counts, ev[i + kPrefetchAhead].cell);
+    const CellResult d = combine_cell(cells[ev[i].cell], ev[i]);
+    clamped += d.clamped ? 1U : 0U;
     ++counts[ev[i].cell];
   }
   clamped_ += clamped;
