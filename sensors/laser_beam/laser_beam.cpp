@@ -97,7 +97,9 @@ class LaserBeam final : public SensorModel {
     const double ux = std::cos(axis);
     const double uy = std::sin(axis);
     const double occupied_from = s - tolerance_;  // t_out ≥ this ⇒ occupied
-    const double t_end = hit ? s + tolerance_ : max_used_range_;
+    // No hit: empty out to max_used_range, but never past the range the
+    // device reported (its maximum for a no-echo reading).
+    const double t_end = hit ? s + tolerance_ : std::min(max_used_range_, s);
 
     if (!(cone_half_angle_ > 0.0)) {
       // Copies of the masses and flags in locals: the closure then holds no

@@ -237,19 +237,23 @@ TEST(LaserBeam, ZeroMassIsNotListed) {
 }
 
 TEST(LaserBeam, NoEchoAndMaxUsedRange) {
-  // max_used_range 2.0: a no-echo beam (flag, or range ≥ max_range 80) from
-  // x = 0.05 along +x gives empty evidence for t ∈ [0, 2], x ∈ [0.05, 2.05]:
-  // cells 0..20 (21 cells) and no occupied evidence. A real return beyond
-  // max_used_range (5 m) is clipped the same way.
+  // max_used_range 2.0: a no-echo beam (range ≥ max_range 80) from x = 0.05
+  // along +x gives empty evidence for t ∈ [0, 2], x ∈ [0.05, 2.05]: cells
+  // 0..20 (21 cells) and no occupied evidence. A real return beyond
+  // max_used_range (5 m) is clipped the same way. A beam flagged no-echo at
+  // range 1.0 (a device whose maximum is 1 m) is empty only out to 1.0:
+  // x ∈ [0.05, 1.05], cells 0..10 (11 cells) — never past what it can see.
   auto model = make_laser({{"max_used_range", 2.0}});
   const dsc::GridGeometry g(100, 40, 0.1, {0.0, 0.0});
   model->bind(g);
-  for (const dsc::Reading& rd : {beam(0.05, 0.35, 0.0, 81.91), beam(0.05, 0.35, 0.0, 1.0, true),
-                                 beam(0.05, 0.35, 0.0, 5.0)}) {
+  const std::pair<dsc::Reading, int> cases[] = {{beam(0.05, 0.35, 0.0, 81.91), 21},
+                                                {beam(0.05, 0.35, 0.0, 5.0), 21},
+                                                {beam(0.05, 0.35, 0.0, 1.0, true), 11}};
+  for (const auto& [rd, n] : cases) {
     std::vector<dsc::CellEvidence> ev;
     model->rasterize(rd, ev);
-    ASSERT_EQ(ev.size(), 21U);
-    for (int i = 0; i < 21; ++i) {
+    ASSERT_EQ(ev.size(), static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
       EXPECT_EQ(ev[i].cell, g.index({i, 3}));
       EXPECT_EQ(ev[i].o, 0.0F);
       EXPECT_FLOAT_EQ(ev[i].e, 0.6F);
