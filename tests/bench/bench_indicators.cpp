@@ -12,19 +12,16 @@
 //                           whole run. Target: < 100 µs, area < 1 ms.
 //  * BM_Score               conflict_score (mean_suspect) of one map.
 //
-// Workload (as bench_fusion.cpp): a robot drives 10 m along a 2.4 m wide
-// corridor, 100 poses 0.1 m apart; each pose a 361-beam laser scan over 180°
-// (empty evidence 0.3 along each ray, occupied 0.7 at the hit) and a 16-ping
-// sonar ring (Murphy's cone, R = 10 m, β = 15°). The plugins are loaded from
+// Workload: the synthetic corridor run of corridor_workload.hpp (shared with
+// bench_fusion.cpp): 100 poses 0.1 m apart, each a 361-beam laser scan and a
+// 16-ping sonar ring. The plugins are loaded from
 // the build tree through the registry (plugin_search_path()). Items processed
 // are cell updates.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <memory>
-#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,18 +30,14 @@
 #include "dsc/indicator.hpp"
 #include "dsc/registry.hpp"
 #include "dsc/score.hpp"
+#include "corridor_workload.hpp"
 
 namespace {
 
 using dsc::CellEvidence;
 using dsc::CellUpdate;
 using dsc::GridGeometry;
-using dsc::Point2;
 
-constexpr int kPoses = 100;
-constexpr double kHalfWidth = 1.2;
-constexpr double kCorridorEnd = 12.0;
-constexpr double kPi = std::numbers::pi;
 constexpr std::size_t kChunk = 1024;  // updates per observe() call in per_scan:2
 
 const std::vector<std::string>& plugin_names() {
@@ -55,88 +48,20 @@ const std::vector<std::string>& plugin_names() {
   return names;
 }
 
-double corridor_range(Point2 p, double a, double max_range) {
-  double r = max_range;
-  const double dx = std::cos(a);
-  const double dy = std::sin(a);
-  if (dy > 1e-12) r = std::min(r, (kHalfWidth - p.y) / dy);
-  if (dy < -1e-12) r = std::min(r, (-kHalfWidth - p.y) / dy);
-  if (dx > 1e-12) r = std::min(r, (kCorridorEnd - p.x) / dx);
-  return r;
-}
-
-std::vector<CellEvidence> sonar_cone(const GridGeometry& g, Point2 p, double axis, double s) {
-  constexpr double kR = 10.0;
-  constexpr double kBeta = 15.0 * kPi / 180.0;
-  constexpr double kTol = 0.5;
-  constexpr double kMaxOcc = 0.98;
-  const double reach = std::min(kR, s + kTol);
-  std::vector<CellEvidence> out;
-  const dsc::CellCoord lo = g.cell_of(Point2{p.x - reach, p.y - reach});
-  const dsc::CellCoord hi = g.cell_of(Point2{p.x + reach, p.y + reach});
-  for (int y = std::max(lo.y, 0); y <= std::min(hi.y, g.height() - 1); ++y) {
-    for (int x = std::max(lo.x, 0); x <= std::min(hi.x, g.width() - 1); ++x) {
-      const Point2 c = g.center(dsc::CellCoord{x, y});
-      const double r = std::hypot(c.x - p.x, c.y - p.y);
-      if (r > reach || r < 1e-9) continue;
-      const double alpha =
-          std::abs(std::remainder(std::atan2(c.y - p.y, c.x - p.x) - axis, 2.0 * kPi));
-      if (alpha > kBeta) continue;
-      const double w = ((kR - r) / kR + (kBeta - alpha) / kBeta) / 2.0;
-      CellEvidence ev;
-      ev.cell = g.index(dsc::CellCoord{x, y});
-      if (std::abs(r - s) <= kTol) {
-        ev.o = static_cast<float>(w * kMaxOcc);
-      } else {
-        ev.e = static_cast<float>(w);
-      }
-      out.push_back(ev);
-    }
-  }
-  return out;
-}
-
-std::vector<CellEvidence> laser_beam(const GridGeometry& g, Point2 p, double a, double s) {
-  std::vector<CellEvidence> out;
-  const double step = g.resolution() / 8.0;
-  const int n = static_cast<int>(s / step);
-  for (int i = 0; i <= n; ++i) {
-    const double t = i * step;
-    const auto cell = g.index_of(Point2{p.x + t * std::cos(a), p.y + t * std::sin(a)});
-    if (!cell) break;
-    if (!out.empty() && out.back().cell == *cell) continue;
-    out.push_back(CellEvidence{*cell, 0.0F, 0.3F});
-  }
-  if (!out.empty()) out.back() = CellEvidence{out.back().cell, 0.7F, 0.0F};
-  return out;
-}
-
-using Scan = std::vector<std::vector<CellEvidence>>;       // readings of one scan
+using Scan = dsc::bench::ScanEvidence;                     // readings of one scan
 using ScanUpdates = std::vector<std::vector<CellUpdate>>;  // their updates
 
 struct Workload {
-  GridGeometry geometry = GridGeometry::centred(28.0, 0.1016, Point2{0.0, 0.0});
+  GridGeometry geometry;
   std::vector<Scan> laser, sonar;
   std::vector<ScanUpdates> laser_updates, sonar_updates;  // recorded by a real run
   std::size_t max_scan_cells = 0;
 
   Workload() {
-    for (int i = 0; i < kPoses; ++i) {
-      const Point2 p{-3.0 + 0.1 * i, 0.05 * std::sin(0.3 * i)};
-      const double heading = 0.02 * std::sin(0.1 * i);
-      Scan ring;
-      for (int k = 0; k < 16; ++k) {
-        const double axis = heading + k * (2.0 * kPi / 16.0);
-        ring.push_back(sonar_cone(geometry, p, axis, corridor_range(p, axis, 10.0)));
-      }
-      Scan scan;
-      for (int k = 0; k <= 360; ++k) {
-        const double a = heading - kPi / 2.0 + k * (kPi / 360.0);
-        scan.push_back(laser_beam(geometry, p, a, corridor_range(p, a, 8.0)));
-      }
-      laser.push_back(std::move(scan));
-      sonar.push_back(std::move(ring));
-    }
+    dsc::bench::CorridorRun run = dsc::bench::corridor_run();
+    geometry = run.geometry;
+    laser = std::move(run.laser);
+    sonar = std::move(run.sonar);
     record(laser, laser_updates);
     record(sonar, sonar_updates);
   }

@@ -15,36 +15,18 @@
 #include <set>
 #include <vector>
 
+#include "test_sensor_support.hpp"
+
 namespace {
 
-const dsc::LoadedPlugin& laser_plugin() {
-  const std::filesystem::path path =
-      std::filesystem::path(DSC_TEST_PLUGIN_DIR) / "dsc_laser_beam.so";
-  return dsc::PluginRegistry::instance().load_file(path);
+using dsc::test::by_cell;
+dsc::Reading beam(double x, double y, double heading, double range, bool no_echo = false) {
+  return dsc::test::reading_at(x, y, heading, range, no_echo);
 }
 
 std::unique_ptr<dsc::SensorModel> make_laser(
     const std::vector<std::pair<std::string, double>>& overrides = {}) {
-  const dsc::LoadedPlugin& p = laser_plugin();
-  dsc::ParamValues v = dsc::default_fixed_params(p.info->schema);
-  for (const auto& [k, x] : overrides) v.set(k, x);
-  return p.create_sensor(v);
-}
-
-dsc::Reading beam(double x, double y, double heading, double range, bool no_echo = false) {
-  dsc::Reading r;
-  r.pose = dsc::Pose2{x, y, heading};
-  r.range = range;
-  r.no_echo = no_echo;
-  return r;
-}
-
-std::map<std::uint32_t, dsc::CellEvidence> by_cell(const std::vector<dsc::CellEvidence>& ev) {
-  std::map<std::uint32_t, dsc::CellEvidence> m;
-  for (const auto& e : ev) {
-    EXPECT_TRUE(m.emplace(e.cell, e).second) << "cell " << e.cell << " got evidence twice";
-  }
-  return m;
+  return dsc::test::make_sensor("dsc_laser_beam.so", overrides);
 }
 
 // Brute force: for every cell, clip the segment p + t·u, t ∈ [0, T], to the

@@ -18,6 +18,8 @@
 #include <memory>
 #include <vector>
 
+#include "test_sensor_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -25,14 +27,7 @@ namespace {
 const fs::path kData = DSC_SHARED_DATA_DIR;
 const fs::path kOut = fs::path(DSC_TEST_PLUGIN_DIR).parent_path() / "smoke";
 
-std::unique_ptr<dsc::SensorModel> make(const char* file,
-                                       const std::vector<std::pair<std::string, double>>& p) {
-  const dsc::LoadedPlugin& lp =
-      dsc::PluginRegistry::instance().load_file(fs::path(DSC_TEST_PLUGIN_DIR) / file);
-  dsc::ParamValues v = dsc::default_fixed_params(lp.info->schema);
-  for (const auto& [k, x] : p) v.set(k, x);
-  return lp.create_sensor(v);
-}
+using dsc::test::make_sensor;
 
 struct Replay {
   std::size_t scans = 0;
@@ -117,7 +112,7 @@ TEST(SmokeReal, CsailCorrectedFirst30mLaser) {
   const fs::path log = kData / "mit-csail/csail-corrected.log.gz";
   if (!fs::exists(log)) GTEST_SKIP() << "no " << log;
   dsc::CarmenReader source(log);
-  auto model = make("dsc_laser_beam.so", {{"max_range", 32.0},
+  auto model = make_sensor("dsc_laser_beam.so", {{"max_range", 32.0},
                                           {"max_used_range", 15.0},
                                           {"no_echo", 1.0},  // ignore
                                           {"angular_resolution", 0.5}});
@@ -145,7 +140,7 @@ TEST(SmokeReal, UdacitySonarCone) {
   const fs::path dir = kData / "udacity-sonar";
   if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir;
   dsc::UdacitySonarReader source(dir);
-  auto model = make("dsc_sonar_cone.so", {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
+  auto model = make_sensor("dsc_sonar_cone.so", {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
   const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {8.5, -4.6});
   model->bind(g);
   dsc::FusionGrid grid(g);

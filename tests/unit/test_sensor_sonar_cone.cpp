@@ -15,38 +15,20 @@
 #include <set>
 #include <vector>
 
+#include "test_sensor_support.hpp"
+
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const dsc::LoadedPlugin& sonar_plugin() {
-  const std::filesystem::path path =
-      std::filesystem::path(DSC_TEST_PLUGIN_DIR) / "dsc_sonar_cone.so";
-  return dsc::PluginRegistry::instance().load_file(path);
-}
+using dsc::test::by_cell;
+using dsc::test::reading_at;
+
+const dsc::LoadedPlugin& sonar_plugin() { return dsc::test::sensor_plugin("dsc_sonar_cone.so"); }
 
 std::unique_ptr<dsc::SensorModel> make_sonar(
     const std::vector<std::pair<std::string, double>>& overrides = {}) {
-  const dsc::LoadedPlugin& p = sonar_plugin();
-  dsc::ParamValues v = dsc::default_fixed_params(p.info->schema);
-  for (const auto& [k, x] : overrides) v.set(k, x);
-  return p.create_sensor(v);
-}
-
-dsc::Reading reading_at(double x, double y, double heading, double range, bool no_echo = false) {
-  dsc::Reading r;
-  r.pose = dsc::Pose2{x, y, heading};
-  r.range = range;
-  r.no_echo = no_echo;
-  return r;
-}
-
-std::map<std::uint32_t, dsc::CellEvidence> by_cell(const std::vector<dsc::CellEvidence>& ev) {
-  std::map<std::uint32_t, dsc::CellEvidence> m;
-  for (const auto& e : ev) {
-    EXPECT_TRUE(m.emplace(e.cell, e).second) << "cell " << e.cell << " got evidence twice";
-  }
-  return m;
+  return dsc::test::make_sensor("dsc_sonar_cone.so", overrides);
 }
 
 // Independent brute force over every cell of the grid: distance by hypot,
