@@ -119,7 +119,8 @@ void PluginRegistry::scan(const std::vector<fs::path>& folders) {
     for (const fs::path& f : files) {
       if (impl_->by_path.count(canonical_string(f)) != 0) continue;
       try {
-        // Peek at the name first so a shadowed duplicate is reported, not loaded twice.
+        // Every file is loaded; try_find() prefers the earliest searched folder,
+        // so a later file with an already-known name is reported as shadowed.
         const LoadedPlugin& p = load_file(f);
         for (const auto& [path, other] : impl_->by_path) {
           if (&other != &p && other.info->kind == p.info->kind && other.info->name == p.info->name &&
