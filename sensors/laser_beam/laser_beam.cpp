@@ -101,6 +101,10 @@ class LaserBeam final : public SensorModel {
     // device reported (its maximum for a no-echo reading).
     const double t_end = hit ? s + tolerance_ : std::min(max_used_range_, s);
 
+    if (!(cone_half_angle_ > 0.0) && occupied_ > 0.0F && empty_ > 0.0F) {
+      rasterize_line(p, ux, uy, hit, occupied_from, t_end, out);
+      return;
+    }
     if (!(cone_half_angle_ > 0.0)) {
       // Copies of the masses and flags in locals: the closure then holds no
       // reference that a store into `out` (floats) could alias, so they stay
@@ -153,6 +157,39 @@ class LaserBeam final : public SensorModel {
   }
 
  private:
+  // The line model through raster::SegmentCells (the same cells as the walk
+  // below, column by column and without branches): the cells of [0, a],
+  // a = s − tolerance, are empty except the last, in which the beam reaches
+  // a (its t_out ≥ a) — unless the beam left the grid before a; the cells of
+  // [a, s + tolerance] are occupied, the first of them skipped when it is
+  // that same last cell. Without a hit, the cells of [0, t_end] are empty.
+  void rasterize_line(Point2 p, double ux, double uy, bool hit, double occupied_from, double t_end,
+                      std::vector<CellEvidence>& out) const {
+    const double a = hit ? std::max(0.0, occupied_from) : t_end;
+    const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, a);
+    const raster::SegmentCells band(geometry_, p, ux, uy, a, hit ? t_end : a);
+    const std::size_t base = out.size();
+    out.resize(base + before.bound() + band.bound());
+    CellEvidence* const w = out.data() + base;
+    const float empty = empty_;
+    const float occupied = occupied_;
+    std::size_t n = before.emit([w, empty](std::size_t k, std::uint32_t cell) {
+      w[k] = CellEvidence{cell, 0.0F, empty};
+    });
+    if (hit && n > 0 && before.clipped_end() >= a)
+      w[n - 1] = CellEvidence{w[n - 1].cell, occupied, 0.0F};
+    CellEvidence* const b = w + n;
+    std::size_t m = band.emit([b, occupied](std::size_t k, std::uint32_t cell) {
+      b[k] = CellEvidence{cell, occupied, 0.0F};
+    });
+    if (m > 0 && n > 0 && b[0].cell == w[n - 1].cell) {
+      std::copy(b + 1, b + m, b);
+      --m;
+    }
+    n += m;
+    out.resize(base + n);
+  }
+
   float occupied_;
   float empty_;
   double tolerance_;

@@ -129,6 +129,102 @@ TEST(CellWalk, ClipsToGrid) {
   EXPECT_TRUE(cells.empty());
 }
 
+// The cells of raster::SegmentCells, in order, via emit().
+std::vector<std::uint32_t> segment_cells(const dsc::GridGeometry& g, dsc::Point2 p, double ux,
+                                         double uy, double t_begin, double t_end) {
+  const dsc::raster::SegmentCells cells(g, p, ux, uy, t_begin, t_end);
+  std::vector<std::uint32_t> out(cells.bound(), 0xFFFFFFFFU);
+  const std::size_t n = cells.emit([&](std::size_t k, std::uint32_t c) {
+    EXPECT_LT(k, cells.bound());
+    if (k < out.size()) out[k] = c;
+  });
+  EXPECT_TRUE(cells.bound() == 0 ? n == 0 : n < cells.bound());
+  out.resize(n);
+  return out;
+}
+
+TEST(SegmentCells, EqualsWalkSegmentInOrder) {
+  // 3000 pseudo-random segments (fixed seed) at four resolutions, starting
+  // inside and outside the grid, some leaving it, with t_begin = 0 or a
+  // random part of the length: the same cells in the same order as
+  // walk_segment's cells with t_out > t_begin. (The two round differently,
+  // so they may differ only for a segment within ~1e-12 cells of a corner;
+  // random doubles never are.)
+  std::mt19937 rng(90210);
+  std::uniform_real_distribution<double> pos(-7.0, 7.0);
+  std::uniform_real_distribution<double> ang(-4.0, 4.0);
+  std::uniform_real_distribution<double> len(0.0, 14.0);
+  std::uniform_real_distribution<double> part(0.0, 1.0);
+  const double resolutions[] = {0.1016, 0.05, 0.37, 1.0};
+  std::size_t total = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, resolutions[i % 4], {0.0, 0.0});
+    const dsc::Point2 p{pos(rng), pos(rng)};
+    const double a = ang(rng);
+    const double T = len(rng);
+    const double t_begin = i % 3 == 0 ? part(rng) * T : 0.0;
+    std::vector<std::uint32_t> want;
+    dsc::raster::walk_segment(g, p, std::cos(a), std::sin(a), T,
+                              [&](std::uint32_t c, double, double t_out) {
+                                if (t_out > t_begin) want.push_back(c);
+                              });
+    ASSERT_EQ(segment_cells(g, p, std::cos(a), std::sin(a), t_begin, T), want) << "case " << i;
+    total += want.size();
+  }
+  EXPECT_GT(total, 50000U);  // the cases do cross many cells (70,028 with this seed)
+}
+
+TEST(SegmentCells, EqualsBruteForce) {
+  // Same generator as CellWalk.EqualsBruteForceOnRandomSegments: the set of
+  // cells crossed over a positive length, each once.
+  std::mt19937 rng(4711);
+  std::uniform_real_distribution<double> pos(-7.0, 7.0);
+  std::uniform_real_distribution<double> ang(-4.0, 4.0);
+  std::uniform_real_distribution<double> len(0.01, 12.0);
+  const double resolutions[] = {0.1016, 0.05, 0.37};
+  for (int i = 0; i < 400; ++i) {
+    const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, resolutions[i % 3], {0.0, 0.0});
+    const dsc::Point2 p{pos(rng), pos(rng)};
+    const double a = ang(rng);
+    const double T = len(rng);
+    const auto cells = segment_cells(g, p, std::cos(a), std::sin(a), 0.0, T);
+    const std::set<std::uint32_t> got(cells.begin(), cells.end());
+    ASSERT_EQ(got.size(), cells.size()) << "a cell twice, case " << i;
+    const auto want = brute_walk(g, p, std::cos(a), std::sin(a), T);
+    ASSERT_EQ(got.size(), want.size()) << "case " << i;
+    for (const auto& [c, iv] : want) ASSERT_TRUE(got.count(c)) << "case " << i;
+  }
+}
+
+TEST(SegmentCells, ByHand) {
+  const dsc::GridGeometry g(5, 5, 1.0, {0.0, 0.0});
+  // 45° from (0.5, 0.5) through the corners (1, 1), (2, 2): the diagonal
+  // cells only, as CellWalk.IntervalsAndCornerCrossing.
+  const double u = std::sqrt(0.5);
+  EXPECT_EQ(segment_cells(g, {0.5, 0.5}, u, u, 0.0, 2.4 * std::sqrt(2.0)),
+            (std::vector<std::uint32_t>{g.index({0, 0}), g.index({1, 1}), g.index({2, 2})}));
+  // Along +x on y = 2.5 from x = 0.5, t ∈ [1.0, 2.7]: x from 1.5 to 3.2,
+  // cells (1,2), (2,2), (3,2).
+  EXPECT_EQ(segment_cells(g, {0.5, 2.5}, 1.0, 0.0, 1.0, 2.7),
+            (std::vector<std::uint32_t>{g.index({1, 2}), g.index({2, 2}), g.index({3, 2})}));
+  // Starting exactly on the line x = 3 and moving −x: the cell to the right
+  // of the line is only touched; (2,1), (1,1) are crossed.
+  EXPECT_EQ(segment_cells(g, {3.0, 1.5}, -1.0, 0.0, 0.0, 1.5),
+            (std::vector<std::uint32_t>{g.index({2, 1}), g.index({1, 1})}));
+  // Slope 1/2 from (0.25, 0.5): y = 0.5 + (x − 0.25)/2 reaches 1 at x = 1.25,
+  // 2 at 3.25; to x = 4.9: (0,0), (1,0), (1,1), (2,1), (3,1), (3,2), (4,2).
+  const double n = std::sqrt(1.25);
+  EXPECT_EQ(segment_cells(g, {0.25, 0.5}, 1.0 / n, 0.5 / n, 0.0, 4.65 * n),
+            (std::vector<std::uint32_t>{g.index({0, 0}), g.index({1, 0}), g.index({1, 1}),
+                                        g.index({2, 1}), g.index({3, 1}), g.index({3, 2}),
+                                        g.index({4, 2})}));
+  // Leaving the grid at x = 5 (clipped), and a segment entirely outside.
+  EXPECT_EQ(segment_cells(g, {3.5, 4.5}, 1.0, 0.0, 0.0, 10.0),
+            (std::vector<std::uint32_t>{g.index({3, 4}), g.index({4, 4})}));
+  EXPECT_TRUE(segment_cells(g, {-1.0, 6.0}, 1.0, 0.0, 0.0, 10.0).empty());
+  EXPECT_TRUE(segment_cells(g, {1.5, 1.5}, 1.0, 0.0, 2.0, 2.0).empty());  // zero length
+}
+
 TEST(LaserBeam, AxisAlignedHitByHand) {
   // 0.1 m cells, origin 0; sensor at the centre of cell (0, 3), beam along +x,
   // range 1.0: the beam ends at x = 1.05, inside cell 10. Cells 0..9 get

@@ -294,7 +294,8 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
   while (true) {
     const double t_next = std::min(t_max_x, t_max_y);
     const double t_out = std::min(t_next, t1);
-    if (t_out > t_in) f(static_cast<std::uint32_t>(index), t_in, t_out);
+    if (t_out > t_in) [[likely]]
+      f(static_cast<std::uint32_t>(index), t_in, t_out);
     if (t_next >= t1) break;
     // Step to the next cell; on an exact tie step diagonally.
     if (t_max_x <= t_max_y) {
@@ -327,6 +328,205 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
 [[nodiscard]] inline std::size_t walk_cell_bound(const GridGeometry& g, double length) {
   return static_cast<std::size_t>(std::ceil(2.0 * length / g.resolution())) + 4U;
 }
+
+// The cells that the segment p0 + t·(ux, uy), t ∈ [t_begin, t_end] with
+// 0 ≤ t_begin and (ux, uy) a unit vector, crosses over a positive length — the set walk_segment
+// visits — without the intervals, computed column by column: the fast walk of the laser model.
+//
+// Let the major axis be the one the segment moves along faster (x if
+// |ux| ≥ |uy|) and measure coordinates in cells from the grid origin. The
+// segment crosses one major column per unit of major coordinate; in a column
+// it enters at minor coordinate v_in and leaves at v_out (|v_out − v_in| ≤ 1),
+// so it covers the rows [⌊v_in⌋, ⌈v_out⌉ − 1] moving up, [⌊v_out⌋, ⌈v_in⌉ − 1]
+// moving down, ⌊v_in⌋ moving along the major axis: one or two cells (three
+// only when the segment passes within rounding of two corners). The minor
+// coordinate at the boundary line L is v = P_minor + (L − P_major)·slope, one
+// monotone formula for every boundary and both ends, so rows never go back.
+// Each column is computed from its two boundary values alone — no decision
+// depends on the previous step — and its one or two cells are written without
+// a branch (both slots, then advance by the count). The branchy step-by-step
+// walk loses most of its time to mispredicting which axis steps next.
+//
+// Equal to walk_segment's cells in exact arithmetic; the two compute the same
+// geometry with different roundings, so they can differ only where the
+// segment passes within ~1e-12 cells of a cell corner or line (tested on
+// random segments: identical). When an end of the clipped segment rounds to
+// a cell outside the grid (it ends on the grid's edge), the cells come from
+// walk_segment instead, so that nothing outside the grid is ever reported.
+class SegmentCells {
+ public:
+  SegmentCells(const GridGeometry& g, Point2 p0, double ux, double uy, double t_begin,
+               double t_end) noexcept
+      : g_(g), p0_(p0), ux_(ux), uy_(uy) {
+    if (!(t_end > t_begin) || !std::isfinite(t_begin) || !std::isfinite(t_end)) return;
+    if (!std::isfinite(p0.x) || !std::isfinite(p0.y) || !std::isfinite(ux) || !std::isfinite(uy)) {
+      return;
+    }
+    const double res = g.resolution();
+    const Point2 o = g.origin();
+    // Slab clipping to the grid rectangle, as walk_segment.
+    double t0 = t_begin;
+    double t1 = t_end;
+    const auto slab = [&](double p, double u, double lo, double hi) {
+      if (u == 0.0) {
+        if (p < lo || p >= hi) t1 = -1.0;
+        return;
+      }
+      double ta = (lo - p) / u;
+      double tb = (hi - p) / u;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    };
+    slab(p0.x, ux, o.x, o.x + g.width() * res);
+    slab(p0.y, uy, o.y, o.y + g.height() * res);
+    if (!(t1 > t0)) return;
+    t0_ = t0;
+    t1_ = t1;
+
+    const bool x_major = std::fabs(ux) >= std::fabs(uy);
+    const double inv_res = 1.0 / res;
+    const double u_major = x_major ? ux : uy;
+    const double u_minor = x_major ? uy : ux;
+    p_major_ = ((x_major ? p0.x : p0.y) - (x_major ? o.x : o.y)) * inv_res;
+    p_minor_ = ((x_major ? p0.y : p0.x) - (x_major ? o.y : o.x)) * inv_res + kOffset;
+    slope_ = u_minor / u_major;
+    const long width = static_cast<long>(g.width());
+    const long height = static_cast<long>(g.height());
+    const long n_major = x_major ? width : height;
+    const long n_minor = x_major ? height : width;
+    stride_major_ = x_major ? 1 : width;
+    stride_minor_ = x_major ? width : 1;
+    step_major_ = u_major > 0.0 ? 1 : -1;
+    step_minor_ = u_minor > 0.0 ? 1 : (u_minor < 0.0 ? -1 : 0);
+
+    // Major coordinates of the ends; the first and last column.
+    const double m0 = p_major_ + t0 * u_major * inv_res;
+    const double m1 = p_major_ + t1 * u_major * inv_res;
+    const auto floor_long = [](double v) {
+      const long i = static_cast<long>(v);
+      return i - (v < static_cast<double>(i) ? 1L : 0L);
+    };
+    const auto below = [&](double v) {  // ⌈v⌉ − 1
+      const long f = floor_long(v);
+      return f - (v == static_cast<double>(f) ? 1L : 0L);
+    };
+    first_col_ = step_major_ > 0 ? floor_long(m0) : below(m0);
+    const long last_col = step_major_ > 0 ? below(m1) : floor_long(m1);
+    columns_ = (last_col - first_col_) * step_major_ + 1;
+    if (columns_ <= 0) return;
+    // Minor coordinates (offset) of the ends, by the boundary formula.
+    v_first_ = p_minor_ + (m0 - p_major_) * slope_;
+    v_last_ = p_minor_ + (m1 - p_major_) * slope_;
+    const Rows first = rows_of(v_first_);
+    const Rows last = rows_of(v_last_);
+    const long row_first = step_minor_ < 0 ? first.floor - first.on_line : first.floor;
+    const long row_last = step_minor_ > 0 ? last.floor - last.on_line : last.floor;
+    const long offset = static_cast<long>(kOffset);
+    const bool inside = first_col_ >= 0 && first_col_ < n_major && last_col >= 0 &&
+                        last_col < n_major && row_first >= offset && row_first < offset + n_minor &&
+                        row_last >= offset && row_last < offset + n_minor;
+    if (!inside) {
+      // The clipped segment ends on the grid's edge and an end rounded
+      // outside: take walk_segment's cells (clipped by index).
+      fallback_ = true;
+      walk_segment(g_, p0_, ux_, uy_, t1_, [&](std::uint32_t, double, double t_out) {
+        if (t_out > t0_) ++bound_;
+      });
+      if (bound_ > 0) ++bound_;
+      return;
+    }
+    // One cell per column plus one per row change (rows are monotone); a
+    // step through a cell corner changes row and column with one cell.
+    bound_ = static_cast<std::size_t>(columns_ + std::abs(row_last - row_first)) + 1;
+  }
+
+  // An upper bound on the slots emit() writes: the cells + 1.
+  [[nodiscard]] std::size_t bound() const noexcept { return bound_; }
+  // The end of the segment after clipping to the grid (t_end unless the
+  // segment leaves the grid first); meaningful when bound() > 0.
+  [[nodiscard]] double clipped_end() const noexcept { return t1_; }
+
+  // Calls put(k, cell) for k = 0 … n − 1 in order along the segment (cell =
+  // linear index) and returns n, the number of cells. put may also be called
+  // with k = n and a meaningless cell, so the destination needs n + 1 ≤
+  // bound() slots.
+  template <class Put>
+  std::size_t emit(Put&& put) const {
+    if (bound_ == 0) return 0;
+    if (fallback_) {
+      std::size_t k = 0;
+      walk_segment(g_, p0_, ux_, uy_, t1_, [&](std::uint32_t cell, double, double t_out) {
+        if (t_out > t0_) put(k++, cell);
+      });
+      return k;
+    }
+    if (step_minor_ > 0) return run<1>(put);
+    if (step_minor_ < 0) return run<-1>(put);
+    return run<0>(put);
+  }
+
+ private:
+  // Minor coordinates are shifted by kOffset cells so that they are positive
+  // on and near the grid, where truncation is floor.
+  static constexpr double kOffset = 1024.0;
+  struct Rows {
+    long floor;    // ⌊v⌋ (offset)
+    long on_line;  // 1 if v is exactly a row boundary
+  };
+  [[nodiscard]] static Rows rows_of(double v) noexcept {
+    const long f = static_cast<long>(v);
+    return Rows{f, v == static_cast<double>(f) ? 1L : 0L};
+  }
+
+  template <int S, class Put>
+  std::size_t run(Put& put) const {
+    const long offset = static_cast<long>(kOffset);
+    long col_base = first_col_ * stride_major_ - offset * stride_minor_;
+    const long col_step = step_major_ * stride_major_;
+    const long row_step = S * stride_minor_;
+    double d = static_cast<double>(first_col_ + (step_major_ > 0 ? 1 : 0)) - p_major_;
+    const double d_step = static_cast<double>(step_major_);
+    Rows in = rows_of(v_first_);
+    std::size_t k = 0;
+    const auto column = [&](double v_out) {
+      const Rows out = rows_of(v_out);
+      long first = in.floor;
+      long last = in.floor;
+      // A column along a row line (v_in = v_out on it) still has one cell.
+      if constexpr (S > 0) last = std::max(out.floor - out.on_line, first);
+      if constexpr (S < 0) {
+        first = in.floor - in.on_line;
+        last = std::min(out.floor, first);
+      }
+      const long index = col_base + first * stride_minor_;
+      put(k, static_cast<std::uint32_t>(index));
+      put(k + 1, static_cast<std::uint32_t>(index + row_step));
+      const long n = S == 0 ? 1 : (last - first) * S + 1;
+      if (n > 2) [[unlikely]] {
+        for (long r = 2; r < n; ++r) put(k + r, static_cast<std::uint32_t>(index + r * row_step));
+      }
+      k += static_cast<std::size_t>(n);
+      in = out;
+      col_base += col_step;
+      d += d_step;
+    };
+    for (long c = 1; c < columns_; ++c) column(p_minor_ + d * slope_);
+    column(v_last_);
+    return k;
+  }
+
+  const GridGeometry& g_;
+  Point2 p0_;
+  double ux_, uy_;
+  double t0_ = 0.0, t1_ = 0.0;
+  double p_major_ = 0.0, p_minor_ = 0.0, slope_ = 0.0;
+  double v_first_ = 0.0, v_last_ = 0.0;
+  long stride_major_ = 1, stride_minor_ = 1, step_major_ = 1, step_minor_ = 0;
+  long first_col_ = 0, columns_ = 0;
+  std::size_t bound_ = 0;
+  bool fallback_ = false;
+};
 
 }  // namespace dsc::raster
 
