@@ -80,17 +80,19 @@ class LaserBeam final : public SensorModel {
     geometry_ = g;
     const double longest =
         std::min(max_range_ + tolerance_, max_used_range_ + tolerance_) + g.resolution();
-    bound_ = raster::walk_cell_bound(g, longest);
+    // + 3: the line model writes the cells of [0, a] and of [a, t_end] (the
+    // cell at a twice) and one scratch slot after each.
+    bound_ = raster::walk_cell_bound(g, longest) + 3;
     if (cone_half_angle_ > 0.0) bound_ += raster::cone_cell_bound(g, longest);
   }
 
   std::size_t max_cells_per_reading() const override { return bound_; }
 
-  void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const override {
+  std::size_t rasterize_into(const Reading& reading, CellEvidence* out) const override {
     const double s = reading.range;
-    if (!std::isfinite(s) || s < 0.0 || s < min_range_) return;
+    if (!std::isfinite(s) || s < 0.0 || s < min_range_) return 0;
     const bool no_echo = reading.no_echo || s >= max_range_;
-    if (no_echo && !no_echo_free_) return;
+    if (no_echo && !no_echo_free_) return 0;
     const bool hit = !no_echo && s <= max_used_range_;
     const double axis = reading.pose.theta + reading.bearing;
     const Point2 p{reading.pose.x, reading.pose.y};
@@ -102,9 +104,9 @@ class LaserBeam final : public SensorModel {
     const double t_end = hit ? s + tolerance_ : std::min(max_used_range_, s);
 
     if (!(cone_half_angle_ > 0.0) && occupied_ > 0.0F && empty_ > 0.0F) {
-      rasterize_line(p, ux, uy, hit, occupied_from, t_end, out);
-      return;
+      return rasterize_line(p, ux, uy, hit, occupied_from, t_end, out);
     }
+    std::size_t n = 0;
     if (!(cone_half_angle_ > 0.0)) {
       // Copies of the masses and flags in locals: the closure then holds no
       // reference that a store into `out` (floats) could alias, so they stay
@@ -114,15 +116,15 @@ class LaserBeam final : public SensorModel {
       const bool list_occupied = hit && occupied > 0.0F;
       const bool list_empty = empty > 0.0F;
       raster::walk_segment(geometry_, p, ux, uy, t_end,
-                           [&out, hit, occupied_from, occupied, empty, list_occupied, list_empty](
-                               std::uint32_t cell, double /*t_in*/, double t_out) {
+                           [out, &n, hit, occupied_from, occupied, empty, list_occupied,
+                            list_empty](std::uint32_t cell, double /*t_in*/, double t_out) {
                              if (hit && t_out >= occupied_from) {
-                               if (list_occupied) out.push_back(CellEvidence{cell, occupied, 0.0F});
+                               if (list_occupied) out[n++] = CellEvidence{cell, occupied, 0.0F};
                              } else if (list_empty) {
-                               out.push_back(CellEvidence{cell, 0.0F, empty});
+                               out[n++] = CellEvidence{cell, 0.0F, empty};
                              }
                            });
-      return;
+      return n;
     }
 
     // Cone mode: cone cells by centre distance, then the walk cells whose
@@ -136,9 +138,9 @@ class LaserBeam final : public SensorModel {
     const double cone_occupied_from = s - band;
     raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double) {
       if (hit && r >= cone_occupied_from) {
-        if (occupied_ > 0.0F) out.push_back(CellEvidence{cell, occupied_, 0.0F});
+        if (occupied_ > 0.0F) out[n++] = CellEvidence{cell, occupied_, 0.0F};
       } else {
-        if (empty_ > 0.0F) out.push_back(CellEvidence{cell, 0.0F, empty_});
+        if (empty_ > 0.0F) out[n++] = CellEvidence{cell, 0.0F, empty_};
       }
     });
     const raster::SectorTest test(sector);
@@ -149,11 +151,12 @@ class LaserBeam final : public SensorModel {
       double alpha = 0.0;
       if (test.test_cell(g, c.x, c.y, r, alpha)) return;  // already given by the cone
       if (hit && t_out >= occupied_from) {
-        if (occupied_ > 0.0F) out.push_back(CellEvidence{cell, occupied_, 0.0F});
+        if (occupied_ > 0.0F) out[n++] = CellEvidence{cell, occupied_, 0.0F};
       } else {
-        if (empty_ > 0.0F) out.push_back(CellEvidence{cell, 0.0F, empty_});
+        if (empty_ > 0.0F) out[n++] = CellEvidence{cell, 0.0F, empty_};
       }
     });
+    return n;
   }
 
  private:
@@ -163,21 +166,21 @@ class LaserBeam final : public SensorModel {
   // a (its t_out ≥ a) — unless the beam left the grid before a; the cells of
   // [a, s + tolerance] are occupied, the first of them skipped when it is
   // that same last cell. Without a hit, the cells of [0, t_end] are empty.
-  void rasterize_line(Point2 p, double ux, double uy, bool hit, double occupied_from, double t_end,
-                      std::vector<CellEvidence>& out) const {
+  // Writes at most before.bound() + band.bound() ≤ max_cells_per_reading()
+  // entries.
+  std::size_t rasterize_line(Point2 p, double ux, double uy, bool hit, double occupied_from,
+                             double t_end, CellEvidence* const w) const {
     const double a = hit ? std::max(0.0, occupied_from) : t_end;
     const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, a);
     const raster::SegmentCells band(geometry_, p, ux, uy, a, hit ? t_end : a);
-    const std::size_t base = out.size();
-    out.resize(base + before.bound() + band.bound());
-    CellEvidence* const w = out.data() + base;
     const float empty = empty_;
     const float occupied = occupied_;
     std::size_t n = before.emit([w, empty](std::size_t k, std::uint32_t cell) {
       w[k] = CellEvidence{cell, 0.0F, empty};
     });
-    if (hit && n > 0 && before.clipped_end() >= a)
+    if (hit && n > 0 && before.clipped_end() >= a) {
       w[n - 1] = CellEvidence{w[n - 1].cell, occupied, 0.0F};
+    }
     CellEvidence* const b = w + n;
     std::size_t m = band.emit([b, occupied](std::size_t k, std::uint32_t cell) {
       b[k] = CellEvidence{cell, occupied, 0.0F};
@@ -186,8 +189,7 @@ class LaserBeam final : public SensorModel {
       std::copy(b + 1, b + m, b);
       --m;
     }
-    n += m;
-    out.resize(base + n);
+    return n + m;
   }
 
   float occupied_;

@@ -67,26 +67,28 @@ class SonarCone final : public SensorModel {
 
   std::size_t max_cells_per_reading() const override { return bound_; }
 
-  void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const override {
+  std::size_t rasterize_into(const Reading& reading, CellEvidence* out) const override {
     const double s = reading.range;
-    if (!std::isfinite(s) || s < 0.0 || s < min_range_m_) return;
+    if (!std::isfinite(s) || s < 0.0 || s < min_range_m_) return 0;
     const bool no_echo = reading.no_echo || s >= model_.max_range;
-    if (no_echo && !no_echo_free_) return;
+    if (no_echo && !no_echo_free_) return 0;
     raster::Sector sector;
     sector.apex = Point2{reading.pose.x, reading.pose.y};
     sector.axis = reading.pose.theta + reading.bearing;
     sector.half_angle = model_.half_angle;
     // No echo: the cone is known empty out to the range the device reported
     // (its maximum) or R, whichever is shorter — never past what it can see.
-    sector.radius = no_echo ? std::min(model_.max_range, s)
-                            : std::min(model_.max_range, s + model_.tolerance);
+    sector.radius =
+        no_echo ? std::min(model_.max_range, s) : std::min(model_.max_range, s + model_.tolerance);
     const raster::MurphyKernel mass_of(model_);
+    // Every cone cell is written; the count advances past non-vacuous ones.
+    std::size_t n = 0;
     raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double alpha) {
       const raster::OccEmpty mass = mass_of(s, r, alpha, no_echo);
-      if (mass.o > 0.0 || mass.e > 0.0) {
-        out.push_back(CellEvidence{cell, static_cast<float>(mass.o), static_cast<float>(mass.e)});
-      }
+      out[n] = CellEvidence{cell, static_cast<float>(mass.o), static_cast<float>(mass.e)};
+      n += (mass.o > 0.0 || mass.e > 0.0) ? 1U : 0U;
     });
+    return n;
   }
 
  private:

@@ -13,6 +13,7 @@
 #include <dsc/registry.hpp>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace {
@@ -62,22 +63,22 @@ void run_sonar(benchmark::State& state, Mode mode) {
   model->bind(paper_grid());
   dsc::FusionGrid grid(paper_grid());
   const auto pings = sonar_pings();
-  std::vector<dsc::CellEvidence> ev;
-  ev.reserve(model->max_cells_per_reading());
+  std::vector<dsc::CellEvidence> buffer(model->max_cells_per_reading());
   std::vector<dsc::CellUpdate> updates;
   updates.reserve(model->max_cells_per_reading());
   std::size_t i = 0;
   std::size_t cells = 0;
   for (auto _ : state) {
-    ev.clear();
-    model->rasterize(pings[i++ % pings.size()], ev);
+    const std::size_t n =
+        model->rasterize(pings[i++ % pings.size()], std::span<dsc::CellEvidence>(buffer));
+    const std::span<const dsc::CellEvidence> ev(buffer.data(), n);
     if (mode == Mode::kCombine) grid.apply(ev);
     if (mode == Mode::kRecords) {
       updates.clear();
       grid.apply(0, 0, ev, updates);
     }
     cells += ev.size();
-    benchmark::DoNotOptimize(ev.data());
+    benchmark::DoNotOptimize(buffer.data());
   }
   state.counters["cells/ping"] =
       benchmark::Counter(static_cast<double>(cells) / static_cast<double>(state.iterations()));
@@ -90,16 +91,15 @@ void run_laser(benchmark::State& state, Mode mode) {
   dsc::FusionGrid grid(paper_grid());
   const std::vector<std::vector<dsc::Reading>> scans = {laser_scan(0.0), laser_scan(0.7),
                                                         laser_scan(2.0), laser_scan(-1.3)};
-  std::vector<dsc::CellEvidence> ev;
-  ev.reserve(model->max_cells_per_reading());
+  std::vector<dsc::CellEvidence> buffer(model->max_cells_per_reading());
   std::vector<dsc::CellUpdate> updates;
   updates.reserve(model->max_cells_per_reading());
   std::size_t k = 0;
   std::size_t cells = 0;
   for (auto _ : state) {
     for (const dsc::Reading& r : scans[k++ % scans.size()]) {
-      ev.clear();
-      model->rasterize(r, ev);
+      const std::size_t n = model->rasterize(r, std::span<dsc::CellEvidence>(buffer));
+      const std::span<const dsc::CellEvidence> ev(buffer.data(), n);
       if (mode == Mode::kCombine) grid.apply(ev);
       if (mode == Mode::kRecords) {
         updates.clear();
@@ -107,7 +107,7 @@ void run_laser(benchmark::State& state, Mode mode) {
       }
       cells += ev.size();
     }
-    benchmark::DoNotOptimize(ev.data());
+    benchmark::DoNotOptimize(buffer.data());
   }
   state.counters["cells/scan"] =
       benchmark::Counter(static_cast<double>(cells) / static_cast<double>(state.iterations()));

@@ -18,13 +18,14 @@ class Alternating final : public dsc::SensorModel {
   dsc::SensorTraits traits() const override { return {1.0, 1.0, 10.0, 10.0, 0.0}; }
   void bind(const dsc::GridGeometry& g) override { geometry_ = g; }
   std::size_t max_cells_per_reading() const override { return 1; }
-  void rasterize(const dsc::Reading& r, std::vector<dsc::CellEvidence>& out) const override {
+  std::size_t rasterize_into(const dsc::Reading& r, dsc::CellEvidence* out) const override {
     const double a = r.pose.theta + r.bearing;
     const dsc::Point2 hit{r.pose.x + r.range * std::cos(a), r.pose.y + r.range * std::sin(a)};
-    if (auto cell = geometry_.index_of(hit)) {
-      out.push_back(r.index % 2 == 0 ? dsc::CellEvidence{*cell, 0.6F, 0.0F}
-                                     : dsc::CellEvidence{*cell, 0.0F, 0.5F});
-    }
+    const auto cell = geometry_.index_of(hit);
+    if (!cell) return 0;
+    out[0] = r.index % 2 == 0 ? dsc::CellEvidence{*cell, 0.6F, 0.0F}
+                              : dsc::CellEvidence{*cell, 0.0F, 0.5F};
+    return 1;
   }
 
  private:
@@ -68,7 +69,8 @@ class ExperimentTest : public ::testing::Test {
     sensor_plugin_.info = &info_;
     sensor_plugin_.create_sensor = &make_alternating;
 
-    config_.sensors.push_back(dsc::SensorConfig{dsc::PluginUse{"s", "alternating", {}, {}}, "d", {}});
+    config_.sensors.push_back(
+        dsc::SensorConfig{dsc::PluginUse{"s", "alternating", {}, {}}, "d", {}});
     dsc::RunConfig run;
     run.name = "line";
     run.kind = dsc::RunConfig::Kind::kLog;

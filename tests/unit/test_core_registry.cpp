@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,8 +60,8 @@ class Registry : public ::testing::Test {
     for (const char* f : {"dsc_total.so"}) {
       if (!fs::exists(kPlugins / f)) FAIL() << (kPlugins / f) << " is not built";
     }
-    for (const char* f : {"dsc_fixture_point.so", "dsc_fixture_bad_abi.so",
-                          "dsc_fixture_no_symbols.so"}) {
+    for (const char* f :
+         {"dsc_fixture_point.so", "dsc_fixture_bad_abi.so", "dsc_fixture_no_symbols.so"}) {
       if (!fs::exists(kFixtures / f)) FAIL() << (kFixtures / f) << " is not built";
     }
   }
@@ -90,7 +92,8 @@ TEST_F(Registry, LoadsTheTotalIndicatorAndUsesIt) {
   std::vector<dsc::CellUpdate> updates;
   const std::vector<std::vector<dsc::CellEvidence>> readings = {
       {{5, 0.4F, 0.0F}, {6, 0.4F, 0.0F}}, {{5, 0.0F, 0.6F}}, {{5, 0.4F, 0.0F}, {6, 0.0F, 0.6F}}};
-  std::unique_ptr<dsc::Indicator> total = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+  std::unique_ptr<dsc::Indicator> total =
+      p.create_indicator(dsc::default_fixed_params(p.info->schema));
   ASSERT_TRUE(total);
   total->reset(dsc::IndicatorContext{geo, {}, {}});
   for (std::uint32_t r = 0; r < readings.size(); ++r) {
@@ -122,7 +125,8 @@ TEST_F(Registry, LoadsTheTotalIndicatorAndUsesIt) {
     }
   }
   total.reset();  // destroyed after use; the library stays loaded
-  std::unique_ptr<dsc::Indicator> again = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+  std::unique_ptr<dsc::Indicator> again =
+      p.create_indicator(dsc::default_fixed_params(p.info->schema));
   ASSERT_TRUE(again);
 }
 
@@ -161,6 +165,23 @@ TEST_F(Registry, LoadsTheFixtureSensorModelAndRasterizesOneReading) {
   r.range = 7.0;
   model->rasterize(r, out);
   EXPECT_EQ(out.size(), 1U);
+  // The hot path: the same evidence at the front of a caller's buffer of
+  // max_cells_per_reading() entries, the count returned; a smaller buffer is
+  // refused before the model writes anything.
+  r.range = 1.2;
+  std::vector<dsc::CellEvidence> buffer(1, dsc::CellEvidence{7U, 0.1F, 0.2F});
+  ASSERT_EQ(model->rasterize(r, std::span<dsc::CellEvidence>(buffer)), 1U);
+  EXPECT_EQ(buffer[0].cell, 65U);
+  EXPECT_EQ(buffer[0].o, 0.75F);
+  r.no_echo = true;
+  EXPECT_EQ(model->rasterize(r, std::span<dsc::CellEvidence>(buffer)), 0U);
+  try {
+    (void)model->rasterize(r, std::span<dsc::CellEvidence>());
+    ADD_FAILURE() << "an empty buffer was accepted";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("has 0 entries, the model needs 1"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(Registry, RefusesAWrongAbiNamingTheFileAndBothVersions) {

@@ -27,7 +27,9 @@
 // Bumped whenever a type that crosses the plugin boundary changes layout or
 // meaning (CellUpdate, Reading, SensorTraits, IndicatorMap, the interfaces,
 // PluginInfo, ParamSpec, ParamValues). The registry refuses a mismatch.
-#define DSC_PLUGIN_ABI_VERSION 2
+// 3: sensor models implement rasterize_into(reading, buffer) (was
+//    rasterize(reading, vector&)).
+#define DSC_PLUGIN_ABI_VERSION 3
 
 namespace dsc {
 

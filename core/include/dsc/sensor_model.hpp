@@ -3,11 +3,14 @@
 // A sensor model turns one reading (one sonar ping, one laser beam) into cell
 // evidence. It is bound once to the grid geometry (precompute footprints
 // there), then rasterize() is called once per reading: one virtual call per
-// reading, none per cell.
+// reading, none per cell, and the evidence is written into a buffer the
+// caller sized once, so the model neither allocates nor checks capacity per
+// cell.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dsc/grid.hpp"
@@ -29,10 +32,10 @@ struct SensorTraits {
 // pose.theta + bearing.
 struct Reading {
   Pose2 pose;
-  double bearing = 0.0;    // radians, relative to pose.theta (laser beam angle)
-  double range = 0.0;      // metres along the beam axis
-  bool no_echo = false;    // nothing returned within max range
-  double time = 0.0;       // seconds (informational; logs' clocks are unreliable)
+  double bearing = 0.0;      // radians, relative to pose.theta (laser beam angle)
+  double range = 0.0;        // metres along the beam axis
+  bool no_echo = false;      // nothing returned within max range
+  double time = 0.0;         // seconds (informational; logs' clocks are unreliable)
   std::uint16_t sensor = 0;  // index of the sensor within the run
   std::uint32_t index = 0;   // index of the reading within the run
 };
@@ -50,13 +53,25 @@ class SensorModel {
   // Called before the first rasterize() and whenever the geometry changes.
   virtual void bind(const GridGeometry& geometry) = 0;
 
-  // An upper bound on the evidence entries one reading can produce for the
-  // bound geometry; callers reserve this much so rasterize() never allocates.
+  // The size of the buffer rasterize() needs for the bound geometry: an upper
+  // bound on the entries of one reading plus any scratch the model uses.
   [[nodiscard]] virtual std::size_t max_cells_per_reading() const = 0;
 
-  // Appends the evidence of one reading to `out`: every cell at most once,
-  // only cells inside the bound grid, nothing for cells with vacuous evidence.
-  virtual void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const = 0;
+  // The hot path: writes the evidence of one reading to out[0, n) and returns
+  // n — every cell at most once, only cells inside the bound grid, nothing for
+  // cells with vacuous evidence. Entries from n on are left meaningless.
+  // Throws std::length_error if out.size() < max_cells_per_reading().
+  std::size_t rasterize(const Reading& reading, std::span<CellEvidence> out) const;
+
+  // The same, appended to `out` (resized; for tests and tools).
+  void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const;
+
+ protected:
+  // What a plugin implements: rasterize() with the buffer's size checked.
+  // `out` points at max_cells_per_reading() writable entries, all of which
+  // the model may use; return the number of leading entries that hold the
+  // reading's evidence.
+  virtual std::size_t rasterize_into(const Reading& reading, CellEvidence* out) const = 0;
 };
 
 }  // namespace dsc

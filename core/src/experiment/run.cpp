@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <span>
 
 #include "dsc/combine.hpp"
 #include "dsc/error.hpp"
@@ -35,8 +36,8 @@ std::vector<std::size_t> entry_sensors(const Config& config, const RunConfig& en
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < config.sensors.size(); ++i) {
     const SensorConfig& s = config.sensors[i];
-    const bool listed = std::find(entry.sensors.begin(), entry.sensors.end(), s.model.name) !=
-                        entry.sensors.end();
+    const bool listed =
+        std::find(entry.sensors.begin(), entry.sensors.end(), s.model.name) != entry.sensors.end();
     if (!entry.sensors.empty() && !listed) continue;
     if (!has_device(s.device)) {
       if (!listed) continue;
@@ -73,7 +74,8 @@ std::vector<RunJob> plan_runs(const Config& config, const RunInputs& inputs) {
     for (const std::uint64_t seed : seeds) {
       if (entry.fuse) {
         std::string label;
-        for (std::size_t s : sensors) label += (label.empty() ? "" : "+") + config.sensors[s].model.name;
+        for (std::size_t s : sensors)
+          label += (label.empty() ? "" : "+") + config.sensors[s].model.name;
         jobs.push_back(RunJob{e, job_name(entry, seed, label), seed, sensors});
       } else {
         for (std::size_t s : sensors) {
@@ -190,7 +192,8 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   for (std::size_t d = 0; d < devices.size(); ++d) {
     if (device_sensor[d] < 0) continue;
     const SensorModel& m = *models[static_cast<std::size_t>(device_sensor[d])];
-    max_scan_updates = std::max(max_scan_updates, devices[d].beams.size() * m.max_cells_per_reading());
+    max_scan_updates =
+        std::max(max_scan_updates, devices[d].beams.size() * m.max_cells_per_reading());
   }
 
   std::vector<IndicatorState> indicators(plugins.indicators.size());
@@ -208,8 +211,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   if (inputs.truth) truth = inputs.truth(entry, job.seed, geometry);
   result.has_truth = truth.has_value();
 
-  std::vector<CellEvidence> evidence;
-  evidence.reserve(max_cells);
+  std::vector<CellEvidence> evidence(max_cells);  // every model's rasterize() buffer
   std::vector<CellUpdate> updates;
   updates.reserve(max_scan_updates);
 
@@ -297,9 +299,8 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
         r.time = scan.time;
         r.sensor = static_cast<std::uint16_t>(sensor);
         r.index = reading_index++;
-        evidence.clear();
-        model.rasterize(r, evidence);
-        grid.apply(r.sensor, r.index, evidence, updates);
+        const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
+        grid.apply(r.sensor, r.index, std::span<const CellEvidence>(evidence).first(n), updates);
         ++result.readings;
       }
       result.cell_updates += updates.size();
@@ -325,8 +326,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   if (!options.image_dir.empty() && (options.images || options.maps)) {
     write_final_images(options.image_dir / job.name, options, grid, truth, indicators);
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
