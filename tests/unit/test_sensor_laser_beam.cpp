@@ -13,6 +13,7 @@
 #include <numbers>
 #include <random>
 #include <set>
+#include <span>
 #include <vector>
 
 #include "test_sensor_support.hpp"
@@ -300,6 +301,53 @@ TEST(LaserBeam, RandomBeamsHitCellAndWalk) {
     }
     EXPECT_EQ(occupied, hit ? 1U : 0U) << i;
   }
+}
+
+TEST(LaserBeam, LineModelEqualsTheWalkRuleAndStaysInItsBuffer) {
+  // 600 random beams on a 6 m grid (many leave it), tolerance 0 and 0.3 m,
+  // max_used_range 3 m, some no-echo: the evidence equals the rule applied
+  // to walk_segment's cells (empty for t_out < s − tolerance, occupied from
+  // there to s + tolerance; no hit: empty to min(max_used_range, s)), and
+  // rasterize() writes nothing past max_cells_per_reading() entries.
+  const dsc::GridGeometry g = dsc::GridGeometry::centred(6.0, 0.1016, {0.0, 0.0});
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<double> pos(-3.5, 3.5);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> len(0.0, 12.0);
+  std::size_t occupied_cells = 0;
+  for (const double tol : {0.0, 0.3}) {
+    auto model = make_laser({{"tolerance", tol}, {"max_used_range", 3.0}, {"max_range", 10.0}});
+    model->bind(g);
+    const std::size_t need = model->max_cells_per_reading();
+    for (int i = 0; i < 300; ++i) {
+      const dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng), i % 10 == 0);
+      const dsc::CellEvidence guard{0xDEADBEEFU, -1.0F, -1.0F};
+      std::vector<dsc::CellEvidence> buf(need + 8, guard);
+      const std::size_t n = model->rasterize(rd, std::span<dsc::CellEvidence>(buf.data(), need));
+      for (std::size_t k = need; k < buf.size(); ++k) ASSERT_EQ(buf[k].cell, guard.cell) << i;
+      buf.resize(n);
+      const double s = rd.range;
+      const bool hit = !rd.no_echo && s < 10.0 && s <= 3.0;
+      const double t_end = hit ? s + tol : std::min(3.0, s);
+      std::map<std::uint32_t, std::pair<float, float>> want;
+      dsc::raster::walk_segment(g, {rd.pose.x, rd.pose.y}, std::cos(rd.pose.theta),
+                                std::sin(rd.pose.theta), t_end,
+                                [&](std::uint32_t c, double, double t_out) {
+                                  const bool occ = hit && t_out >= s - tol;
+                                  want[c] = occ ? std::pair{0.8F, 0.0F} : std::pair{0.0F, 0.6F};
+                                });
+      const auto got = by_cell(buf);
+      ASSERT_EQ(got.size(), buf.size()) << "a cell twice, beam " << i;
+      ASSERT_EQ(got.size(), want.size()) << "beam " << i;
+      for (const auto& [c, e] : got) {
+        ASSERT_TRUE(want.count(c)) << i;
+        EXPECT_EQ(e.o, want[c].first) << i;
+        EXPECT_EQ(e.e, want[c].second) << i;
+        occupied_cells += e.o > 0.0F ? 1U : 0U;
+      }
+    }
+  }
+  EXPECT_GT(occupied_cells, 300U);  // the band and the hits were exercised
 }
 
 TEST(LaserBeam, ZeroMassIsNotListed) {
