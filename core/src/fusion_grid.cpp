@@ -6,12 +6,33 @@
 
 #include "dsc/combine.hpp"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define DSC_FUSION_X86 1
+#else
+#define DSC_FUSION_X86 0
+#endif
+
 namespace dsc {
+
+namespace {
+
+[[nodiscard]] bool cpu_has_avx2() noexcept {
+#if DSC_FUSION_X86
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") != 0;
+#else
+  return false;
+#endif
+}
+
+}  // namespace
 
 FusionGrid::FusionGrid(const GridGeometry& geometry)
     : geometry_(geometry),
       cells_(geometry.cell_count()),
-      update_counts_(geometry.cell_count(), 0U) {}
+      update_counts_(geometry.cell_count(), 0U),
+      wide_simd_(cpu_has_avx2()) {}
 
 void FusionGrid::reset() {
   std::fill(cells_.begin(), cells_.end(), CellState{});
@@ -20,91 +41,298 @@ void FusionGrid::reset() {
   total_ = 0;
 }
 
+void FusionGrid::set_wide_simd(bool enabled) noexcept { wide_simd_ = enabled && cpu_has_avx2(); }
+
 namespace {
 
 // Two doubles in one SSE register (GCC/Clang vector extension; element-wise
 // + − * / with IEEE double semantics, exactly as the scalar operators).
 using V2 = double __attribute__((vector_size(16)));
 
-// The pairs (O, E) and (Θ, ∅) of a Mass, as adjacent doubles.
+// The pairs (O, E) and (Θ, ∅) of a Mass, the evidence pair (o, e) and the
+// record fields written together are adjacent in memory.
 static_assert(offsetof(Mass, e) == offsetof(Mass, o) + sizeof(double));
 static_assert(offsetof(Mass, empty_set) == offsetof(Mass, theta) + sizeof(double));
-[[nodiscard]] inline V2 load_pair(const Mass& m, std::size_t offset) noexcept {
+static_assert(offsetof(CellEvidence, e) == offsetof(CellEvidence, o) + sizeof(float));
+static_assert(offsetof(CellUpdate, e_before) == offsetof(CellUpdate, o_before) + sizeof(float));
+static_assert(offsetof(CellUpdate, o_after) == offsetof(CellUpdate, e_before) + sizeof(float));
+static_assert(offsetof(CellUpdate, e_after) == offsetof(CellUpdate, o_after) + sizeof(float));
+static_assert(offsetof(CellUpdate, phi_after) == offsetof(CellUpdate, phi_before) + sizeof(float));
+
+[[nodiscard]] inline V2 load2(const double* p) noexcept {
   V2 v;
-  std::memcpy(&v, reinterpret_cast<const unsigned char*>(&m) + offset, sizeof v);
+  std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store_pair(Mass& m, std::size_t offset, V2 v) noexcept {
-  std::memcpy(reinterpret_cast<unsigned char*>(&m) + offset, &v, sizeof v);
+inline void store2(double* p, V2 v) noexcept { std::memcpy(p, &v, sizeof v); }
+
+// (ev.o, ev.e) converted to double.
+[[nodiscard]] inline V2 evidence_pair(const CellEvidence& ev) noexcept {
+#if DSC_FUSION_X86
+  double bits;  // the two floats o, e
+  std::memcpy(&bits, &ev.o, sizeof bits);
+  return _mm_cvtps_pd(_mm_castpd_ps(_mm_set_sd(bits)));
+#else
+  return V2{ev.o, ev.e};
+#endif
 }
-constexpr std::size_t kOE = offsetof(Mass, o);
-constexpr std::size_t kThetaEmpty = offsetof(Mass, theta);
+
+// Any update with 1 − k < kMinOneMinusK has k above this; the exact test is
+// only evaluated beyond it.
+constexpr double kClampScreen = 0.999;
+static_assert(1.0 - kClampScreen > 1e3 * kMinOneMinusK);
 
 struct CellResult {
   double k;      // conflict mass of the Shafer update
   bool clamped;  // 1 − k < kMinOneMinusK
 };
 
-// Both rules for one cell and one piece of sensor evidence (e.∅ = 0, e sums
-// to 1). Shafer: Dempster's rule; Smets: the same products, unnormalized, and
-// m∅' = c.∅ + c.O·e.E + c.E·e.O (DESIGN §2). Con is not computed here (see
-// apply()).
+// Both rules for one cell and one piece of sensor evidence b (b.∅ = 0,
+// b.Θ = 1 − b.O − b.E as CellEvidence::mass()). Shafer: Dempster's rule;
+// Smets: the same products, unnormalized, and m∅' = c.∅ + c.O·b.E + c.E·b.O
+// (DESIGN §2). Con is not computed here (see apply()).
 //
 // Contract: bit-identical to c.shafer = dempster_without_con(c.shafer,
-// e.mass()).mass and c.smets = smets(c.smets, e.mass()) (checked by
-// test_core_fusion_grid against dempster()/smets()). The O and E lanes are
-// computed side by side in one register with exactly the scalar formulas'
-// operations and order (a.O·b.O + a.O·b.Θ + a.Θ·b.O in lane 0, the E
-// analogue in lane 1), which halves the instruction count of the loop that
-// GCC otherwise assembles with many shuffles. The cross products of k and ∅
-// (a.O·b.E, a.E·b.O) come from the swapped evidence pair.
+// ev.mass()).mass and c.smets = smets(c.smets, ev.mass()) for O, E, Θ
+// (checked by test_core_fusion_grid against dempster()/smets()). The O and E
+// lanes are computed side by side in one register with exactly the scalar
+// formulas' operations and order (a.O·(b.O + b.Θ) + a.Θ·b.O in lane 0, the E
+// analogue in lane 1); the cross products of k and ∅ (a.O·b.E, a.E·b.O) come
+// from the swapped evidence pair.
 inline CellResult combine_cell(CellState& c, const CellEvidence& ev) noexcept {
-  const double bo = ev.o;
-  const double be = ev.e;
-  const double bt = 1.0 - bo - be;  // as CellEvidence::mass()
-  const V2 b = {bo, be};
-  const V2 b_swapped = {be, bo};
+  const V2 b = evidence_pair(ev);  // (b.O, b.E)
+  const V2 b_swapped = __builtin_shufflevector(b, b, 1, 0);
+  const double bt = ((V2{1.0, 1.0} - b) - b_swapped)[0];  // (1 − b.O) − b.E
   const V2 bt2 = {bt, bt};
+  const V2 keep = b + bt2;  // (b.O + b.Θ, b.E + b.Θ)
 
-  // Shafer (Dempster, combine.hpp): survivors (O, E), Θ, k, 1/(O + E + Θ).
-  const V2 a = load_pair(c.shafer, kOE);
+  // Shafer (Dempster, combine.hpp): survivors (O, E), Θ, k, O + E + Θ.
+  const V2 a = load2(&c.shafer.o);
   const double at = c.shafer.theta;
-  const V2 at2 = {at, at};
   const V2 cross = a * b_swapped;  // (a.O·b.E, a.E·b.O)
   const double k = cross[0] + cross[1];
-  const V2 oe = a * b + a * bt2 + at2 * b;
+  const V2 oe = a * keep + V2{at, at} * b;
   const double t = at * bt;
   const double survived = oe[0] + oe[1] + t;
-  const bool none = !(survived > 0.0);  // nothing survived: vacuous result
-  const double divisor = none ? 1.0 : survived;
-  store_pair(c.shafer, kOE, oe / V2{divisor, divisor});
-  c.shafer.theta = none ? 1.0 : t / divisor;
+  if (survived > 0.0) [[likely]] {
+    store2(&c.shafer.o, oe / V2{survived, survived});
+    c.shafer.theta = t / survived;
+  } else {  // nothing survived: vacuous
+    store2(&c.shafer.o, V2{0.0, 0.0});
+    c.shafer.theta = 1.0;
+  }
 
   // Smets (smets(), combine.hpp, with b.∅ = 0).
-  const V2 s = load_pair(c.smets, kOE);
-  const V2 s_tail = load_pair(c.smets, kThetaEmpty);  // (Θ, ∅)
-  const double st = s_tail[0];
-  const V2 st2 = {st, st};
+  const V2 s = load2(&c.smets.o);
+  const double st = c.smets.theta;
   const V2 s_cross = s * b_swapped;  // (s.O·b.E, s.E·b.O)
-  const double phi = s_tail[1] + s_cross[0] + s_cross[1];
-  store_pair(c.smets, kOE, s * b + s * bt2 + st2 * b);
-  store_pair(c.smets, kThetaEmpty, V2{st * bt, phi});
+  const double phi = c.smets.empty_set + s_cross[0] + s_cross[1];
+  store2(&c.smets.o, s * keep + V2{st, st} * b);
+  c.smets.theta = st * bt;
+  c.smets.empty_set = phi;
 
-  return CellResult{k, 1.0 - k < kMinOneMinusK};
+  if (k > kClampScreen) [[unlikely]]
+    return CellResult{k, 1.0 - k < kMinOneMinusK};
+  return CellResult{k, false};
 }
 
 // A reading's cells are scattered over a grid of several MB (a laser beam
 // steps by a whole row, 64·width bytes, per y step), so most updates miss L1
-// and many miss L2; the loop is bound by that latency, not by arithmetic.
-// The evidence list says which cells come next: the state line and the
-// update counter of the cell kPrefetchAhead entries ahead are requested for
-// writing while the current cell is combined. (A hint only; results do not
-// depend on it.)
+// and many miss L2. The evidence list says which cells come next: the state
+// line and the update counter of the cell kPrefetchAhead entries ahead are
+// requested for writing while the current cell is combined. (A hint only;
+// results do not depend on it.)
 constexpr std::size_t kPrefetchAhead = 16;
 inline void prefetch_cell(const CellState* cells, const std::uint32_t* counts,
                           std::uint32_t cell) noexcept {
   __builtin_prefetch(cells + cell, 1, 3);
   __builtin_prefetch(counts + cell, 1, 3);
+}
+
+// What one loop over a reading works on. `out` is null for apply() without
+// records; otherwise it has one slot per evidence entry.
+struct Batch {
+  CellState* cells;
+  std::uint32_t* counts;
+  const CellEvidence* ev;
+  std::size_t n;
+  CellUpdate* out;
+  std::uint32_t reading;
+  std::uint16_t sensor;
+};
+
+// One update with its record; `Con` is left as k (see apply()). Returns 1 if
+// the update was clamped, else 0.
+template <bool kRecords>
+inline std::uint64_t update_one(const Batch& b, std::size_t i) noexcept {
+  const CellEvidence& ev = b.ev[i];
+  CellState& c = b.cells[ev.cell];
+  if constexpr (kRecords) {
+    CellUpdate& u = b.out[i];
+    u.cell = ev.cell;
+    u.reading = b.reading;
+    u.sensor = b.sensor;
+    u.o_before = static_cast<float>(c.shafer.o);
+    u.e_before = static_cast<float>(c.shafer.e);
+    u.phi_before = static_cast<float>(c.smets.empty_set);
+    const CellResult d = combine_cell(c, ev);
+    u.k = static_cast<float>(d.k);
+    u.con = d.k;
+    u.flags = d.clamped ? CellUpdate::kClamped : std::uint16_t{0};
+    u.o_after = static_cast<float>(c.shafer.o);
+    u.e_after = static_cast<float>(c.shafer.e);
+    u.phi_after = static_cast<float>(c.smets.empty_set);
+    ++b.counts[ev.cell];
+    return d.clamped ? 1U : 0U;
+  } else {
+    const CellResult d = combine_cell(c, ev);
+    ++b.counts[ev.cell];
+    return d.clamped ? 1U : 0U;
+  }
+}
+
+// The baseline loop: one cell at a time. Returns the number of clamped updates.
+template <bool kRecords>
+std::uint64_t update_all_baseline(const Batch b) noexcept {
+  std::uint64_t clamped = 0;
+  for (std::size_t i = 0; i < b.n; ++i) {
+    if (i + kPrefetchAhead < b.n) prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead].cell);
+    clamped += update_one<kRecords>(b, i);
+  }
+  return clamped;
+}
+
+#if DSC_FUSION_X86
+
+#define DSC_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
+
+// The two 16-byte halves of a 4-double register at p (lanes 0, 1) and q
+// (lanes 2, 3).
+DSC_AVX2_INLINE __m256d load2x2(const double* p, const double* q) noexcept {
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(q), 1);
+}
+DSC_AVX2_INLINE void store2x2(double* p, double* q, __m256d v) noexcept {
+  _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
+  _mm_storeu_pd(q, _mm256_extractf128_pd(v, 1));
+}
+DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
+  std::memcpy(p, &v, 2 * sizeof(float));
+}
+
+// combine_cell() for two different cells at once: cell 1 in lanes 0, 1 and
+// cell 2 in lanes 2, 3 of each 4-double register, with the same operations in
+// the same order per value as combine_cell() (so the results are bit-identical
+// to it; every shuffle stays within a cell's half). Stores nothing and returns
+// false if either update needs combine_cell()'s rare branches (nothing
+// survived, or k above kClampScreen).
+template <bool kRecords>
+DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i) noexcept {
+  const CellEvidence& e1 = bt_.ev[i];
+  const CellEvidence& e2 = bt_.ev[i + 1];
+  CellState& c1 = bt_.cells[e1.cell];
+  CellState& c2 = bt_.cells[e2.cell];
+  double bits1;
+  double bits2;
+  std::memcpy(&bits1, &e1.o, sizeof bits1);
+  std::memcpy(&bits2, &e2.o, sizeof bits2);
+  const __m256d b = _mm256_cvtps_pd(_mm_castpd_ps(_mm_set_pd(bits2, bits1)));
+  const __m256d b_swapped = _mm256_permute_pd(b, 0b0101);
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d d = (one - b) - b_swapped;  // lanes 0, 2: b.Θ
+  const __m256d bt = _mm256_movedup_pd(d);  // b.Θ in every lane of its cell
+  const __m256d keep = b + bt;
+
+  const __m256d a = load2x2(&c1.shafer.o, &c2.shafer.o);
+  const __m256d a_tail = load2x2(&c1.shafer.theta, &c2.shafer.theta);
+  const __m256d at = _mm256_movedup_pd(a_tail);
+  const __m256d cross = a * b_swapped;
+  const __m256d k = cross + _mm256_permute_pd(cross, 0b0101);
+  const __m256d oe = a * keep + at * b;
+  const __m256d t = at * bt;
+  const __m256d survived = (oe + _mm256_permute_pd(oe, 0b0101)) + t;
+  const __m256d rare = _mm256_or_pd(_mm256_cmp_pd(survived, _mm256_setzero_pd(), _CMP_NGT_UQ),
+                                    _mm256_cmp_pd(k, _mm256_set1_pd(kClampScreen), _CMP_GT_OQ));
+  if (_mm256_movemask_pd(rare) != 0) [[unlikely]]
+    return false;
+  const __m256d q = oe / survived;
+  const __m256d tq = t / survived;
+
+  const __m256d s = load2x2(&c1.smets.o, &c2.smets.o);
+  const __m256d s_tail = load2x2(&c1.smets.theta, &c2.smets.theta);  // (Θ, ∅) per cell
+  const __m256d st = _mm256_movedup_pd(s_tail);
+  const __m256d s_cross = s * b_swapped;
+  // Lanes 1, 3: c.∅ + s.O·b.E + s.E·b.O.
+  const __m256d phi = (s_tail + _mm256_movedup_pd(s_cross)) + _mm256_permute_pd(s_cross, 0b1111);
+  const __m256d s_oe = s * keep + st * b;
+  const __m256d s_new_tail = _mm256_blend_pd(st * bt, phi, 0b1010);
+
+  if constexpr (kRecords) {
+    CellUpdate& u1 = bt_.out[i];
+    CellUpdate& u2 = bt_.out[i + 1];
+    const __m128d before = _mm_castps_pd(_mm256_cvtpd_ps(a));  // (O, E) floats per cell
+    const __m128d after = _mm_castps_pd(_mm256_cvtpd_ps(q));
+    const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
+    const __m128 kf = _mm256_cvtpd_ps(k);
+    u1.cell = e1.cell;
+    u2.cell = e2.cell;
+    u1.reading = bt_.reading;
+    u2.reading = bt_.reading;
+    u1.sensor = bt_.sensor;
+    u2.sensor = bt_.sensor;
+    u1.flags = 0;
+    u2.flags = 0;
+    u1.k = _mm_cvtss_f32(kf);
+    u2.k = _mm_cvtss_f32(_mm_movehl_ps(kf, kf));
+    u1.con = k[0];
+    u2.con = k[2];
+    const __m128d ba1 = _mm_unpacklo_pd(before, after);
+    const __m128d ba2 = _mm_unpackhi_pd(before, after);
+    std::memcpy(&u1.o_before, &ba1, sizeof ba1);
+    std::memcpy(&u2.o_before, &ba2, sizeof ba2);
+    store_float2(&u1.phi_before, phis);
+    store_float2(&u2.phi_before, _mm_movehl_ps(phis, phis));
+  }
+
+  store2x2(&c1.shafer.o, &c2.shafer.o, q);
+  c1.shafer.theta = tq[0];
+  c2.shafer.theta = tq[2];
+  store2x2(&c1.smets.o, &c2.smets.o, s_oe);
+  store2x2(&c1.smets.theta, &c2.smets.theta, s_new_tail);
+  ++bt_.counts[e1.cell];
+  ++bt_.counts[e2.cell];
+  return true;
+}
+
+// The AVX2 loop: two cells at a time (the cells of a reading are distinct, so
+// a pair never aliases). Returns the number of clamped updates.
+template <bool kRecords>
+__attribute__((target("avx2"))) std::uint64_t update_all_avx2(const Batch b) noexcept {
+  std::uint64_t clamped = 0;
+  std::size_t i = 0;
+  for (; i + 1 < b.n; i += 2) {
+    if (i + kPrefetchAhead + 1 < b.n) {
+      prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead].cell);
+      prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead + 1].cell);
+    }
+    if (!update_pair<kRecords>(b, i)) [[unlikely]] {
+      clamped += update_one<kRecords>(b, i);
+      clamped += update_one<kRecords>(b, i + 1);
+    }
+  }
+  if (i < b.n) clamped += update_one<kRecords>(b, i);
+  return clamped;
+}
+
+#endif  // DSC_FUSION_X86
+
+template <bool kRecords>
+std::uint64_t update_all(const Batch& b, bool wide_simd) noexcept {
+#if DSC_FUSION_X86
+  if (wide_simd) return update_all_avx2<kRecords>(b);
+#else
+  (void)wide_simd;
+#endif
+  return update_all_baseline<kRecords>(b);
 }
 
 }  // namespace
@@ -118,52 +346,22 @@ std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
                               std::span<const CellEvidence> evidence,
                               std::vector<CellUpdate>& out) {
   const std::size_t first = out.size();
-  std::uint64_t clamped = 0;
-  for (const CellEvidence& ev : evidence) {
-    CellState& c = cells_[ev.cell];
-    CellUpdate u;
-    u.cell = ev.cell;
-    u.reading = reading;
-    u.sensor = sensor;
-    u.o_before = static_cast<float>(c.shafer.o);
-    u.e_before = static_cast<float>(c.shafer.e);
-    u.phi_before = static_cast<float>(c.smets.empty_set);
-    const CellResult d = combine_cell(c, ev);
-    u.k = static_cast<float>(d.k);
-    u.con = d.k;  // parked; replaced by Con below
-    u.flags = d.clamped ? CellUpdate::kClamped : std::uint16_t{0};
-    u.o_after = static_cast<float>(c.shafer.o);
-    u.e_after = static_cast<float>(c.shafer.e);
-    u.phi_after = static_cast<float>(c.smets.empty_set);
-    clamped += d.clamped ? 1U : 0U;
-    ++update_counts_[ev.cell];
-    out.push_back(u);
-  }
-  for (auto it = out.begin() + static_cast<std::ptrdiff_t>(first); it != out.end(); ++it) {
-    it->con = con_of_k(it->con);
-  }
-  clamped_ += clamped;
+  out.resize(first + evidence.size());
+  CellUpdate* const records = out.data() + first;
+  const Batch b{
+      cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), records, reading,
+      sensor};
+  clamped_ += update_all<true>(b, wide_simd_);
+  for (std::size_t i = 0; i < evidence.size(); ++i) records[i].con = con_of_k(records[i].con);
   total_ += evidence.size();
   return evidence.size();
 }
 
 void FusionGrid::apply(std::span<const CellEvidence> evidence) noexcept {
-  // Local copies of the storage pointers: combine_cell's stores (memcpy, i.e.
-  // through unsigned char) could otherwise alias the vectors' own members and
-  // force a reload of both pointers per cell.
-  CellState* const cells = cells_.data();
-  std::uint32_t* const counts = update_counts_.data();
-  const CellEvidence* const ev = evidence.data();
-  const std::size_t n = evidence.size();
-  std::uint64_t clamped = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i + kPrefetchAhead < n) prefetch_cell(cells, counts, ev[i + kPrefetchAhead].cell);
-    const CellResult d = combine_cell(cells[ev[i].cell], ev[i]);
-    clamped += d.clamped ? 1U : 0U;
-    ++counts[ev[i].cell];
-  }
-  clamped_ += clamped;
-  total_ += n;
+  const Batch b{
+      cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), nullptr, 0, 0};
+  clamped_ += update_all<false>(b, wide_simd_);
+  total_ += evidence.size();
 }
 
 }  // namespace dsc

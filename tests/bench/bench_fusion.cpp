@@ -9,7 +9,9 @@
 // Items processed = cell updates, so the "items_per_second" column is cell
 // updates per second. Each iteration applies one whole scan (16 or 361
 // readings) at the next pose; after the last pose the grid is reset with the
-// timer paused, so the states stay those of a realistic run.
+// timer paused, so the states stay those of a realistic run. `wide:1` is the
+// grid's default loop (AVX2 where the CPU has it), `wide:0` the baseline
+// x86-64 loop (FusionGrid::set_wide_simd).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -60,9 +62,11 @@ const Workload& workload() {
 }
 
 // state.range(0): 1 = emit CellUpdate records into a reused buffer, 0 = not.
+// state.range(1): 0 = baseline loop, 1 = the default (wide) loop.
 void run_scans(benchmark::State& state, const std::vector<Scan>& scans) {
   const Workload& w = workload();
   dsc::FusionGrid grid(w.geometry);
+  grid.set_wide_simd(state.range(1) != 0);
   std::vector<dsc::CellUpdate> out;
   out.reserve(w.max_scan_cells);
   const bool records = state.range(0) != 0;
@@ -103,6 +107,7 @@ void BM_LaserScan(benchmark::State& state) { run_scans(state, workload().laser);
 void BM_DenseGrid(benchmark::State& state) {
   const Workload& w = workload();
   dsc::FusionGrid grid(w.geometry);
+  grid.set_wide_simd(state.range(1) != 0);
   std::vector<CellEvidence> evidence(w.geometry.cell_count());
   for (std::uint32_t i = 0; i < evidence.size(); ++i) {
     evidence[i] = (i % 3 == 0) ? CellEvidence{i, 0.6F, 0.0F} : CellEvidence{i, 0.0F, 0.4F};
@@ -132,6 +137,6 @@ void BM_DenseGrid(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SonarRing)->ArgName("records")->Arg(0)->Arg(1);
-BENCHMARK(BM_LaserScan)->ArgName("records")->Arg(0)->Arg(1);
-BENCHMARK(BM_DenseGrid)->ArgName("records")->Arg(0)->Arg(1);
+BENCHMARK(BM_SonarRing)->ArgNames({"records", "wide"})->ArgsProduct({{0, 1}, {1, 0}});
+BENCHMARK(BM_LaserScan)->ArgNames({"records", "wide"})->ArgsProduct({{0, 1}, {1, 0}});
+BENCHMARK(BM_DenseGrid)->ArgNames({"records", "wide"})->ArgsProduct({{0, 1}, {1, 0}});

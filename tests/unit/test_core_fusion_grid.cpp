@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <numeric>
 #include <random>
@@ -191,12 +192,32 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
   EXPECT_EQ(g.cell(0).shafer, Mass{});
   EXPECT_EQ(g.cell(0).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
   EXPECT_EQ(g.clamped_updates(), 1U);
-  // The record-free path counts the same way.
-  FusionGrid h(geometry_4x4());
-  h.apply(std::span(&occ, 1));
-  h.apply(std::span(&emp, 1));
-  EXPECT_EQ(h.clamped_updates(), 1U);
-  EXPECT_EQ(h.total_updates(), 2U);
+  // The record-free path counts the same way, and so do both loops, also
+  // when the clamped update is one of a pair of cells (the wide loop takes
+  // two at a time and falls back to one at a time for such pairs).
+  for (const bool wide : {true, false}) {
+    FusionGrid h(geometry_4x4());
+    h.set_wide_simd(wide);
+    h.apply(std::span(&occ, 1));
+    h.apply(std::span(&emp, 1));
+    EXPECT_EQ(h.clamped_updates(), 1U);
+    EXPECT_EQ(h.total_updates(), 2U);
+    const std::vector<CellEvidence> occ3 = {{0, 1.0F, 0.0F}, {1, 1.0F, 0.0F}, {2, 0.5F, 0.0F}};
+    const std::vector<CellEvidence> emp3 = {{2, 0.0F, 0.5F}, {1, 0.0F, 1.0F}, {0, 0.0F, 0.5F}};
+    h.apply(occ3);
+    std::vector<CellUpdate> recs;
+    h.apply(0, 2, emp3, recs);
+    ASSERT_EQ(recs.size(), 3U);
+    EXPECT_EQ(recs[0].flags, 0U);
+    EXPECT_EQ(recs[1].flags, CellUpdate::kClamped);
+    EXPECT_EQ(recs[2].flags, 0U);
+    EXPECT_EQ(recs[0].k, 0.25F);
+    EXPECT_EQ(recs[1].k, 1.0F);
+    EXPECT_EQ(recs[2].k, 0.5F);
+    EXPECT_EQ(h.clamped_updates(), 2U);
+    EXPECT_EQ(h.cell(1).shafer, Mass{});
+    EXPECT_EQ(h.cell(1).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
+  }
 }
 
 TEST(FusionGrid, ResetReturnsToVacuous) {
@@ -224,7 +245,8 @@ TEST(FusionGrid, NoAllocationPerReadingOnceTheBufferHasCapacity) {
   std::mt19937_64 rng(5);
   // 200 readings of up to 500 cells each, built before measuring.
   std::vector<std::vector<CellEvidence>> readings(200);
-  std::uniform_int_distribution<std::uint32_t> start(0, static_cast<std::uint32_t>(geo.cell_count() - 501));
+  std::uniform_int_distribution<std::uint32_t> start(
+      0, static_cast<std::uint32_t>(geo.cell_count() - 501));
   std::uniform_int_distribution<int> len(1, 500);
   for (auto& r : readings) {
     const std::uint32_t s0 = start(rng);
@@ -264,11 +286,17 @@ TEST(FusionGrid, NoAllocationPerReadingOnceTheBufferHasCapacity) {
 // general rule's ∅ term rounds differently from the sensor-evidence form), and
 // normalize(Smets) the Shafer state (tolerance derivation as in
 // test_core_combine: ≤ 2·4·N·2^-53 relative for N ≈ 10^3 updates per cell,
-// here 1e-11 absolute). Every record must carry the chain's values.
+// here 1e-11 absolute). Every record must carry the chain's values. The
+// baseline loop (set_wide_simd(false)) must give the same states and records,
+// bit for bit, as the default one (AVX2 where the CPU has it).
 TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
   const GridGeometry geo(8, 8, 0.25, Point2{-1.0, -1.0});
   FusionGrid g(geo);
   FusionGrid no_records(geo);
+  FusionGrid baseline(geo);
+  baseline.set_wide_simd(false);
+  FusionGrid baseline_no_records(geo);
+  baseline_no_records.set_wide_simd(false);
   std::vector<Mass> shafer(geo.cell_count());
   std::vector<Mass> sm(geo.cell_count());
   std::vector<double> sum_con(geo.cell_count(), 0.0);
@@ -281,6 +309,8 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
   std::vector<CellEvidence> reading;
   std::vector<CellUpdate> out;
   out.reserve(8);
+  std::vector<CellUpdate> baseline_out;
+  baseline_out.reserve(8);
   std::size_t updates = 0;
   for (std::uint32_t r = 0; r < 10000; ++r) {
     std::shuffle(cells.begin(), cells.end(), rng);  // distinct cells per reading
@@ -296,6 +326,11 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
     out.clear();
     ASSERT_EQ(g.apply(7, r, reading, out), reading.size());
     no_records.apply(reading);
+    baseline_out.clear();
+    baseline.apply(7, r, reading, baseline_out);
+    baseline_no_records.apply(reading);
+    ASSERT_EQ(baseline_out.size(), out.size());
+    ASSERT_EQ(std::memcmp(baseline_out.data(), out.data(), out.size() * sizeof(CellUpdate)), 0);
     for (std::size_t i = 0; i < reading.size(); ++i) {
       const CellEvidence& ev = reading[i];
       const Mass before = shafer[ev.cell];
@@ -326,6 +361,8 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
     EXPECT_EQ(s.shafer, shafer[c]) << c;
     EXPECT_EQ(no_records.cell(c).shafer, s.shafer) << c;  // both paths, same bits
     EXPECT_EQ(no_records.cell(c).smets, s.smets) << c;
+    EXPECT_EQ(std::memcmp(&baseline.cell(c), &s, sizeof s), 0) << c;
+    EXPECT_EQ(std::memcmp(&baseline_no_records.cell(c), &s, sizeof s), 0) << c;
     EXPECT_NEAR(s.smets.o, sm[c].o, 1e-12) << c;
     EXPECT_NEAR(s.smets.e, sm[c].e, 1e-12) << c;
     EXPECT_NEAR(s.smets.theta, sm[c].theta, 1e-12) << c;

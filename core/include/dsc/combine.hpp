@@ -32,15 +32,18 @@ inline constexpr double kMinOneMinusK = 1e-12;
 }
 
 struct DempsterResult {
-  Mass mass;            // normalized combination, m∅ = 0
-  double k = 0.0;       // conflict mass before normalization, in [0, 1]
-  double con = 0.0;     // ln(1/(1−k)), finite
-  bool clamped = false; // 1 − k was below kMinOneMinusK
+  Mass mass;             // normalized combination, m∅ = 0
+  double k = 0.0;        // conflict mass before normalization, in [0, 1]
+  double con = 0.0;      // ln(1/(1−k)), finite
+  bool clamped = false;  // 1 − k was below kMinOneMinusK
 };
 
 // Dempster's rule for two normalized masses (their m∅ is ignored, taken as 0):
 //   k = a.O·b.E + a.E·b.O
-//   O = (a.O·b.O + a.O·b.Θ + a.Θ·b.O)/(1−k), E likewise, Θ = a.Θ·b.Θ/(1−k).
+//   O = (a.O·b.O + a.O·b.Θ + a.Θ·b.O)/(1−k), E likewise, Θ = a.Θ·b.Θ/(1−k),
+// with the agreeing products of O computed as a.O·(b.O + b.Θ) + a.Θ·b.O
+// (E likewise): the same sum, factored, for one multiplication less (the
+// result may differ from the unfactored form in the last bit).
 // The divisor is computed as the sum of the surviving products
 // (O + E + Θ before division), which equals 1 − k exactly in real arithmetic
 // for normalized inputs. It is NOT computed as 1 − k: with 1 − k the rounding
@@ -60,8 +63,8 @@ struct DempsterResult {
 [[nodiscard]] inline DempsterResult dempster_without_con(const Mass& a, const Mass& b) noexcept {
   DempsterResult r;
   r.k = conflict_k(a, b);
-  const double o = a.o * b.o + a.o * b.theta + a.theta * b.o;
-  const double e = a.e * b.e + a.e * b.theta + a.theta * b.e;
+  const double o = a.o * (b.o + b.theta) + a.theta * b.o;
+  const double e = a.e * (b.e + b.theta) + a.theta * b.e;
   const double t = a.theta * b.theta;
   const double survived = o + e + t;  // = 1 − k
   r.clamped = 1.0 - r.k < kMinOneMinusK;
@@ -82,12 +85,13 @@ inline DempsterResult dempster(const Mass& a, const Mass& b) noexcept {
 // Smets' unnormalized conjunctive rule (TBM). Each focal product goes to the
 // intersection of its sets; everything that falls on ∅ accumulates in m∅:
 //   ∅ = a.∅·(b.∅+b.O+b.E+b.Θ) + (a.O+a.E+a.Θ)·b.∅ + a.O·b.E + a.E·b.O
-//   O = a.O·b.O + a.O·b.Θ + a.Θ·b.O,  E likewise,  Θ = a.Θ·b.Θ.
+//   O = a.O·b.O + a.O·b.Θ + a.Θ·b.O,  E likewise,  Θ = a.Θ·b.Θ,
+// O computed as a.O·(b.O + b.Θ) + a.Θ·b.O (E likewise), as in dempster().
 // For sensor evidence (b.∅ = 0, b sums to 1) this is m∅' = a.∅ + k.
 [[nodiscard]] inline Mass smets(const Mass& a, const Mass& b) noexcept {
   Mass r;
-  r.o = a.o * b.o + a.o * b.theta + a.theta * b.o;
-  r.e = a.e * b.e + a.e * b.theta + a.theta * b.e;
+  r.o = a.o * (b.o + b.theta) + a.theta * b.o;
+  r.e = a.e * (b.e + b.theta) + a.theta * b.e;
   r.theta = a.theta * b.theta;
   r.empty_set = a.empty_set * (b.empty_set + b.o + b.e + b.theta) +
                 (a.o + a.e + a.theta) * b.empty_set + a.o * b.e + a.e * b.o;

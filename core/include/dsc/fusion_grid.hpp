@@ -53,12 +53,22 @@ class FusionGrid {
   [[nodiscard]] std::uint64_t clamped_updates() const noexcept { return clamped_; }
   [[nodiscard]] std::uint64_t total_updates() const noexcept { return total_; }
 
+  // The combination loop has two builds in one binary: baseline x86-64 (one
+  // cell at a time) and AVX2 (two cells per instruction), chosen at run time.
+  // Both do the same IEEE operations on every value in the same order, without
+  // FMA, so states and records are bit-identical whichever runs. A grid starts
+  // with AVX2 where the CPU has it; set_wide_simd(false) selects the baseline
+  // loop (tests, benchmarks), and set_wide_simd(true) is ignored without AVX2.
+  void set_wide_simd(bool enabled) noexcept;
+  [[nodiscard]] bool wide_simd() const noexcept { return wide_simd_; }
+
  private:
   GridGeometry geometry_;
   std::vector<CellState> cells_;
   std::vector<std::uint32_t> update_counts_;
   std::uint64_t clamped_ = 0;
   std::uint64_t total_ = 0;
+  bool wide_simd_ = false;
 };
 
 }  // namespace dsc
