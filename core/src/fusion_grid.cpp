@@ -1,6 +1,7 @@
 #include "dsc/fusion_grid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstring>
 
@@ -161,10 +162,17 @@ struct Batch {
   std::uint16_t sensor;
 };
 
-// One update with its record; `Con` is left as k (see apply()). Returns 1 if
-// the update was clamped, else 0.
+// What a loop over a reading reports: the number of clamped updates and, with
+// records, whether any update had a k other than +0, i.e. a record whose
+// parked k is not already its Con (con_of_k(+0) = +0; see apply()).
+struct Tally {
+  std::uint64_t clamped = 0;
+  bool conflict = false;
+};
+
+// One update with its record; `Con` is left as k (see apply()).
 template <bool kRecords>
-inline std::uint64_t update_one(const Batch& b, std::size_t i) noexcept {
+inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
   const CellEvidence& ev = b.ev[i];
   CellState& c = b.cells[ev.cell];
   if constexpr (kRecords) {
@@ -183,23 +191,24 @@ inline std::uint64_t update_one(const Batch& b, std::size_t i) noexcept {
     u.e_after = static_cast<float>(c.shafer.e);
     u.phi_after = static_cast<float>(c.smets.empty_set);
     ++b.counts[ev.cell];
-    return d.clamped ? 1U : 0U;
+    tally.clamped += d.clamped ? 1U : 0U;
+    tally.conflict |= std::bit_cast<std::uint64_t>(d.k) != 0U;
   } else {
     const CellResult d = combine_cell(c, ev);
     ++b.counts[ev.cell];
-    return d.clamped ? 1U : 0U;
+    tally.clamped += d.clamped ? 1U : 0U;
   }
 }
 
-// The baseline loop: one cell at a time. Returns the number of clamped updates.
+// The baseline loop: one cell at a time.
 template <bool kRecords>
-std::uint64_t update_all_baseline(const Batch b) noexcept {
-  std::uint64_t clamped = 0;
+Tally update_all_baseline(const Batch b) noexcept {
+  Tally tally;
   for (std::size_t i = 0; i < b.n; ++i) {
     if (i + kPrefetchAhead < b.n) prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead].cell);
-    clamped += update_one<kRecords>(b, i);
+    update_one<kRecords>(b, i, tally);
   }
-  return clamped;
+  return tally;
 }
 
 #if DSC_FUSION_X86
@@ -224,9 +233,10 @@ DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
 // the same order per value as combine_cell() (so the results are bit-identical
 // to it; every shuffle stays within a cell's half). Stores nothing and returns
 // false if either update needs combine_cell()'s rare branches (nothing
-// survived, or k above kClampScreen).
+// survived, or k above kClampScreen). With records, `no_conflict` keeps, per
+// lane, whether every k so far was +0 (all bits zero).
 template <bool kRecords>
-DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i) noexcept {
+DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_conflict) noexcept {
   const CellEvidence& e1 = bt_.ev[i];
   const CellEvidence& e2 = bt_.ev[i + 1];
   CellState& c1 = bt_.cells[e1.cell];
@@ -291,6 +301,8 @@ DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i) noexcept {
     std::memcpy(&u2.o_before, &ba2, sizeof ba2);
     store_float2(&u1.phi_before, phis);
     store_float2(&u2.phi_before, _mm_movehl_ps(phis, phis));
+    no_conflict = _mm256_and_si256(
+        no_conflict, _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256()));
   }
 
   store2x2(&c1.shafer.o, &c2.shafer.o, q);
@@ -304,29 +316,31 @@ DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i) noexcept {
 }
 
 // The AVX2 loop: two cells at a time (the cells of a reading are distinct, so
-// a pair never aliases). Returns the number of clamped updates.
+// a pair never aliases).
 template <bool kRecords>
-__attribute__((target("avx2"))) std::uint64_t update_all_avx2(const Batch b) noexcept {
-  std::uint64_t clamped = 0;
+__attribute__((target("avx2"))) Tally update_all_avx2(const Batch b) noexcept {
+  Tally tally;
+  __m256i no_conflict = _mm256_set1_epi64x(-1);
   std::size_t i = 0;
   for (; i + 1 < b.n; i += 2) {
     if (i + kPrefetchAhead + 1 < b.n) {
       prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead].cell);
       prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead + 1].cell);
     }
-    if (!update_pair<kRecords>(b, i)) [[unlikely]] {
-      clamped += update_one<kRecords>(b, i);
-      clamped += update_one<kRecords>(b, i + 1);
+    if (!update_pair<kRecords>(b, i, no_conflict)) [[unlikely]] {
+      update_one<kRecords>(b, i, tally);
+      update_one<kRecords>(b, i + 1, tally);
     }
   }
-  if (i < b.n) clamped += update_one<kRecords>(b, i);
-  return clamped;
+  if (i < b.n) update_one<kRecords>(b, i, tally);
+  tally.conflict |= _mm256_movemask_pd(_mm256_castsi256_pd(no_conflict)) != 0b1111;
+  return tally;
 }
 
 #endif  // DSC_FUSION_X86
 
 template <bool kRecords>
-std::uint64_t update_all(const Batch& b, bool wide_simd) noexcept {
+Tally update_all(const Batch& b, bool wide_simd) noexcept {
 #if DSC_FUSION_X86
   if (wide_simd) return update_all_avx2<kRecords>(b);
 #else
@@ -339,9 +353,10 @@ std::uint64_t update_all(const Batch& b, bool wide_simd) noexcept {
 
 // Two passes over the reading. The first combines every cell and writes its
 // record with the double k parked in the `con` field; the second turns each
-// parked k into Con = con_of_k(k) in place. The results are those of
-// dempster() exactly; the split only keeps the call to log out of the
-// combination loop, where every live register would be spilled around it.
+// parked k into Con = con_of_k(k) in place, and is skipped when every k was +0
+// (then con_of_k(k) = k; most readings). The results are those of dempster()
+// exactly; the split only keeps the call to log out of the combination loop,
+// where every live register would be spilled around it.
 std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
                               std::span<const CellEvidence> evidence,
                               std::vector<CellUpdate>& out) {
@@ -351,8 +366,11 @@ std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
   const Batch b{
       cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), records, reading,
       sensor};
-  clamped_ += update_all<true>(b, wide_simd_);
-  for (std::size_t i = 0; i < evidence.size(); ++i) records[i].con = con_of_k(records[i].con);
+  const Tally tally = update_all<true>(b, wide_simd_);
+  if (tally.conflict) {
+    for (std::size_t i = 0; i < evidence.size(); ++i) records[i].con = con_of_k(records[i].con);
+  }
+  clamped_ += tally.clamped;
   total_ += evidence.size();
   return evidence.size();
 }
@@ -360,7 +378,7 @@ std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
 void FusionGrid::apply(std::span<const CellEvidence> evidence) noexcept {
   const Batch b{
       cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), nullptr, 0, 0};
-  clamped_ += update_all<false>(b, wide_simd_);
+  clamped_ += update_all<false>(b, wide_simd_).clamped;
   total_ += evidence.size();
 }
 
