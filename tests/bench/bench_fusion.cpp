@@ -9,9 +9,10 @@
 // Items processed = cell updates, so the "items_per_second" column is cell
 // updates per second. Each iteration applies one whole scan (16 or 361
 // readings) at the next pose; after the last pose the grid is reset with the
-// timer paused, so the states stay those of a realistic run. `wide:1` is the
-// grid's default loop (AVX2 where the CPU has it), `wide:0` the baseline
-// x86-64 loop (FusionGrid::set_wide_simd).
+// timer paused, so the states stay those of a realistic run. `simd` selects
+// the combination loop (FusionSimd): 0 baseline x86-64, 1 AVX2, 2 AVX-512F
+// (a loop the CPU lacks runs the widest one it has; the `simd` counter says
+// which ran).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -62,11 +63,11 @@ const Workload& workload() {
 }
 
 // state.range(0): 1 = emit CellUpdate records into a reused buffer, 0 = not.
-// state.range(1): 0 = baseline loop, 1 = the default (wide) loop.
+// state.range(1): the FusionSimd loop.
 void run_scans(benchmark::State& state, const std::vector<Scan>& scans) {
   const Workload& w = workload();
   dsc::FusionGrid grid(w.geometry);
-  grid.set_wide_simd(state.range(1) != 0);
+  grid.set_simd(static_cast<dsc::FusionSimd>(state.range(1)));
   std::vector<dsc::CellUpdate> out;
   out.reserve(w.max_scan_cells);
   const bool records = state.range(0) != 0;
@@ -97,6 +98,7 @@ void run_scans(benchmark::State& state, const std::vector<Scan>& scans) {
   state.counters["cells_per_scan"] =
       static_cast<double>(updates) / static_cast<double>(state.iterations());
   state.counters["clamped"] = static_cast<double>(grid.clamped_updates());
+  state.counters["simd"] = static_cast<double>(grid.simd());
 }
 
 void BM_SonarRing(benchmark::State& state) { run_scans(state, workload().sonar); }
@@ -107,7 +109,7 @@ void BM_LaserScan(benchmark::State& state) { run_scans(state, workload().laser);
 void BM_DenseGrid(benchmark::State& state) {
   const Workload& w = workload();
   dsc::FusionGrid grid(w.geometry);
-  grid.set_wide_simd(state.range(1) != 0);
+  grid.set_simd(static_cast<dsc::FusionSimd>(state.range(1)));
   std::vector<CellEvidence> evidence(w.geometry.cell_count());
   for (std::uint32_t i = 0; i < evidence.size(); ++i) {
     evidence[i] = (i % 3 == 0) ? CellEvidence{i, 0.6F, 0.0F} : CellEvidence{i, 0.0F, 0.4F};
@@ -137,6 +139,6 @@ void BM_DenseGrid(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SonarRing)->ArgNames({"records", "wide"})->ArgsProduct({{0, 1}, {1, 0}});
-BENCHMARK(BM_LaserScan)->ArgNames({"records", "wide"})->ArgsProduct({{0, 1}, {1, 0}});
-BENCHMARK(BM_DenseGrid)->ArgNames({"records", "wide"})->ArgsProduct({{0, 1}, {1, 0}});
+BENCHMARK(BM_SonarRing)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {2, 1, 0}});
+BENCHMARK(BM_LaserScan)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {2, 1, 0}});
+BENCHMARK(BM_DenseGrid)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {2, 1, 0}});

@@ -44,6 +44,7 @@ namespace {
 using dsc::CellEvidence;
 using dsc::CellUpdate;
 using dsc::FusionGrid;
+using dsc::FusionSimd;
 using dsc::GridGeometry;
 using dsc::Mass;
 using dsc::Point2;
@@ -192,28 +193,32 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
   EXPECT_EQ(g.cell(0).shafer, Mass{});
   EXPECT_EQ(g.cell(0).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
   EXPECT_EQ(g.clamped_updates(), 1U);
-  // The record-free path counts the same way, and so do both loops, also
-  // when the clamped update is one of a pair of cells (the wide loop takes
-  // two at a time and falls back to one at a time for such pairs).
-  for (const bool wide : {true, false}) {
+  // The record-free path counts the same way, and so do all loops, also when
+  // the clamped update is one of a group of cells (the wide loops take 2 or 4
+  // at a time and update such a group one cell at a time).
+  for (const FusionSimd simd : {FusionSimd::kBaseline, FusionSimd::kAvx2, FusionSimd::kAvx512}) {
     FusionGrid h(geometry_4x4());
-    h.set_wide_simd(wide);
+    h.set_simd(simd);
     h.apply(std::span(&occ, 1));
     h.apply(std::span(&emp, 1));
     EXPECT_EQ(h.clamped_updates(), 1U);
     EXPECT_EQ(h.total_updates(), 2U);
-    const std::vector<CellEvidence> occ3 = {{0, 1.0F, 0.0F}, {1, 1.0F, 0.0F}, {2, 0.5F, 0.0F}};
-    const std::vector<CellEvidence> emp3 = {{2, 0.0F, 0.5F}, {1, 0.0F, 1.0F}, {0, 0.0F, 0.5F}};
-    h.apply(occ3);
+    const std::vector<CellEvidence> occ5 = {
+        {0, 1.0F, 0.0F}, {1, 1.0F, 0.0F}, {2, 0.5F, 0.0F}, {3, 0.5F, 0.0F}, {4, 0.5F, 0.0F}};
+    const std::vector<CellEvidence> emp5 = {
+        {2, 0.0F, 0.5F}, {1, 0.0F, 1.0F}, {0, 0.0F, 0.5F}, {3, 0.0F, 0.5F}, {4, 0.0F, 0.5F}};
+    h.apply(occ5);
     std::vector<CellUpdate> recs;
-    h.apply(0, 2, emp3, recs);
-    ASSERT_EQ(recs.size(), 3U);
+    h.apply(0, 2, emp5, recs);
+    ASSERT_EQ(recs.size(), 5U);
     EXPECT_EQ(recs[0].flags, 0U);
     EXPECT_EQ(recs[1].flags, CellUpdate::kClamped);
     EXPECT_EQ(recs[2].flags, 0U);
     EXPECT_EQ(recs[0].k, 0.25F);
     EXPECT_EQ(recs[1].k, 1.0F);
     EXPECT_EQ(recs[2].k, 0.5F);
+    EXPECT_EQ(recs[3].k, 0.25F);
+    EXPECT_EQ(recs[4].k, 0.25F);
     EXPECT_EQ(h.clamped_updates(), 2U);
     EXPECT_EQ(h.cell(1).shafer, Mass{});
     EXPECT_EQ(h.cell(1).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
@@ -286,17 +291,21 @@ TEST(FusionGrid, NoAllocationPerReadingOnceTheBufferHasCapacity) {
 // general rule's ∅ term rounds differently from the sensor-evidence form), and
 // normalize(Smets) the Shafer state (tolerance derivation as in
 // test_core_combine: ≤ 2·4·N·2^-53 relative for N ≈ 10^3 updates per cell,
-// here 1e-11 absolute). Every record must carry the chain's values. The
-// baseline loop (set_wide_simd(false)) must give the same states and records,
-// bit for bit, as the default one (AVX2 where the CPU has it).
+// here 1e-11 absolute). Every record must carry the chain's values. Every
+// narrower loop the CPU runs (FusionSimd) must give the same states and
+// records, bit for bit, as the default (widest) one.
 TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
   const GridGeometry geo(8, 8, 0.25, Point2{-1.0, -1.0});
   FusionGrid g(geo);
   FusionGrid no_records(geo);
-  FusionGrid baseline(geo);
-  baseline.set_wide_simd(false);
-  FusionGrid baseline_no_records(geo);
-  baseline_no_records.set_wide_simd(false);
+  std::vector<FusionGrid> narrow;  // {records, no records} per narrower loop
+  for (const FusionSimd simd : {FusionSimd::kBaseline, FusionSimd::kAvx2}) {
+    if (simd >= g.simd()) continue;
+    for (int i = 0; i < 2; ++i) {
+      narrow.emplace_back(geo);
+      narrow.back().set_simd(simd);
+    }
+  }
   std::vector<Mass> shafer(geo.cell_count());
   std::vector<Mass> sm(geo.cell_count());
   std::vector<double> sum_con(geo.cell_count(), 0.0);
@@ -309,8 +318,8 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
   std::vector<CellEvidence> reading;
   std::vector<CellUpdate> out;
   out.reserve(8);
-  std::vector<CellUpdate> baseline_out;
-  baseline_out.reserve(8);
+  std::vector<CellUpdate> narrow_out;
+  narrow_out.reserve(8);
   std::size_t updates = 0;
   for (std::uint32_t r = 0; r < 10000; ++r) {
     std::shuffle(cells.begin(), cells.end(), rng);  // distinct cells per reading
@@ -326,11 +335,13 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
     out.clear();
     ASSERT_EQ(g.apply(7, r, reading, out), reading.size());
     no_records.apply(reading);
-    baseline_out.clear();
-    baseline.apply(7, r, reading, baseline_out);
-    baseline_no_records.apply(reading);
-    ASSERT_EQ(baseline_out.size(), out.size());
-    ASSERT_EQ(std::memcmp(baseline_out.data(), out.data(), out.size() * sizeof(CellUpdate)), 0);
+    for (std::size_t j = 0; j < narrow.size(); j += 2) {
+      narrow_out.clear();
+      narrow[j].apply(7, r, reading, narrow_out);
+      narrow[j + 1].apply(reading);
+      ASSERT_EQ(narrow_out.size(), out.size());
+      ASSERT_EQ(std::memcmp(narrow_out.data(), out.data(), out.size() * sizeof(CellUpdate)), 0);
+    }
     for (std::size_t i = 0; i < reading.size(); ++i) {
       const CellEvidence& ev = reading[i];
       const Mass before = shafer[ev.cell];
@@ -361,8 +372,8 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
     EXPECT_EQ(s.shafer, shafer[c]) << c;
     EXPECT_EQ(no_records.cell(c).shafer, s.shafer) << c;  // both paths, same bits
     EXPECT_EQ(no_records.cell(c).smets, s.smets) << c;
-    EXPECT_EQ(std::memcmp(&baseline.cell(c), &s, sizeof s), 0) << c;
-    EXPECT_EQ(std::memcmp(&baseline_no_records.cell(c), &s, sizeof s), 0) << c;
+    EXPECT_EQ(std::memcmp(&no_records.cell(c), &s, sizeof s), 0) << c;
+    for (const FusionGrid& n : narrow) EXPECT_EQ(std::memcmp(&n.cell(c), &s, sizeof s), 0) << c;
     EXPECT_NEAR(s.smets.o, sm[c].o, 1e-12) << c;
     EXPECT_NEAR(s.smets.e, sm[c].e, 1e-12) << c;
     EXPECT_NEAR(s.smets.theta, sm[c].theta, 1e-12) << c;

@@ -12,6 +12,13 @@
 
 namespace dsc {
 
+// The builds of the combination loop in one binary, chosen at run time:
+// baseline x86-64 (one cell at a time), AVX2 (two cells per instruction) and
+// AVX-512F (four). All do the same IEEE double operations on every value in
+// the same order, without FMA, so states and records are bit-identical
+// whichever runs (test_core_fusion_grid compares them).
+enum class FusionSimd : std::uint8_t { kBaseline = 0, kAvx2 = 1, kAvx512 = 2 };
+
 // One cache line per cell: the two states are 64 bytes, and without the
 // alignment the vector's storage (malloc: 16-byte aligned) put every cell
 // across two cache lines.
@@ -53,14 +60,11 @@ class FusionGrid {
   [[nodiscard]] std::uint64_t clamped_updates() const noexcept { return clamped_; }
   [[nodiscard]] std::uint64_t total_updates() const noexcept { return total_; }
 
-  // The combination loop has two builds in one binary: baseline x86-64 (one
-  // cell at a time) and AVX2 (two cells per instruction), chosen at run time.
-  // Both do the same IEEE operations on every value in the same order, without
-  // FMA, so states and records are bit-identical whichever runs. A grid starts
-  // with AVX2 where the CPU has it; set_wide_simd(false) selects the baseline
-  // loop (tests, benchmarks), and set_wide_simd(true) is ignored without AVX2.
-  void set_wide_simd(bool enabled) noexcept;
-  [[nodiscard]] bool wide_simd() const noexcept { return wide_simd_; }
+  // The loop that combines (see FusionSimd). A grid starts with the widest one
+  // the CPU runs; set_simd() selects a narrower one (tests, benchmarks) and
+  // never one the CPU lacks (it takes the widest available instead).
+  void set_simd(FusionSimd wanted) noexcept;
+  [[nodiscard]] FusionSimd simd() const noexcept { return simd_; }
 
  private:
   GridGeometry geometry_;
@@ -68,7 +72,7 @@ class FusionGrid {
   std::vector<std::uint32_t> update_counts_;
   std::uint64_t clamped_ = 0;
   std::uint64_t total_ = 0;
-  bool wide_simd_ = false;
+  FusionSimd simd_ = FusionSimd::kBaseline;
 };
 
 }  // namespace dsc
