@@ -19,11 +19,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "corridor_workload.hpp"
 #include "dsc/cell_update.hpp"
 #include "dsc/fusion_grid.hpp"
 #include "dsc/grid.hpp"
 #include "dsc/mass.hpp"
-#include "corridor_workload.hpp"
 
 namespace {
 
