@@ -22,7 +22,6 @@ namespace {
 [[nodiscard]] FusionSimd cpu_simd() noexcept {
 #if DSC_FUSION_X86
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") != 0) return FusionSimd::kAvx512;
   if (__builtin_cpu_supports("avx2") != 0) return FusionSimd::kAvx2;
 #endif
   return FusionSimd::kBaseline;
@@ -214,8 +213,8 @@ Tally update_all_baseline(const Batch b) noexcept {
 
 #if DSC_FUSION_X86
 
-// The wide loops below run combine_cell() for 2 (AVX2) or 4 (AVX-512F) cells
-// at once: cell j of the group in lanes 2j, 2j + 1 of each register, with the
+// The AVX2 loop below runs combine_cell() for 2 cells at once: cell j of the
+// pair in lanes 2j, 2j + 1 of each register, with the
 // same operations in the same order per value as combine_cell(), so results
 // are bit-identical to it (every shuffle stays within a cell's 128-bit half;
 // no FMA). A group stores nothing and reports false if any of its updates
@@ -240,14 +239,12 @@ DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
 // The records of the two updates i, i + 1 from a pair's registers: a = the
 // Shafer (O, E) before and q after, k, and the Smets (Θ, ∅) before and after.
 // `no_conflict` keeps, per lane, whether every k so far was +0 (all bits 0).
-// Two ways to store the same bytes, each the faster one for its loop (issue-3
-// laser scan with records, one core: the AVX2 loop takes 152 µs with field
-// stores and 172 µs with whole-record vector stores, the AVX-512 loop 162 µs
-// and 146 µs): one store per field or group of adjacent fields...
-DSC_AVX2_INLINE void write_pair_records_by_field(const Batch& bt_, std::size_t i, __m256d a,
-                                                 __m256d q, __m256d k, __m256d s_tail,
-                                                 __m256d s_new_tail,
-                                                 __m256i& no_conflict) noexcept {
+// One store per field or group of adjacent fields (issue-3 laser scan with
+// records, one core: 152 µs; whole records as three 16-byte vector stores:
+// 172 µs).
+DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d a, __m256d q,
+                                        __m256d k, __m256d s_tail, __m256d s_new_tail,
+                                        __m256i& no_conflict) noexcept {
   CellUpdate& u1 = bt_.out[i];
   CellUpdate& u2 = bt_.out[i + 1];
   const __m128d before = _mm_castps_pd(_mm256_cvtpd_ps(a));  // (O, E) floats per cell
@@ -272,44 +269,6 @@ DSC_AVX2_INLINE void write_pair_records_by_field(const Batch& bt_, std::size_t i
   std::memcpy(&u2.o_before, &ba2, sizeof ba2);
   store_float2(&u1.phi_before, phis);
   store_float2(&u2.phi_before, _mm_movehl_ps(phis, phis));
-  no_conflict = _mm256_and_si256(
-      no_conflict, _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256()));
-}
-
-// ...or each record as three 16-byte stores (aligned when the buffer is):
-// (cell, reading, sensor and flags = 0, float k), (double k parked as Con,
-// float O and E before), (float O and E after, float ∅ before and after).
-static_assert(sizeof(CellUpdate) == 48 && offsetof(CellUpdate, reading) == 4 &&
-              offsetof(CellUpdate, sensor) == 8 && offsetof(CellUpdate, flags) == 10 &&
-              offsetof(CellUpdate, k) == 12 && offsetof(CellUpdate, con) == 16 &&
-              offsetof(CellUpdate, o_before) == 24 && offsetof(CellUpdate, o_after) == 32 &&
-              offsetof(CellUpdate, phi_before) == 40);
-DSC_AVX2_INLINE void write_pair_records_by_vector(const Batch& bt_, std::size_t i, __m256d a,
-                                                  __m256d q, __m256d k, __m256d s_tail,
-                                                  __m256d s_new_tail,
-                                                  __m256i& no_conflict) noexcept {
-  const __m128d before = _mm_castps_pd(_mm256_cvtpd_ps(a));  // (O, E) floats per cell
-  const __m128d after = _mm_castps_pd(_mm256_cvtpd_ps(q));
-  const __m128d phis = _mm_castps_pd(_mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail)));
-  const __m128 kf = _mm256_cvtpd_ps(k);  // k per cell in lanes 0 and 2
-  const __m128d k_lo = _mm256_castpd256_pd128(k);
-  const __m128d k_hi = _mm256_extractf128_pd(k, 1);
-  const __m128i head = _mm_set_epi32(0, bt_.sensor, static_cast<int>(bt_.reading), 0);
-  const __m128 head1 = _mm_insert_ps(
-      _mm_castsi128_ps(_mm_insert_epi32(head, static_cast<int>(bt_.ev[i].cell), 0)), kf, 0x30);
-  const __m128 head2 = _mm_insert_ps(
-      _mm_castsi128_ps(_mm_insert_epi32(head, static_cast<int>(bt_.ev[i + 1].cell), 0)), kf, 0xB0);
-  const __m128d mid1 = _mm_unpacklo_pd(k_lo, before);
-  const __m128d mid2 = _mm_shuffle_pd(k_hi, before, 0b10);
-  const __m128d tail1 = _mm_unpacklo_pd(after, phis);
-  const __m128d tail2 = _mm_unpackhi_pd(after, phis);
-  auto* const u = reinterpret_cast<unsigned char*>(bt_.out + i);
-  _mm_storeu_ps(reinterpret_cast<float*>(u), head1);
-  _mm_storeu_pd(reinterpret_cast<double*>(u + 16), mid1);
-  _mm_storeu_pd(reinterpret_cast<double*>(u + 32), tail1);
-  _mm_storeu_ps(reinterpret_cast<float*>(u + 48), head2);
-  _mm_storeu_pd(reinterpret_cast<double*>(u + 64), mid2);
-  _mm_storeu_pd(reinterpret_cast<double*>(u + 80), tail2);
   no_conflict = _mm256_and_si256(
       no_conflict, _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256()));
 }
@@ -356,8 +315,7 @@ DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_co
   const __m256d s_oe = s * keep + st * b;
   const __m256d s_new_tail = _mm256_blend_pd(st * bt, phi, 0b1010);
 
-  if constexpr (kRecords)
-    write_pair_records_by_field(bt_, i, a, q, k, s_tail, s_new_tail, no_conflict);
+  if constexpr (kRecords) write_pair_records(bt_, i, a, q, k, s_tail, s_new_tail, no_conflict);
   store2x2(&c1.shafer.o, &c2.shafer.o, q);
   c1.shafer.theta = tq[0];
   c2.shafer.theta = tq[2];
@@ -390,112 +348,11 @@ __attribute__((target("avx2"))) Tally update_all_avx2(const Batch b) noexcept {
   return tally;
 }
 
-// GCC 12's avx512fintrin.h trips -Wmaybe-uninitialized on its own
-// _mm512_undefined_pd() pass-through operands once inlined; false positive.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
-#define DSC_AVX512_INLINE __attribute__((target("avx512f"), always_inline)) inline
-
-// Lanes 2j, 2j + 1 from p[j] (j = 0..3), and back.
-DSC_AVX512_INLINE __m512d load2x4(double* const (&p)[4]) noexcept {
-  return _mm512_insertf64x4(_mm512_castpd256_pd512(load2x2(p[0], p[1])), load2x2(p[2], p[3]), 1);
-}
-DSC_AVX512_INLINE void store2x4(double* const (&p)[4], __m512d v) noexcept {
-  store2x2(p[0], p[1], _mm512_castpd512_pd256(v));
-  store2x2(p[2], p[3], _mm512_extractf64x4_pd(v, 1));
-}
-DSC_AVX512_INLINE __m256d low(__m512d v) noexcept { return _mm512_castpd512_pd256(v); }
-DSC_AVX512_INLINE __m256d high(__m512d v) noexcept { return _mm512_extractf64x4_pd(v, 1); }
-
-// Updates i .. i + 3 (AVX-512F).
-template <bool kRecords>
-DSC_AVX512_INLINE bool update_quad(const Batch& bt_, std::size_t i, __m256i& no_conflict) noexcept {
-  const CellEvidence* const e = bt_.ev + i;
-  CellState* const c[4] = {bt_.cells + e[0].cell, bt_.cells + e[1].cell, bt_.cells + e[2].cell,
-                           bt_.cells + e[3].cell};
-  double* const sh_oe[4] = {&c[0]->shafer.o, &c[1]->shafer.o, &c[2]->shafer.o, &c[3]->shafer.o};
-  double* const sh_tail[4] = {&c[0]->shafer.theta, &c[1]->shafer.theta, &c[2]->shafer.theta,
-                              &c[3]->shafer.theta};
-  double* const sm_oe[4] = {&c[0]->smets.o, &c[1]->smets.o, &c[2]->smets.o, &c[3]->smets.o};
-  double* const sm_tail[4] = {&c[0]->smets.theta, &c[1]->smets.theta, &c[2]->smets.theta,
-                              &c[3]->smets.theta};
-  double bits[4];
-  for (int j = 0; j < 4; ++j) std::memcpy(&bits[j], &e[j].o, sizeof bits[j]);
-  const __m512d b =
-      _mm512_cvtps_pd(_mm256_castpd_ps(_mm256_set_pd(bits[3], bits[2], bits[1], bits[0])));
-  const __m512d b_swapped = _mm512_permute_pd(b, 0x55);
-  const __m512d one = _mm512_set1_pd(1.0);
-  const __m512d d = (one - b) - b_swapped;  // even lanes: b.Θ
-  const __m512d bt = _mm512_movedup_pd(d);
-  const __m512d keep = b + bt;
-
-  const __m512d a = load2x4(sh_oe);
-  const __m512d at = _mm512_movedup_pd(load2x4(sh_tail));
-  const __m512d cross = a * b_swapped;
-  const __m512d k = cross + _mm512_permute_pd(cross, 0x55);
-  const __m512d oe = a * keep + at * b;
-  const __m512d t = at * bt;
-  const __m512d survived = (oe + _mm512_permute_pd(oe, 0x55)) + t;
-  const __mmask8 rare = _mm512_cmp_pd_mask(survived, _mm512_setzero_pd(), _CMP_NGT_UQ) |
-                        _mm512_cmp_pd_mask(k, _mm512_set1_pd(kClampScreen), _CMP_GT_OQ);
-  if (rare != 0) [[unlikely]]
-    return false;
-  const __m512d q = oe / survived;
-  const __m512d tq = t / survived;
-
-  const __m512d s = load2x4(sm_oe);
-  const __m512d s_tail = load2x4(sm_tail);  // (Θ, ∅) per cell
-  const __m512d st = _mm512_movedup_pd(s_tail);
-  const __m512d s_cross = s * b_swapped;
-  // Odd lanes: c.∅ + s.O·b.E + s.E·b.O.
-  const __m512d phi = (s_tail + _mm512_movedup_pd(s_cross)) + _mm512_permute_pd(s_cross, 0xFF);
-  const __m512d s_oe = s * keep + st * b;
-  const __m512d s_new_tail = _mm512_mask_blend_pd(0xAA, st * bt, phi);
-
-  if constexpr (kRecords) {
-    write_pair_records_by_vector(bt_, i, low(a), low(q), low(k), low(s_tail), low(s_new_tail),
-                                 no_conflict);
-    write_pair_records_by_vector(bt_, i + 2, high(a), high(q), high(k), high(s_tail),
-                                 high(s_new_tail), no_conflict);
-  }
-  store2x4(sh_oe, q);
-  for (int j = 0; j < 4; ++j) *sh_tail[j] = tq[2 * j];
-  store2x4(sm_oe, s_oe);
-  store2x4(sm_tail, s_new_tail);
-  for (int j = 0; j < 4; ++j) ++bt_.counts[e[j].cell];
-  return true;
-}
-
-// The AVX-512F loop: four cells at a time.
-template <bool kRecords>
-__attribute__((target("avx512f"))) Tally update_all_avx512(const Batch b) noexcept {
-  Tally tally;
-  __m256i no_conflict = _mm256_set1_epi64x(-1);
-  std::size_t i = 0;
-  for (; i + 3 < b.n; i += 4) {
-    if (i + kPrefetchAhead + 3 < b.n) {
-      for (std::size_t j = i + kPrefetchAhead; j < i + kPrefetchAhead + 4; ++j) {
-        prefetch_cell(b.cells, b.counts, b.ev[j].cell);
-      }
-    }
-    if (!update_quad<kRecords>(b, i, no_conflict)) [[unlikely]] {
-      for (std::size_t j = i; j < i + 4; ++j) update_one<kRecords>(b, j, tally);
-    }
-  }
-  for (; i < b.n; ++i) update_one<kRecords>(b, i, tally);
-  tally.conflict |= _mm256_movemask_pd(_mm256_castsi256_pd(no_conflict)) != 0b1111;
-  return tally;
-}
-
-#pragma GCC diagnostic pop
-
 #endif  // DSC_FUSION_X86
 
 template <bool kRecords>
 Tally update_all(const Batch& b, FusionSimd simd) noexcept {
 #if DSC_FUSION_X86
-  if (simd == FusionSimd::kAvx512) return update_all_avx512<kRecords>(b);
   if (simd == FusionSimd::kAvx2) return update_all_avx2<kRecords>(b);
 #else
   (void)simd;

@@ -10,9 +10,8 @@
 // updates per second. Each iteration applies one whole scan (16 or 361
 // readings) at the next pose; after the last pose the grid is reset with the
 // timer paused, so the states stay those of a realistic run. `simd` selects
-// the combination loop (FusionSimd): 0 baseline x86-64, 1 AVX2, 2 AVX-512F
-// (a loop the CPU lacks runs the widest one it has; the `simd` counter says
-// which ran).
+// the combination loop (FusionSimd): 0 baseline x86-64, 1 AVX2 (on a CPU
+// without AVX2 the baseline runs; the `simd` counter says which ran).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -139,6 +138,6 @@ void BM_DenseGrid(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SonarRing)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {2, 1, 0}});
-BENCHMARK(BM_LaserScan)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {2, 1, 0}});
-BENCHMARK(BM_DenseGrid)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {2, 1, 0}});
+BENCHMARK(BM_SonarRing)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {1, 0}});
+BENCHMARK(BM_LaserScan)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {1, 0}});
+BENCHMARK(BM_DenseGrid)->ArgNames({"records", "simd"})->ArgsProduct({{0, 1}, {1, 0}});

@@ -194,9 +194,9 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
   EXPECT_EQ(g.cell(0).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
   EXPECT_EQ(g.clamped_updates(), 1U);
   // The record-free path counts the same way, and so do all loops, also when
-  // the clamped update is one of a group of cells (the wide loops take 2 or 4
-  // at a time and update such a group one cell at a time).
-  for (const FusionSimd simd : {FusionSimd::kBaseline, FusionSimd::kAvx2, FusionSimd::kAvx512}) {
+  // the clamped update is one of a pair of cells (the AVX2 loop takes 2 at a
+  // time and updates such a pair one cell at a time).
+  for (const FusionSimd simd : {FusionSimd::kBaseline, FusionSimd::kAvx2}) {
     FusionGrid h(geometry_4x4());
     h.set_simd(simd);
     h.apply(std::span(&occ, 1));

@@ -13,11 +13,14 @@
 namespace dsc {
 
 // The builds of the combination loop in one binary, chosen at run time:
-// baseline x86-64 (one cell at a time), AVX2 (two cells per instruction) and
-// AVX-512F (four). All do the same IEEE double operations on every value in
-// the same order, without FMA, so states and records are bit-identical
-// whichever runs (test_core_fusion_grid compares them).
-enum class FusionSimd : std::uint8_t { kBaseline = 0, kAvx2 = 1, kAvx512 = 2 };
+// baseline x86-64 (one cell at a time) and AVX2 (two cells per instruction).
+// Both do the same IEEE double operations on every value in the same order,
+// without FMA, so states and records are bit-identical whichever runs
+// (test_core_fusion_grid compares them). (An AVX-512F loop, four cells per
+// instruction, was 15% faster without records and 5% with them on a Zen 5;
+// not kept: the replay loop always makes records, and 512-bit code lowers
+// the clock of several Intel server CPUs.)
+enum class FusionSimd : std::uint8_t { kBaseline = 0, kAvx2 = 1 };
 
 // One cache line per cell: the two states are 64 bytes, and without the
 // alignment the vector's storage (malloc: 16-byte aligned) put every cell
