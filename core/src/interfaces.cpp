@@ -1,5 +1,7 @@
 // Out-of-line virtual destructors of the plugin interfaces: their vtables and
 // type info live in dsconflict::core, in one place (DESIGN §9).
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +14,21 @@ namespace dsc {
 
 SensorModel::~SensorModel() = default;
 
+namespace {
+
+// A model that returns more entries than max_cells_per_reading() has written
+// past the caller's buffer: memory is already corrupt, so stop here, loudly.
+void check_count(std::size_t n, std::size_t need) {
+  if (n <= need) return;
+  std::fprintf(stderr,
+               "dsconflict: a sensor model wrote %zu evidence entries, more than its "
+               "max_cells_per_reading() = %zu; aborting (a bug in the plugin)\n",
+               n, need);
+  std::abort();
+}
+
+}  // namespace
+
 std::size_t SensorModel::rasterize(const Reading& reading, std::span<CellEvidence> out) const {
   const std::size_t need = max_cells_per_reading();
   if (out.size() < need) {
@@ -19,13 +36,17 @@ std::size_t SensorModel::rasterize(const Reading& reading, std::span<CellEvidenc
                             std::to_string(out.size()) + " entries, the model needs " +
                             std::to_string(need) + " (max_cells_per_reading())");
   }
-  return rasterize_into(reading, out.data());
+  const std::size_t n = rasterize_into(reading, out.data());
+  check_count(n, need);
+  return n;
 }
 
-void SensorModel::rasterize(const Reading& reading, std::vector<CellEvidence>& out) const {
+void SensorModel::rasterize_append(const Reading& reading, std::vector<CellEvidence>& out) const {
   const std::size_t base = out.size();
-  out.resize(base + max_cells_per_reading());
+  const std::size_t need = max_cells_per_reading();
+  out.resize(base + need);
   const std::size_t n = rasterize_into(reading, out.data() + base);
+  check_count(n, need);
   out.resize(base + n);
 }
 Indicator::~Indicator() = default;

@@ -78,8 +78,11 @@ class LaserBeam final : public SensorModel {
 
   void bind(const GridGeometry& g) override {
     geometry_ = g;
+    // The longest walk: a hit reaches s + tolerance with s < max_range and
+    // s ≤ max_used_range; any other beam stops at max_used_range.
     const double longest =
-        std::min(max_range_ + tolerance_, max_used_range_ + tolerance_) + g.resolution();
+        std::max(std::min(max_range_, max_used_range_) + tolerance_, max_used_range_) +
+        g.resolution();
     // + 3: the line model writes the cells of [0, a] and of [a, t_end] (the
     // cell at a twice) and one scratch slot after each.
     bound_ = raster::walk_cell_bound(g, longest) + 3;
@@ -104,7 +107,15 @@ class LaserBeam final : public SensorModel {
     const double t_end = hit ? s + tolerance_ : std::min(max_used_range_, s);
 
     if (!(cone_half_angle_ > 0.0) && occupied_ > 0.0F && empty_ > 0.0F) {
-      return rasterize_line(p, ux, uy, hit, occupied_from, t_end, out);
+      const double a = hit ? std::max(0.0, occupied_from) : t_end;
+      const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, a);
+      const raster::SegmentCells band(geometry_, p, ux, uy, a, hit ? t_end : a);
+      // A beam ending on the grid's edge: if either part took walk_segment's
+      // cells, the two parts could round differently where they meet, so the
+      // whole beam takes the walk below.
+      if (!before.uses_walk() && !band.uses_walk()) {
+        return rasterize_line(before, band, hit, a, out);
+      }
     }
     std::size_t n = 0;
     if (!(cone_half_angle_ > 0.0)) {
@@ -168,11 +179,8 @@ class LaserBeam final : public SensorModel {
   // that same last cell. Without a hit, the cells of [0, t_end] are empty.
   // Writes at most before.bound() + band.bound() ≤ max_cells_per_reading()
   // entries.
-  std::size_t rasterize_line(Point2 p, double ux, double uy, bool hit, double occupied_from,
-                             double t_end, CellEvidence* const w) const {
-    const double a = hit ? std::max(0.0, occupied_from) : t_end;
-    const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, a);
-    const raster::SegmentCells band(geometry_, p, ux, uy, a, hit ? t_end : a);
+  std::size_t rasterize_line(const raster::SegmentCells& before, const raster::SegmentCells& band,
+                             bool hit, double a, CellEvidence* const w) const {
     const float empty = empty_;
     const float occupied = occupied_;
     std::size_t n = before.emit([w, empty](std::size_t k, std::uint32_t cell) {

@@ -153,17 +153,17 @@ TEST_F(Registry, LoadsTheFixtureSensorModelAndRasterizesOneReading) {
   dsc::Reading r;
   r.bearing = std::numbers::pi / 2.0;
   r.range = 1.2;
-  model->rasterize(r, out);
+  model->rasterize_append(r, out);
   ASSERT_EQ(out.size(), 1U);
   EXPECT_EQ(out[0].cell, 65U);
   EXPECT_EQ(out[0].o, 0.75F);
   EXPECT_EQ(out[0].e, 0.0F);
   // No echo: nothing; a hit outside the grid: nothing.
   r.no_echo = true;
-  model->rasterize(r, out);
+  model->rasterize_append(r, out);
   r.no_echo = false;
   r.range = 7.0;
-  model->rasterize(r, out);
+  model->rasterize_append(r, out);
   EXPECT_EQ(out.size(), 1U);
   // The hot path: the same evidence at the front of a caller's buffer of
   // max_cells_per_reading() entries, the count returned; a smaller buffer is

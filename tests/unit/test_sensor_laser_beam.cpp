@@ -226,6 +226,90 @@ TEST(SegmentCells, ByHand) {
   EXPECT_TRUE(segment_cells(g, {1.5, 1.5}, 1.0, 0.0, 2.0, 2.0).empty());  // zero length
 }
 
+// For segments within rounding of cell lines and corners (lattice starts,
+// headings k·45°), SegmentCells and walk_segment may round differently; what
+// must hold is exactness up to rounding: every cell the brute-force clip says
+// is crossed over more than 1e-9 m is listed (except along a cell side, which
+// belongs to one of its two cells by rounding), every listed cell is touched
+// (clip length > −1e-9 m), no cell twice, none outside the grid, and fewer
+// cells than bound().
+TEST(SegmentCells, ExactUpToRoundingOnLatticeSegments) {
+  const dsc::GridGeometry g(27, 23, 0.37, {-5.0, -4.255});
+  const double res = g.resolution();
+  std::mt19937 rng(31337);
+  std::uniform_int_distribution<int> cx(-4, 30);  // some starts outside the grid
+  std::uniform_int_distribution<int> cy(-4, 26);
+  std::uniform_int_distribution<int> k8(0, 15);
+  std::uniform_real_distribution<double> len(0.0, 14.0);
+  std::size_t listed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double half = (i % 2 == 0) ? 0.5 : 0.0;  // cell centres or corners
+    const dsc::Point2 p{g.origin().x + (cx(rng) + half) * res,
+                        g.origin().y + (cy(rng) + half) * res};
+    const double a = k8(rng) * std::numbers::pi / 8.0;
+    const double T = len(rng);
+    const double t_begin = i % 3 == 0 ? 0.5 * T : 0.0;
+    const dsc::raster::SegmentCells cells(g, p, std::cos(a), std::sin(a), t_begin, T);
+    const auto got = segment_cells(g, p, std::cos(a), std::sin(a), t_begin, T);
+    ASSERT_LE(got.size() + (got.empty() ? 0 : 1), cells.bound()) << i;
+    const std::set<std::uint32_t> unique(got.begin(), got.end());
+    ASSERT_EQ(unique.size(), got.size()) << "a cell twice, case " << i;
+    for (const std::uint32_t c : got) ASSERT_LT(c, g.cell_count()) << "outside, case " << i;
+    // Brute force on [t_begin, T] (brute_walk clips [0, T]; shift the start).
+    const dsc::Point2 q{p.x + t_begin * std::cos(a), p.y + t_begin * std::sin(a)};
+    const double L = T - t_begin;
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) {
+        double lo = 0.0;
+        double hi = L;
+        bool along_edge = false;  // runs along the cell's side: which side owns it is rounding
+        const auto clip = [&](double pc, double u, double c0) {
+          if (std::fabs(u) < 1e-15) {
+            if (pc < c0 - 1e-9 || pc > c0 + res + 1e-9) hi = -1.0;
+            along_edge = along_edge || std::fabs(pc - c0) < 1e-9 || std::fabs(pc - c0 - res) < 1e-9;
+            return;
+          }
+          const double ta = (c0 - pc) / u;
+          const double tb = (c0 + res - pc) / u;
+          lo = std::max(lo, std::min(ta, tb));
+          hi = std::min(hi, std::max(ta, tb));
+        };
+        clip(q.x, std::cos(a), g.origin().x + x * res);
+        clip(q.y, std::sin(a), g.origin().y + y * res);
+        const std::uint32_t c = g.index({x, y});
+        if (hi - lo > 1e-9 && !along_edge) {
+          ASSERT_TRUE(unique.count(c))
+              << "missed a crossed cell (" << x << ", " << y << ") by " << hi - lo << ", case " << i
+              << ": p = (" << p.x << ", " << p.y << "), a = " << a << ", t = [" << t_begin << ", "
+              << T << "]";
+        }
+        if (unique.count(c)) {
+          ASSERT_GT(hi - lo, -1e-9) << "listed an untouched cell, case " << i;
+        }
+      }
+    }
+    listed += got.size();
+  }
+  EXPECT_GT(listed, 15000U);  // 18,460 with this seed
+}
+
+TEST(SegmentCells, LeavingThroughAnEdgeCornerStaysInTheGrid) {
+  // Found in review: moving at 225° from (1.55, 1.05) on 0.1 m cells, the
+  // segment leaves the grid's bottom edge exactly at a cell corner; the last
+  // column's entry value lay on the edge line and named row −1 (cell index
+  // 2^32 − 46). Such a segment now takes walk_segment's cells.
+  const dsc::GridGeometry g(50, 46, 0.1, {0.0, 0.0});
+  const double a = 5.0 * std::numbers::pi / 4.0;
+  const auto got = segment_cells(g, {1.55, 1.05}, std::cos(a), std::sin(a), 0.0, 3.0426);
+  std::vector<std::uint32_t> want;
+  dsc::raster::walk_segment(g, {1.55, 1.05}, std::cos(a), std::sin(a), 3.0426,
+                            [&](std::uint32_t c, double, double) { want.push_back(c); });
+  EXPECT_EQ(got, want);
+  for (const std::uint32_t c : got) EXPECT_LT(c, g.cell_count());
+  EXPECT_TRUE(dsc::raster::SegmentCells(g, {1.55, 1.05}, std::cos(a), std::sin(a), 0.0, 3.0426)
+                  .uses_walk());
+}
+
 TEST(LaserBeam, AxisAlignedHitByHand) {
   // 0.1 m cells, origin 0; sensor at the centre of cell (0, 3), beam along +x,
   // range 1.0: the beam ends at x = 1.05, inside cell 10. Cells 0..9 get
@@ -234,7 +318,7 @@ TEST(LaserBeam, AxisAlignedHitByHand) {
   const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
-  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, 1.0), ev);
   ASSERT_EQ(ev.size(), 11U);
   for (int i = 0; i < 10; ++i) {
     EXPECT_EQ(ev[i].cell, g.index({i, 3}));
@@ -255,7 +339,7 @@ TEST(LaserBeam, MassesAndToleranceAreParameters) {
   const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
-  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, 1.0), ev);
   ASSERT_EQ(ev.size(), 12U);
   for (int i = 0; i < 12; ++i) {
     EXPECT_EQ(ev[i].cell, g.index({i, 3}));
@@ -280,7 +364,7 @@ TEST(LaserBeam, RandomBeamsHitCellAndWalk) {
   for (int i = 0; i < 200; ++i) {
     const dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng));
     std::vector<dsc::CellEvidence> ev;
-    model->rasterize(rd, ev);
+    model->rasterize_append(rd, ev);
     EXPECT_LE(ev.size(), model->max_cells_per_reading());
     const auto cells = by_cell(ev);
     const double a = rd.pose.theta;
@@ -350,6 +434,67 @@ TEST(LaserBeam, LineModelEqualsTheWalkRuleAndStaysInItsBuffer) {
   EXPECT_GT(occupied_cells, 300U);  // the band and the hits were exercised
 }
 
+// rasterize() into a buffer of exactly max_cells_per_reading() entries
+// followed by guards; checks the guards, and that no cell is listed twice or
+// lies outside the grid. Returns the evidence.
+std::vector<dsc::CellEvidence> rasterize_guarded(const dsc::SensorModel& model,
+                                                 const dsc::GridGeometry& g,
+                                                 const dsc::Reading& rd) {
+  const std::size_t need = model.max_cells_per_reading();
+  const dsc::CellEvidence guard{0xDEADBEEFU, -1.0F, -1.0F};
+  std::vector<dsc::CellEvidence> buf(need + 8, guard);
+  const std::size_t n = model.rasterize(rd, std::span<dsc::CellEvidence>(buf.data(), need));
+  for (std::size_t k = need; k < buf.size(); ++k) EXPECT_EQ(buf[k].cell, guard.cell) << "overrun";
+  buf.resize(n);
+  std::set<std::uint32_t> cells;
+  for (const auto& e : buf) {
+    EXPECT_TRUE(cells.insert(e.cell).second) << "cell " << e.cell << " twice";
+    EXPECT_LT(e.cell, g.cell_count());
+  }
+  return buf;
+}
+
+TEST(LaserBeam, LatticePosesOutsideRobotsAndLongNoEchoBeams) {
+  // Found in review: (1) with max_range 8 < max_used_range 15 a no-echo beam
+  // walks 15 m, more than the buffer was sized for; (2) a robot outside the
+  // grid at (2.6416, −1.8288) looking at 135°, range 0.96370, tolerance one
+  // cell: the empty part and the occupied band rounded differently where
+  // they meet and listed (39, 2) twice. Both as regression cases, then 24,000
+  // beams from cell centres and corners (inside and outside the grid) at
+  // headings k·45°, all ranges, some no-echo.
+  const dsc::GridGeometry paper = dsc::GridGeometry::centred(28.0, 0.1016, {0.0, 0.0});
+  auto sick8 = make_laser({{"max_range", 8.0}});  // max_used_range stays 15
+  sick8->bind(paper);
+  EXPECT_EQ(rasterize_guarded(*sick8, paper, beam(0.0, 0.0, 0.7, 14.0)).size(), 194U);
+
+  const dsc::GridGeometry g(40, 30, 0.1016, {-2.032, -1.524});
+  auto banded = make_laser({{"tolerance", 0.1016}});
+  banded->bind(g);
+  const auto ev = rasterize_guarded(
+      *banded, g,
+      beam(2.6415999999999995, -1.8288, 3.0 * std::numbers::pi / 4.0, 0.96370458762263866));
+  EXPECT_FALSE(ev.empty());
+
+  std::mt19937 rng(777);
+  std::uniform_int_distribution<int> cx(-6, 46);
+  std::uniform_int_distribution<int> cy(-6, 36);
+  std::uniform_int_distribution<int> k8(0, 7);
+  std::uniform_real_distribution<double> len(0.0, 16.0);
+  std::size_t total = 0;
+  for (const auto& model : {std::cref(sick8), std::cref(banded)}) {
+    model.get()->bind(g);
+    for (int i = 0; i < 12000; ++i) {
+      const double half = (i % 2 == 0) ? 0.5 : 0.0;
+      const dsc::Reading rd = beam(g.origin().x + (cx(rng) + half) * g.resolution(),
+                                   g.origin().y + (cy(rng) + half) * g.resolution(),
+                                   k8(rng) * std::numbers::pi / 4.0, len(rng), i % 10 == 0);
+      total += rasterize_guarded(*model.get(), g, rd).size();
+      if (::testing::Test::HasFailure()) FAIL() << "beam " << i;
+    }
+  }
+  EXPECT_GT(total, 100000U);
+}
+
 TEST(LaserBeam, ZeroMassIsNotListed) {
   // empty_mass 0: the 10 crossed cells would get vacuous evidence and are
   // left out; only the hit cell (10, 3) remains (cf. AxisAlignedHitByHand).
@@ -357,7 +502,7 @@ TEST(LaserBeam, ZeroMassIsNotListed) {
   const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
-  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, 1.0), ev);
   ASSERT_EQ(ev.size(), 1U);
   EXPECT_EQ(ev[0].cell, g.index({10, 3}));
 }
@@ -377,7 +522,7 @@ TEST(LaserBeam, NoEchoAndMaxUsedRange) {
                                                 {beam(0.05, 0.35, 0.0, 1.0, true), 11}};
   for (const auto& [rd, n] : cases) {
     std::vector<dsc::CellEvidence> ev;
-    model->rasterize(rd, ev);
+    model->rasterize_append(rd, ev);
     ASSERT_EQ(ev.size(), static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       EXPECT_EQ(ev[i].cell, g.index({i, 3}));
@@ -394,10 +539,10 @@ TEST(LaserBeam, NoEchoIgnored) {
   const dsc::GridGeometry g(100, 40, 0.1, {0.0, 0.0});
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
-  model->rasterize(beam(0.05, 0.35, 0.0, 1.0, true), ev);
-  model->rasterize(beam(0.05, 0.35, 0.0, 30.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, 1.0, true), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, 30.0), ev);
   EXPECT_TRUE(ev.empty());
-  model->rasterize(beam(0.05, 0.35, 0.0, 1.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, 1.0), ev);
   EXPECT_EQ(ev.size(), 11U);
 }
 
@@ -416,7 +561,7 @@ TEST(LaserBeam, ConeModeEachCellOnceAndCoversWalk) {
   for (int i = 0; i < 50; ++i) {
     const dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng));
     std::vector<dsc::CellEvidence> ev;
-    model->rasterize(rd, ev);
+    model->rasterize_append(rd, ev);
     const auto cells = by_cell(ev);
     const double a = rd.pose.theta;
     const dsc::Point2 p{rd.pose.x, rd.pose.y};
@@ -451,9 +596,9 @@ TEST(LaserBeam, NonFinitePoseGivesNothing) {
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
   const double nan = std::nan("");
-  model->rasterize(beam(nan, 0.35, 0.0, 1.0), ev);
-  model->rasterize(beam(0.05, 0.35, nan, 1.0), ev);
-  model->rasterize(beam(0.05, 0.35, 0.0, nan), ev);
+  model->rasterize_append(beam(nan, 0.35, 0.0, 1.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, nan, 1.0), ev);
+  model->rasterize_append(beam(0.05, 0.35, 0.0, nan), ev);
   EXPECT_TRUE(ev.empty());
 }
 

@@ -60,7 +60,7 @@ Replay replay(dsc::ScanSource& source, const dsc::SensorModel& model, dsc::Fusio
       rd.no_echo = range >= d.max_range_m;
       rd.range = rd.no_echo ? d.max_range_m : range;
       ev.clear();
-      model.rasterize(rd, ev);
+      model.rasterize_append(rd, ev);
       grid.apply(ev);
       ++r.readings;
     }
@@ -113,9 +113,9 @@ TEST(SmokeReal, CsailCorrectedFirst30mLaser) {
   if (!fs::exists(log)) GTEST_SKIP() << "no " << log;
   dsc::CarmenReader source(log);
   auto model = make_sensor("dsc_laser_beam.so", {{"max_range", 32.0},
-                                          {"max_used_range", 15.0},
-                                          {"no_echo", 1.0},  // ignore
-                                          {"angular_resolution", 0.5}});
+                                                 {"max_used_range", 15.0},
+                                                 {"no_echo", 1.0},  // ignore
+                                                 {"angular_resolution", 0.5}});
   const dsc::GridGeometry g = dsc::GridGeometry::centred(40.0, 0.1016, {-3.0, -3.5});
   model->bind(g);
   dsc::FusionGrid grid(g);
@@ -140,7 +140,8 @@ TEST(SmokeReal, UdacitySonarCone) {
   const fs::path dir = kData / "udacity-sonar";
   if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir;
   dsc::UdacitySonarReader source(dir);
-  auto model = make_sensor("dsc_sonar_cone.so", {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
+  auto model =
+      make_sensor("dsc_sonar_cone.so", {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
   const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {8.5, -4.6});
   model->bind(g);
   dsc::FusionGrid grid(g);

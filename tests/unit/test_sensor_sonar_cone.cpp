@@ -128,7 +128,7 @@ TEST(SonarConeRasterize, BookVectorsThroughPlugin) {
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
   // Region II: heading 0, reading 6; the centre 3.5 m ahead is cell (37, 30).
-  model->rasterize(reading_at(0.25, 0.25, 0.0, 6.0), ev);
+  model->rasterize_append(reading_at(0.25, 0.25, 0.0, 6.0), ev);
   auto cells = by_cell(ev);
   ASSERT_TRUE(cells.count(g.index({37, 30})));
   EXPECT_NEAR(cells[g.index({37, 30})].e, 0.825, 1e-6);
@@ -136,7 +136,7 @@ TEST(SonarConeRasterize, BookVectorsThroughPlugin) {
   // Region I: heading −5°, reading 6; the centre 6 m along +x, cell (42, 30),
   // is at r = 6, α = 5°.
   ev.clear();
-  model->rasterize(reading_at(0.25, 0.25, -5.0 * kDeg, 6.0), ev);
+  model->rasterize_append(reading_at(0.25, 0.25, -5.0 * kDeg, 6.0), ev);
   cells = by_cell(ev);
   ASSERT_TRUE(cells.count(g.index({42, 30})));
   EXPECT_NEAR(cells[g.index({42, 30})].o, 0.98 * (0.4 + 10.0 / 15.0) / 2.0, 1e-6);
@@ -163,7 +163,7 @@ TEST(SonarConeRasterize, FootprintEqualsBruteForce) {
     model->bind(g);
     std::vector<dsc::CellEvidence> ev;
     const dsc::Reading rd = reading_at(c.x, c.y, c.heading, c.range, c.no_echo);
-    model->rasterize(rd, ev);
+    model->rasterize_append(rd, ev);
     EXPECT_LE(ev.size(), model->max_cells_per_reading());
     const auto got = by_cell(ev);
     // A reading at R (10.0 above) is a no-echo reading too.
@@ -199,7 +199,7 @@ TEST(SonarConeRasterize, RandomFootprintsEqualBruteForce) {
     model->bind(g);
     const dsc::Reading rd = reading_at(pos(rng), pos(rng), head(rng), range(rng));
     std::vector<dsc::CellEvidence> ev;
-    model->rasterize(rd, ev);
+    model->rasterize_append(rd, ev);
     const auto got = by_cell(ev);
     const auto want = brute_force(g, rd, 6.5, b * kDeg, 0.5, 0.98, rd.range >= 6.5);
     ASSERT_EQ(got.size(), want.size()) << "case " << i;
@@ -218,7 +218,7 @@ TEST(SonarConeRasterize, FootprintCountMatchesSectorArea) {
   model->bind(g);
   for (double heading : {0.0, 0.3, 0.7854, 2.0, -2.5}) {
     std::vector<dsc::CellEvidence> ev;
-    model->rasterize(reading_at(0.013, -0.021, heading, 6.0), ev);
+    model->rasterize_append(reading_at(0.013, -0.021, heading, 6.0), ev);
     EXPECT_NEAR(static_cast<double>(ev.size()), 1071.6, 1071.6 * 0.03) << heading;
   }
 }
@@ -229,7 +229,7 @@ TEST(SonarConeRasterize, SymmetricAboutAxisThroughCellCentre) {
   model->bind(g);
   for (double heading : {0.0, std::numbers::pi}) {
     std::vector<dsc::CellEvidence> ev;
-    model->rasterize(reading_at(0.0, 0.0, heading, 3.7), ev);
+    model->rasterize_append(reading_at(0.0, 0.0, heading, 3.7), ev);
     const auto cells = by_cell(ev);
     ASSERT_GT(cells.size(), 100U);
     std::size_t off_axis = 0;
@@ -246,7 +246,7 @@ TEST(SonarConeRasterize, SymmetricAboutAxisThroughCellCentre) {
   }
   // Heading π/2: mirror about the column of the apex.
   std::vector<dsc::CellEvidence> ev;
-  model->rasterize(reading_at(0.0, 0.0, std::numbers::pi / 2.0, 3.7), ev);
+  model->rasterize_append(reading_at(0.0, 0.0, std::numbers::pi / 2.0, 3.7), ev);
   const auto cells = by_cell(ev);
   for (const auto& [cell, e] : cells) {
     const dsc::CellCoord c = g.coord(cell);
@@ -264,7 +264,7 @@ TEST(SonarConeRasterize, NoEchoFreeOrIgnored) {
   std::vector<dsc::CellEvidence> ev;
   // A reading at max range is a no-echo reading: only empty evidence,
   // over the whole cone r ≤ R = 6.5.
-  free_model->rasterize(reading_at(0.0, 0.0, 0.0, 6.5), ev);
+  free_model->rasterize_append(reading_at(0.0, 0.0, 0.0, 6.5), ev);
   ASSERT_GT(ev.size(), 1000U);
   for (const auto& e : ev) EXPECT_EQ(e.o, 0.0F);
   const auto want = brute_force(g, reading_at(0.0, 0.0, 0.0, 6.5), 6.5, 15 * kDeg, 0.5, 0.98, true);
@@ -272,7 +272,7 @@ TEST(SonarConeRasterize, NoEchoFreeOrIgnored) {
   // The flag alone makes a no-echo reading of a shorter range (a device whose
   // maximum, 2 m here, is below R): empty evidence out to 2 m only.
   std::vector<dsc::CellEvidence> ev2;
-  free_model->rasterize(reading_at(0.0, 0.0, 0.0, 2.0, true), ev2);
+  free_model->rasterize_append(reading_at(0.0, 0.0, 0.0, 2.0, true), ev2);
   for (const auto& e : ev2) EXPECT_EQ(e.o, 0.0F);
   EXPECT_EQ(ev2.size(),
             brute_force(g, reading_at(0.0, 0.0, 0.0, 2.0), 6.5, 15 * kDeg, 0.5, 0.98, true).size());
@@ -281,9 +281,9 @@ TEST(SonarConeRasterize, NoEchoFreeOrIgnored) {
   auto ignore_model = make_sonar({{"max_range", 6.5}, {"no_echo", 1.0}});
   ignore_model->bind(g);
   ev.clear();
-  ignore_model->rasterize(reading_at(0.0, 0.0, 0.0, 6.5), ev);
+  ignore_model->rasterize_append(reading_at(0.0, 0.0, 0.0, 6.5), ev);
   EXPECT_TRUE(ev.empty());
-  ignore_model->rasterize(reading_at(0.0, 0.0, 0.0, 3.0), ev);
+  ignore_model->rasterize_append(reading_at(0.0, 0.0, 0.0, 3.0), ev);
   EXPECT_FALSE(ev.empty());
 }
 
@@ -292,9 +292,9 @@ TEST(SonarConeRasterize, InvalidRangesGiveNothing) {
   const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, 0.1, {0.0, 0.0});
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
-  model->rasterize(reading_at(0.0, 0.0, 0.0, std::nan("")), ev);
-  model->rasterize(reading_at(0.0, 0.0, 0.0, -1.0), ev);
-  model->rasterize(reading_at(0.0, 0.0, 0.0, 0.1), ev);
+  model->rasterize_append(reading_at(0.0, 0.0, 0.0, std::nan("")), ev);
+  model->rasterize_append(reading_at(0.0, 0.0, 0.0, -1.0), ev);
+  model->rasterize_append(reading_at(0.0, 0.0, 0.0, 0.1), ev);
   EXPECT_TRUE(ev.empty());
 }
 

@@ -352,7 +352,8 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
 // segment passes within ~1e-12 cells of a cell corner or line (tested on
 // random segments: identical). When an end of the clipped segment rounds to
 // a cell outside the grid (it ends on the grid's edge), the cells come from
-// walk_segment instead, so that nothing outside the grid is ever reported.
+// walk_segment instead (uses_walk()), and so do they when the segment ends
+// exactly on the grid's edge line: nothing outside the grid is ever reported.
 class SegmentCells {
  public:
   SegmentCells(const GridGeometry& g, Point2 p0, double ux, double uy, double t_begin,
@@ -426,9 +427,16 @@ class SegmentCells {
     const bool inside = first_col_ >= 0 && first_col_ < n_major && last_col >= 0 &&
                         last_col < n_major && row_first >= offset && row_first < offset + n_minor &&
                         row_last >= offset && row_last < offset + n_minor;
-    if (!inside) {
+    // Rows are monotone along the segment, so with both end rows on the grid
+    // every row is — except when the end lies exactly on the grid's edge row
+    // line it moves towards: then the column entered at that line (a beam
+    // leaving through an edge corner) would start on the row beyond it.
+    const bool ends_on_edge = (step_minor_ < 0 && v_last_ == static_cast<double>(offset)) ||
+                              (step_minor_ > 0 && v_last_ == static_cast<double>(offset + n_minor));
+    if (!inside || ends_on_edge) {
       // The clipped segment ends on the grid's edge and an end rounded
-      // outside: take walk_segment's cells (clipped by index).
+      // outside, or lies on its edge line: take walk_segment's cells
+      // (clipped by index).
       fallback_ = true;
       walk_segment(g_, p0_, ux_, uy_, t1_, [&](std::uint32_t, double, double t_out) {
         if (t_out > t0_) ++bound_;
@@ -446,6 +454,8 @@ class SegmentCells {
   // The end of the segment after clipping to the grid (t_end unless the
   // segment leaves the grid first); meaningful when bound() > 0.
   [[nodiscard]] double clipped_end() const noexcept { return t1_; }
+  // True when the cells come from walk_segment (an end on the grid's edge).
+  [[nodiscard]] bool uses_walk() const noexcept { return fallback_; }
 
   // Calls put(k, cell) for k = 0 … n − 1 in order along the segment (cell =
   // linear index) and returns n, the number of cells. put may also be called
@@ -516,7 +526,7 @@ class SegmentCells {
     return k;
   }
 
-  const GridGeometry& g_;
+  GridGeometry g_;
   Point2 p0_;
   double ux_, uy_;
   double t0_ = 0.0, t1_ = 0.0;

@@ -63,8 +63,9 @@ class SensorModel {
   // Throws std::length_error if out.size() < max_cells_per_reading().
   std::size_t rasterize(const Reading& reading, std::span<CellEvidence> out) const;
 
-  // The same, appended to `out` (resized; for tests and tools).
-  void rasterize(const Reading& reading, std::vector<CellEvidence>& out) const;
+  // The same, appended to `out` (which grows by max_cells_per_reading()
+  // entries first, then shrinks to what was written; for tests and tools).
+  void rasterize_append(const Reading& reading, std::vector<CellEvidence>& out) const;
 
  protected:
   // What a plugin implements: rasterize() with the buffer's size checked.
