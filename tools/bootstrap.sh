@@ -8,7 +8,8 @@
 # downloaded), configure with the CMake presets and build. `run` then runs
 # CONFIG (default: configs/examples/hallways.yaml, the simulated hallways,
 # which needs nothing outside the repository). `test` runs the whole suite in
-# the release build, then the core tests again under ASan/UBSan.
+# the release build, then the core and sensor-model tests again under
+# ASan/UBSan (preset asan-core: labels core and sensor).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 

@@ -1,5 +1,7 @@
 # Every tests/unit/test_*.cpp is one GoogleTest executable, labelled "core" if
-# its name starts with test_core_ (those also run under ASan/UBSan), else "unit".
+# its name starts with test_core_, "sensor" if test_sensor_ (these two also run
+# under ASan/UBSan: the sensor models write into caller-sized buffers), else
+# "unit".
 file(GLOB DSC_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${DSC_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -17,6 +19,8 @@ foreach(src ${DSC_UNIT_TESTS})
   set(label unit)
   if(name MATCHES "^test_core_")
     set(label core)
+  elseif(name MATCHES "^test_sensor_")
+    set(label sensor)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endforeach()
