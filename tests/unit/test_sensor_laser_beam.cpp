@@ -30,40 +30,72 @@ std::unique_ptr<dsc::SensorModel> make_laser(
   return dsc::test::make_sensor("dsc_laser_beam.so", overrides);
 }
 
-// Brute force: for every cell, clip the segment p + t·u, t ∈ [0, T], to the
-// closed square by the slab method; the cell is crossed if the clipped
-// interval has positive length. Returns cell → (t_enter, t_exit).
+// The part of the segment p + t·u, t ∈ [0, T], inside the closed square of
+// cell (x, y), by the slab method: [lo, hi] (empty if hi ≤ lo). A direction
+// component with |u| ≤ parallel is taken as parallel to that axis: the
+// segment is inside the slab if it lies within `slack` of it, and
+// `along_side` is set if it runs within `slack` of one of the slab's sides.
+struct CellClip {
+  double lo;
+  double hi;
+  bool along_side;
+};
+CellClip clip_cell(const dsc::GridGeometry& g, dsc::Point2 p, double ux, double uy, double T, int x,
+                   int y, double parallel = 0.0, double slack = 0.0) {
+  const double res = g.resolution();
+  CellClip c{0.0, T, false};
+  const auto clip = [&](double pc, double u, double a) {
+    const double b = a + res;
+    if (std::fabs(u) <= parallel) {
+      if (pc < a - slack || pc > b + slack) c.hi = -1.0;
+      c.along_side = c.along_side || std::fabs(pc - a) <= slack || std::fabs(pc - b) <= slack;
+      return;
+    }
+    const double ta = (a - pc) / u;
+    const double tb = (b - pc) / u;
+    c.lo = std::max(c.lo, std::min(ta, tb));
+    c.hi = std::min(c.hi, std::max(ta, tb));
+  };
+  clip(p.x, ux, g.origin().x + x * res);
+  clip(p.y, uy, g.origin().y + y * res);
+  return c;
+}
+
+// Brute force: every cell whose closed square the segment p + t·u,
+// t ∈ [0, T], crosses over a positive length (> 1e-12 m). Returns
+// cell → (t_enter, t_exit).
 std::map<std::uint32_t, std::pair<double, double>> brute_walk(const dsc::GridGeometry& g,
                                                               dsc::Point2 p, double ux, double uy,
                                                               double T) {
   std::map<std::uint32_t, std::pair<double, double>> out;
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {
-      const double x0 = g.origin().x + x * g.resolution();
-      const double y0 = g.origin().y + y * g.resolution();
-      double lo = 0.0;
-      double hi = T;
-      const auto clip = [&](double pc, double u, double a, double b) {
-        if (u == 0.0) {
-          if (pc < a || pc > b) hi = -1.0;
-          return;
-        }
-        const double ta = (a - pc) / u;
-        const double tb = (b - pc) / u;
-        lo = std::max(lo, std::min(ta, tb));
-        hi = std::min(hi, std::max(ta, tb));
-      };
-      clip(p.x, ux, x0, x0 + g.resolution());
-      clip(p.y, uy, y0, y0 + g.resolution());
-      if (hi - lo > 1e-12) out[g.index({x, y})] = {lo, hi};
+      const CellClip c = clip_cell(g, p, ux, uy, T, x, y);
+      if (c.hi - c.lo > 1e-12) out[g.index({x, y})] = {c.lo, c.hi};
     }
   }
   return out;
 }
 
+// The cells of raster::SegmentCells, in order, via emit().
+std::vector<std::uint32_t> segment_cells(const dsc::GridGeometry& g, dsc::Point2 p, double ux,
+                                         double uy, double t_begin, double t_end) {
+  const dsc::raster::SegmentCells cells(g, p, ux, uy, t_begin, t_end);
+  std::vector<std::uint32_t> out(cells.bound(), 0xFFFFFFFFU);
+  const std::size_t n = cells.emit([&](std::size_t k, std::uint32_t c) {
+    EXPECT_LT(k, cells.bound());
+    if (k < out.size()) out[k] = c;
+  });
+  EXPECT_TRUE(cells.bound() == 0 ? n == 0 : n < cells.bound());
+  out.resize(n);
+  return out;
+}
+
 TEST(CellWalk, EqualsBruteForceOnRandomSegments) {
   // 400 pseudo-random segments (fixed seed), starting inside and outside the
-  // grid, all directions, lengths up to 12 m, at three resolutions.
+  // grid, all directions, lengths up to 12 m, at three resolutions: both
+  // walks (walk_segment and SegmentCells) give the brute force's cells, each
+  // once.
   std::mt19937 rng(4711);
   std::uniform_real_distribution<double> pos(-7.0, 7.0);
   std::uniform_real_distribution<double> ang(-4.0, 4.0);
@@ -89,6 +121,12 @@ TEST(CellWalk, EqualsBruteForceOnRandomSegments) {
     ASSERT_EQ(got.size(), cells.size()) << "a cell visited twice, case " << i;
     ASSERT_EQ(got.size(), want.size()) << "case " << i;
     for (const auto& [c, iv] : want) ASSERT_TRUE(got.count(c)) << "case " << i;
+
+    const auto columns = segment_cells(g, p, ux, uy, 0.0, T);
+    const std::set<std::uint32_t> by_columns(columns.begin(), columns.end());
+    ASSERT_EQ(by_columns.size(), columns.size()) << "SegmentCells: a cell twice, case " << i;
+    ASSERT_EQ(by_columns.size(), want.size()) << "SegmentCells, case " << i;
+    for (const auto& [c, iv] : want) ASSERT_TRUE(by_columns.count(c)) << "SegmentCells, case " << i;
   }
 }
 
@@ -130,20 +168,6 @@ TEST(CellWalk, ClipsToGrid) {
   EXPECT_TRUE(cells.empty());
 }
 
-// The cells of raster::SegmentCells, in order, via emit().
-std::vector<std::uint32_t> segment_cells(const dsc::GridGeometry& g, dsc::Point2 p, double ux,
-                                         double uy, double t_begin, double t_end) {
-  const dsc::raster::SegmentCells cells(g, p, ux, uy, t_begin, t_end);
-  std::vector<std::uint32_t> out(cells.bound(), 0xFFFFFFFFU);
-  const std::size_t n = cells.emit([&](std::size_t k, std::uint32_t c) {
-    EXPECT_LT(k, cells.bound());
-    if (k < out.size()) out[k] = c;
-  });
-  EXPECT_TRUE(cells.bound() == 0 ? n == 0 : n < cells.bound());
-  out.resize(n);
-  return out;
-}
-
 TEST(SegmentCells, EqualsWalkSegmentInOrder) {
   // 3000 pseudo-random segments (fixed seed) at four resolutions, starting
   // inside and outside the grid, some leaving it, with t_begin = 0 or a
@@ -173,28 +197,6 @@ TEST(SegmentCells, EqualsWalkSegmentInOrder) {
     total += want.size();
   }
   EXPECT_GT(total, 50000U);  // the cases do cross many cells (70,028 with this seed)
-}
-
-TEST(SegmentCells, EqualsBruteForce) {
-  // Same generator as CellWalk.EqualsBruteForceOnRandomSegments: the set of
-  // cells crossed over a positive length, each once.
-  std::mt19937 rng(4711);
-  std::uniform_real_distribution<double> pos(-7.0, 7.0);
-  std::uniform_real_distribution<double> ang(-4.0, 4.0);
-  std::uniform_real_distribution<double> len(0.01, 12.0);
-  const double resolutions[] = {0.1016, 0.05, 0.37};
-  for (int i = 0; i < 400; ++i) {
-    const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, resolutions[i % 3], {0.0, 0.0});
-    const dsc::Point2 p{pos(rng), pos(rng)};
-    const double a = ang(rng);
-    const double T = len(rng);
-    const auto cells = segment_cells(g, p, std::cos(a), std::sin(a), 0.0, T);
-    const std::set<std::uint32_t> got(cells.begin(), cells.end());
-    ASSERT_EQ(got.size(), cells.size()) << "a cell twice, case " << i;
-    const auto want = brute_walk(g, p, std::cos(a), std::sin(a), T);
-    ASSERT_EQ(got.size(), want.size()) << "case " << i;
-    for (const auto& [c, iv] : want) ASSERT_TRUE(got.count(c)) << "case " << i;
-  }
 }
 
 TEST(SegmentCells, ByHand) {
@@ -255,36 +257,23 @@ TEST(SegmentCells, ExactUpToRoundingOnLatticeSegments) {
     const std::set<std::uint32_t> unique(got.begin(), got.end());
     ASSERT_EQ(unique.size(), got.size()) << "a cell twice, case " << i;
     for (const std::uint32_t c : got) ASSERT_LT(c, g.cell_count()) << "outside, case " << i;
-    // Brute force on [t_begin, T] (brute_walk clips [0, T]; shift the start).
+    // Brute force on [t_begin, T]: clip from the point at t_begin.
     const dsc::Point2 q{p.x + t_begin * std::cos(a), p.y + t_begin * std::sin(a)};
-    const double L = T - t_begin;
     for (int y = 0; y < g.height(); ++y) {
       for (int x = 0; x < g.width(); ++x) {
-        double lo = 0.0;
-        double hi = L;
-        bool along_edge = false;  // runs along the cell's side: which side owns it is rounding
-        const auto clip = [&](double pc, double u, double c0) {
-          if (std::fabs(u) < 1e-15) {
-            if (pc < c0 - 1e-9 || pc > c0 + res + 1e-9) hi = -1.0;
-            along_edge = along_edge || std::fabs(pc - c0) < 1e-9 || std::fabs(pc - c0 - res) < 1e-9;
-            return;
-          }
-          const double ta = (c0 - pc) / u;
-          const double tb = (c0 + res - pc) / u;
-          lo = std::max(lo, std::min(ta, tb));
-          hi = std::min(hi, std::max(ta, tb));
-        };
-        clip(q.x, std::cos(a), g.origin().x + x * res);
-        clip(q.y, std::sin(a), g.origin().y + y * res);
+        // Along a cell side, which of its two cells owns the segment is rounding.
+        const CellClip clip = clip_cell(g, q, std::cos(a), std::sin(a), T - t_begin, x, y,
+                                        /*parallel=*/1e-15, /*slack=*/1e-9);
+        const double length = clip.hi - clip.lo;
         const std::uint32_t c = g.index({x, y});
-        if (hi - lo > 1e-9 && !along_edge) {
+        if (length > 1e-9 && !clip.along_side) {
           ASSERT_TRUE(unique.count(c))
-              << "missed a crossed cell (" << x << ", " << y << ") by " << hi - lo << ", case " << i
+              << "missed a crossed cell (" << x << ", " << y << ") by " << length << ", case " << i
               << ": p = (" << p.x << ", " << p.y << "), a = " << a << ", t = [" << t_begin << ", "
               << T << "]";
         }
         if (unique.count(c)) {
-          ASSERT_GT(hi - lo, -1e-9) << "listed an untouched cell, case " << i;
+          ASSERT_GT(length, -1e-9) << "listed an untouched cell, case " << i;
         }
       }
     }

@@ -217,6 +217,30 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
   return static_cast<std::size_t>(std::min(n * n, cap));
 }
 
+// Clips the parameter interval [t0, t1] of the segment p0 + t·(ux, uy) to
+// the grid rectangle [x0, x1) × [y0, y1) by the slab method (a component of
+// 0 is parallel: inside or outside the whole slab). Returns whether a part of
+// positive length remains.
+[[nodiscard]] inline bool clip_to_grid(const GridGeometry& g, Point2 p0, double ux, double uy,
+                                       double& t0, double& t1) noexcept {
+  const double res = g.resolution();
+  const Point2 o = g.origin();
+  const auto slab = [&](double p, double u, double lo, double hi) {
+    if (u == 0.0) {
+      if (p < lo || p >= hi) t1 = -1.0;  // parallel and outside
+      return;
+    }
+    double ta = (lo - p) / u;
+    double tb = (hi - p) / u;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  };
+  slab(p0.x, ux, o.x, o.x + g.width() * res);
+  slab(p0.y, uy, o.y, o.y + g.height() * res);
+  return t1 > t0;
+}
+
 // Calls f(index, t_in, t_out) for every grid cell that the segment
 // p0 + t·(ux, uy), t ∈ [0, t_end], crosses over a positive length, in order
 // of increasing t. (ux, uy) must be a unit vector, so t is a distance in
@@ -229,25 +253,9 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
   }
   const double res = g.resolution();
   const Point2 o = g.origin();
-  const double gx1 = o.x + g.width() * res;
-  const double gy1 = o.y + g.height() * res;
-  // Slab clipping of [0, t_end] to the grid rectangle.
   double t0 = 0.0;
   double t1 = t_end;
-  const auto slab = [&](double p, double u, double lo, double hi) {
-    if (u == 0.0) {
-      if (p < lo || p >= hi) t1 = -1.0;  // parallel and outside
-      return;
-    }
-    double ta = (lo - p) / u;
-    double tb = (hi - p) / u;
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  };
-  slab(p0.x, ux, o.x, gx1);
-  slab(p0.y, uy, o.y, gy1);
-  if (!(t1 > t0)) return;
+  if (!clip_to_grid(g, p0, ux, uy, t0, t1)) return;
 
   // Start cell: the one containing the (clipped) start point. If that point
   // lies exactly on a cell line and the segment moves towards smaller
@@ -365,23 +373,9 @@ class SegmentCells {
     }
     const double res = g.resolution();
     const Point2 o = g.origin();
-    // Slab clipping to the grid rectangle, as walk_segment.
     double t0 = t_begin;
     double t1 = t_end;
-    const auto slab = [&](double p, double u, double lo, double hi) {
-      if (u == 0.0) {
-        if (p < lo || p >= hi) t1 = -1.0;
-        return;
-      }
-      double ta = (lo - p) / u;
-      double tb = (hi - p) / u;
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    };
-    slab(p0.x, ux, o.x, o.x + g.width() * res);
-    slab(p0.y, uy, o.y, o.y + g.height() * res);
-    if (!(t1 > t0)) return;
+    if (!clip_to_grid(g, p0, ux, uy, t0, t1)) return;
     t0_ = t0;
     t1_ = t1;
 
