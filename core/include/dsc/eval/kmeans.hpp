@@ -1,0 +1,36 @@
+// 1-D k-means of the Error scores and the degraded threshold it implies
+// (paper §3.3: k = 3 clusters, "the largest of which contained error values
+// ... [of] accurate occupancy grids, with the other two reflecting
+// inaccurate grids"; DESIGN §5).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace dsc::eval {
+
+struct Cluster {
+  double lo = 0.0, hi = 0.0;  // smallest and largest member
+  double mean = 0.0;
+  std::size_t size = 0;
+};
+
+// The k-means clustering of xs into at most k clusters that minimizes the
+// within-cluster sum of squares exactly (1-D clusters are intervals of the
+// sorted values; dynamic programming, Wang & Song 2011, "Ckmeans.1d.dp"):
+// deterministic, no initialisation to choose. Clusters sorted by value; fewer
+// than k when xs has fewer than k distinct values (equal values always share a
+// cluster). Ties between equally good splits: the split with the smallest
+// first boundary. Empty xs: no cluster. O(k·n²) time for n values.
+[[nodiscard]] std::vector<Cluster> kmeans_1d(std::span<const double> xs, std::size_t k = 3);
+
+// The degraded threshold of a clustering: midway between the upper edge of
+// the largest cluster (most members; ties: the lower one) and the lower edge
+// of the next cluster above it. A sample is degraded when Error >= threshold.
+// nullopt when no cluster lies above the largest one (then no sample is
+// degraded).
+[[nodiscard]] std::optional<double> degraded_threshold(std::span<const Cluster> clusters);
+
+}  // namespace dsc::eval
