@@ -10,6 +10,11 @@
 //    in either image"): the pixels set in A or in B.
 //  * X = kAll: every pixel of the raster (Baddeley's original form).
 // Both images empty: Δ² = 0 (they agree; with kUnion X is empty).
+// One image empty (kUnion): every x ∈ X is a set pixel of the other image, so
+// each term is (0 − c)² and Δ² = c.
+// A pixel is set when its byte is != 0. Distances are exact (squared
+// distances are integers, from the exact transform of distance_transform.hpp);
+// the sum is taken in double in row-major pixel order.
 #pragma once
 
 #include <cstdint>
@@ -32,12 +37,18 @@ class Baddeley {
   Baddeley() = default;
 
   // Sets A (width·height entries, row-major). Computes A's distance
-  // transform (over the whole raster for kAll; over what kUnion can need).
-  void set_reference(std::span<const std::uint8_t> a, int width, int height, double c,
-                     BaddeleyX x);
+  // transform over the whole raster (both modes: with kUnion a pixel of B may
+  // lie anywhere). c > 0 and finite, width, height >= 0, a.size() ==
+  // width·height (std::invalid_argument otherwise).
+  void set_reference(std::span<const std::uint8_t> a, int width, int height, double c, BaddeleyX x);
 
   // Δ²(A, B) with the reference's raster, c and X. b has width·height entries
   // (std::invalid_argument otherwise).
+  //  * B empty, or equal to A as a set: answered without a transform (kUnion:
+  //    c or 0; kAll: from a sum kept by set_reference(), or 0).
+  //  * kUnion: B's transform only over the bounding box of A ∪ B (every x ∈ X
+  //    lies in it, and so does all of B, hence each x's nearest B pixel).
+  //  * kAll: B's transform over the whole raster.
   [[nodiscard]] double delta2(std::span<const std::uint8_t> b);
 
  private:
@@ -45,9 +56,11 @@ class Baddeley {
   double c_ = 100.0;
   BaddeleyX x_ = BaddeleyX::kUnion;
   std::vector<std::uint8_t> a_;
-  std::vector<float> da_;  // squared distances to A
-  std::vector<float> db_;  // squared distances to B (scratch)
-  RasterRect a_box_;       // bounding box of A's set pixels (empty if none)
+  std::vector<float> da_;         // squared distances to A
+  std::vector<float> db_;         // squared distances to B (scratch)
+  RasterRect a_box_;              // bounding box of A's set pixels (empty if none)
+  std::size_t a_count_ = 0;       // set pixels of A
+  double all_b_empty_sum_ = 0.0;  // kAll: Σ_x (min(d(x, A), c) − c)²
   DistanceTransform dt_;
 };
 

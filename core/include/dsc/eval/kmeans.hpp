@@ -23,14 +23,25 @@ struct Cluster {
 // deterministic, no initialisation to choose. Clusters sorted by value; fewer
 // than k when xs has fewer than k distinct values (equal values always share a
 // cluster). Ties between equally good splits: the split with the smallest
-// first boundary. Empty xs: no cluster. O(k·n²) time for n values.
+// first boundary (then the smallest second, and so on; "equally good" in the
+// computed sums, each cluster's Σ(x − mean)² taken by Welford's update over
+// its sorted distinct values). Empty xs: no cluster; k == 0 or a NaN:
+// std::invalid_argument. O(k·m²) time for m distinct values, O(k·m) memory.
+//
+// Method: the values are sorted and merged into m distinct values with
+// counts; E[c][j], the least sum of squares of the distinct values j..m−1 in
+// c clusters, is E[1][j] = ssq(j, m−1) and
+// E[c][j] = min_{i ≥ j} ssq(j, i) + E[c−1][i + 1] (the first cluster is j..i;
+// the smallest i of the minimum is kept), computed for j = m−1 down to 0;
+// the clustering is read from j = 0 forward.
 [[nodiscard]] std::vector<Cluster> kmeans_1d(std::span<const double> xs, std::size_t k = 3);
 
 // The degraded threshold of a clustering: midway between the upper edge of
 // the largest cluster (most members; ties: the lower one) and the lower edge
-// of the next cluster above it. A sample is degraded when Error >= threshold.
-// nullopt when no cluster lies above the largest one (then no sample is
-// degraded).
+// of the next cluster above it, (largest.hi + next.lo)/2. A sample is degraded
+// when Error >= threshold. `clusters` sorted by value, as kmeans_1d() returns
+// them. nullopt when no cluster lies above the largest one (then no sample
+// is degraded), or there is no cluster.
 [[nodiscard]] std::optional<double> degraded_threshold(std::span<const Cluster> clusters);
 
 }  // namespace dsc::eval
