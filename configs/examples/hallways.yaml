@@ -49,7 +49,10 @@ sampling:
   count: 10
 
 evaluation:
-  score: mean_suspect
+  # Both readings of "conflict score": the mean over suspect cells (our
+  # default, fits the paper's reported Gambino scores) and the mean over the
+  # whole grid (the paper's literal wording, §4.1).
+  score: [mean_suspect, mean_grid]
 
 output:
   dir: results/hallways

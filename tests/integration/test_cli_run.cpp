@@ -43,13 +43,16 @@ TEST(CliRun, WritesTheResultFolder) {
   const auto r = run_cli("run --quiet '" + cfg.string() + "'", t.path());
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path out = t.path() / "out";
-  for (const char* f : {"samples.csv", "summary.csv", "summary.md", "manifest.json", "config.yaml"}) {
+  for (const char* f : {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json",
+                        "config.yaml"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   // 2 runs (seeds 1, 2; one sensor) × 3 samples × (20 total + 2 gambino points).
   EXPECT_EQ(lines(slurp(out / "samples.csv")), 1U + 2U * 3U * 22U);
-  // summary.csv: 2 runs × 2 indicators.
-  EXPECT_EQ(lines(slurp(out / "summary.csv")), 1U + 2U * 2U);
+  // points.csv: 22 points, one aggregation.
+  EXPECT_EQ(lines(slurp(out / "points.csv")), 1U + 22U);
+  // summary.csv: 2 indicators × 3 tests.
+  EXPECT_EQ(lines(slurp(out / "summary.csv")), 1U + 2U * 3U);
   for (const char* run : {"narrow-s1-sonar", "narrow-s2-sonar"}) {
     for (const char* f : {"grid.png", "truth.png", "error.png", "conflict_total.png",
                           "conflict_gambino.png", "grid.yaml", "grid.pgm"}) {
@@ -67,7 +70,37 @@ TEST(CliRun, ResultsAreIdenticalForAnyThreadCount) {
   const std::string a = slurp(t.path() / "one" / "samples.csv");
   EXPECT_GT(a.size(), 1000U);
   EXPECT_EQ(a, slurp(t.path() / "two" / "samples.csv"));
-  EXPECT_EQ(slurp(t.path() / "one" / "summary.csv"), slurp(t.path() / "two" / "summary.csv"));
+  for (const char* f : {"summary.csv", "points.csv", "summary.md"}) {
+    EXPECT_EQ(slurp(t.path() / "one" / f), slurp(t.path() / "two" / f)) << f;
+  }
+}
+
+// `analyze` on a run's folder rewrites every analysis file byte for byte;
+// another rule changes them, and going back restores them.
+TEST(CliRun, AnalyzeReproducesTheRunsFiles) {
+  TempFolder t("run_analyze");
+  const fs::path cfg = t.write("small.yaml", config_text("out"));
+  ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
+  const fs::path out = t.path() / "out";
+  const char* files[] = {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json"};
+  std::vector<std::string> before;
+  for (const char* f : files) before.push_back(slurp(out / f));
+  const auto r = run_cli("analyze --quiet '" + out.string() + "'", t.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
+  ASSERT_EQ(run_cli("analyze --quiet --error-threshold 1 '" + out.string() + "'", t.path()).status, 0);
+  EXPECT_NE(slurp(out / "summary.md"), before[3]);
+  EXPECT_NE(slurp(out / "summary.md").find("Error ≥ 1 (fixed threshold)"), std::string::npos);
+  ASSERT_EQ(run_cli("analyze --quiet --error-threshold 300 '" + out.string() + "'", t.path()).status, 0);
+  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
+  // Bad input: exit 2, the folder unchanged.
+  const auto bad = run_cli("analyze --error-threshold much '" + out.string() + "'", t.path());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--error-threshold"), std::string::npos) << bad.output;
+  const auto not_results = run_cli("analyze '" + t.path().string() + "'", t.path());
+  EXPECT_EQ(not_results.status, 2);
+  EXPECT_NE(not_results.output.find("manifest.json"), std::string::npos) << not_results.output;
+  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
 }
 
 TEST(CliRun, RerunReplacesTheOldResults) {

@@ -58,7 +58,10 @@ TEST_F(ConfigTest, MinimalConfigTakesTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(c.sampling.first_m, 1.0);
   EXPECT_DOUBLE_EQ(c.sampling.every_m, 0.5);
   EXPECT_EQ(c.sampling.count, 10);
-  EXPECT_EQ(c.evaluation.score, "mean_suspect");
+  ASSERT_EQ(c.evaluation.scores.size(), 1U);
+  EXPECT_EQ(c.evaluation.scores[0], dsc::ScoreAggregation::kMeanSuspect);
+  EXPECT_EQ(c.evaluation.binarize, dsc::EvaluationConfig::Binarize::kOtsu);
+  EXPECT_EQ(c.evaluation.baddeley_x, dsc::eval::BaddeleyX::kUnion);
   ASSERT_TRUE(c.evaluation.error_threshold.has_value());
   EXPECT_DOUBLE_EQ(*c.evaluation.error_threshold, 300.0);
   EXPECT_DOUBLE_EQ(c.evaluation.baddeley_c, 100.0);

@@ -105,7 +105,6 @@ class ExperimentTest : public ::testing::Test {
 
 TEST_F(ExperimentTest, SamplesHoldTheHandComputedState) {
   dsc::RunOptions opt;
-  opt.progress = false;
   const dsc::RunResult r =
       dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "line-s", 0, {0}}, opt);
   // Grid centred on the first pose (0, 0.05): 276 x 276 cells of 0.1016 m.
@@ -156,7 +155,6 @@ TEST_F(ExperimentTest, SamplesHoldTheHandComputedState) {
 TEST_F(ExperimentTest, DataEndingEarlyGivesFewerSamples) {
   config_.sampling.count = 10;  // 0.5 .. 5.0 m, but the robot stops at 1.5 m
   dsc::RunOptions opt;
-  opt.progress = false;
   const dsc::RunResult r =
       dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "x", 0, {0}}, opt);
   EXPECT_EQ(r.samples.size(), 3U);
@@ -165,7 +163,6 @@ TEST_F(ExperimentTest, DataEndingEarlyGivesFewerSamples) {
 TEST_F(ExperimentTest, MaxDistanceStopsTheReplay) {
   config_.runs[0].max_distance_m = 0.75;
   dsc::RunOptions opt;
-  opt.progress = false;
   const dsc::RunResult r =
       dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "x", 0, {0}}, opt);
   EXPECT_EQ(r.scans, 2U);  // scans at travel 0 and 0.5; the one at 1.0 is past 0.75
@@ -179,7 +176,6 @@ TEST_F(ExperimentTest, ResultsDoNotDependOnTheThreadCount) {
   }
   config_.sampling.count = 8;
   dsc::RunOptions one;
-  one.progress = false;
   one.jobs = 1;
   dsc::RunOptions two = one;
   two.jobs = 2;

@@ -7,8 +7,7 @@
 #include <atomic>
 #include <csignal>
 
-#include <fstream>
-#include <iostream>
+#include <mutex>
 
 #include "commands.hpp"
 #include "dsc/config.hpp"
@@ -95,7 +94,21 @@ void run(const RunArgs& args) {
   }
   RunOptions ro;
   ro.jobs = args.jobs;
-  ro.progress = !args.quiet;
+  std::mutex print;
+  std::size_t done = 0;
+  if (!args.quiet) {
+    ro.progress = [&](const RunProgress& p) {
+      std::lock_guard lock(print);
+      if (p.finished) {
+        ++done;
+        fmt::print(stderr, "[{}/{}] {}: {:.2f} m, {} scans, {} samples, {:.2f} s{}\n", done,
+                   jobs.size(), p.job->name, p.distance_m, p.scans, p.samples, p.seconds,
+                   p.failed ? " — FAILED" : "");
+      } else if (static_cast<long>(p.seconds) % 5 == 0 && p.seconds >= 5.0) {  // every ~5 s
+        fmt::print(stderr, "  {}: {:.1f} m, {} scans...\n", p.job->name, p.distance_m, p.scans);
+      }
+    };
+  }
   ro.image_dir = tmp / "runs";
   ro.images = config.output.images;
   ro.maps = config.output.maps;
@@ -106,7 +119,7 @@ void run(const RunArgs& args) {
   ::sigaction(SIGINT, &sa, nullptr);
   ::sigaction(SIGTERM, &sa, nullptr);
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
-  write_results(tmp, config, plugins, results);
+  const Analysis analysis = write_results(tmp, config, plugins, results);
 
   // Swap into place: the old results (if any) are removed only after the new
   // ones are complete.
@@ -125,9 +138,9 @@ void run(const RunArgs& args) {
   if (had_old) fs::remove_all(old, ec);
 
   if (!args.quiet) {
-    std::ifstream summary(final_dir / "summary.md");
-    std::cout << summary.rdbuf();
-    fmt::print("\nResults: {}\n", final_dir.string());
+    fmt::print("{}\nResults: {} (summary.md, points.csv, samples.csv)\n",
+               format_tables(make_sample_table(config, plugins, results), analysis),
+               final_dir.string());
   }
 }
 

@@ -12,6 +12,7 @@ void add_validate_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_new_indicator_command(CLI::App& app);  // cmd_new_indicator.cpp
 void add_simulate_command(CLI::App& app);       // cmd_simulate.cpp
+void add_analyze_command(CLI::App& app);        // cmd_analyze.cpp
 
 // Exit status for bad input (config, data, plugin): DESIGN §8.
 inline constexpr int kExitBadInput = 2;

@@ -12,7 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "dsc/eval/baddeley.hpp"
 #include "dsc/registry.hpp"
+#include "dsc/score.hpp"
 #include "dsc/yaml_reader.hpp"
 
 namespace dsc {
@@ -44,13 +46,16 @@ struct SamplingConfig {
   int count = 10;        // number of samples per run
 };
 
+// How samples are evaluated (DESIGN §5, docs/config.md `evaluation`, docs/evaluation.md).
 struct EvaluationConfig {
-  std::string score = "mean_suspect";  // mean_suspect | mean_grid | mean_observed | fraction_suspect
-  std::optional<double> error_threshold = 300.0;  // nothing = k-means (k = 3)
-  std::string binarize = "otsu";                  // otsu | level
-  double binarize_level = 0.5;
-  double baddeley_c = 100.0;  // cells
-  std::string baddeley_x = "union";  // union (paper's wording) | all (whole raster)
+  // Conflict-score aggregations, in the order listed (at least one, no
+  // duplicates); the first is the primary one.
+  std::vector<ScoreAggregation> scores{kDefaultScoreAggregation};
+  std::optional<double> error_threshold = 300.0;  // degraded: Error >= this; nothing = k-means (k = 3)
+  enum class Binarize { kOtsu, kLevel } binarize = Binarize::kOtsu;  // the error image
+  double binarize_level = 0.5;       // kLevel: error > this is highlighted
+  double baddeley_c = 100.0;         // Δ² cut-off, cells
+  eval::BaddeleyX baddeley_x = eval::BaddeleyX::kUnion;
 };
 
 struct OutputConfig {

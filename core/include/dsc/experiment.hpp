@@ -21,9 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "dsc/analysis.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/map_io.hpp"
+#include "dsc/sample_table.hpp"
 #include "dsc/scan.hpp"
 
 namespace dsc {
@@ -51,9 +53,15 @@ struct RunJob {
 // listed sensor's device is missing from the source.
 [[nodiscard]] std::vector<RunJob> plan_runs(const Config& config, const RunInputs& inputs);
 
+// One indicator at one sample, every point of its sweep.
 struct IndicatorSample {
-  std::vector<double> score;           // one per sweep point
+  // Conflict score of point p under aggregation k (EvaluationConfig::scores)
+  // at score[p · scores + k].
+  std::vector<double> score;
   std::vector<std::uint32_t> suspect;  // suspect cells, one per sweep point
+  // Baddeley Δ² of each point's conflict map against the binarized error
+  // image (paper Eq. 6); empty when the run has no truth map.
+  std::vector<double> delta2;
 };
 
 struct Sample {
@@ -84,9 +92,23 @@ struct RunResult {
   double seconds = 0.0;  // wall time of the run (informational, not in results)
 };
 
+// Where a run is, for progress displays.
+struct RunProgress {
+  const RunJob* job = nullptr;
+  double distance_m = 0.0;
+  std::uint64_t scans = 0;
+  int samples = 0;        // samples taken so far
+  bool finished = false;  // the run has ended (failed: with an error)
+  bool failed = false;
+  double seconds = 0.0;   // wall time since the run started
+};
+
 struct RunOptions {
-  int jobs = 0;          // worker threads; 0 = all cores
-  bool progress = true;  // progress lines on stderr
+  int jobs = 0;  // worker threads; 0 = all cores
+  // Called about once a second during each run and once when it ends (with
+  // finished = true), from the worker threads, possibly several at once: it
+  // must be thread-safe. Empty: no progress reports. Core prints nothing.
+  std::function<void(const RunProgress&)> progress;
   // Where each run writes its pictures and maps (a folder per run), or empty.
   std::filesystem::path image_dir;
   bool images = true;
@@ -115,11 +137,17 @@ class Interrupted : public Error {
                                              const std::vector<RunJob>& jobs,
                                              const RunOptions& options);
 
-// Writes the result folder: config.yaml (copy), samples.csv, summary.md,
-// summary.csv, manifest.json, and the per-run image folders already written
-// to `dir`/runs. Used by the CLI on a temporary folder that it renames at the
-// end (no half-written result folder is ever left under the final name).
-void write_results(const std::filesystem::path& dir, const Config& config,
-                   const ResolvedPlugins& plugins, const std::vector<RunResult>& results);
+// The sample table of a finished experiment (sample_table.hpp).
+[[nodiscard]] SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugins,
+                                            const std::vector<RunResult>& results);
+
+// Writes the result folder: config.yaml (copy), manifest.json, samples.csv,
+// and the analysis (points.csv, summary.csv, summary.md: write_analysis());
+// the per-run image folders are already in `dir`/runs. Used by the CLI on a
+// temporary folder that it renames at the end (no half-written result folder
+// is ever left under the final name). Returns the analysis (the CLI prints
+// its tables).
+Analysis write_results(const std::filesystem::path& dir, const Config& config,
+                             const ResolvedPlugins& plugins, const std::vector<RunResult>& results);
 
 }  // namespace dsc

@@ -1,5 +1,6 @@
 #include "dsc/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -204,9 +205,22 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
 
   if (auto e = top.optional("evaluation")) {
     yaml::MapReader em(*e);
-    c.evaluation.score = em.get_choice("score", c.evaluation.score,
-                                       {"mean_suspect", "mean_grid", "mean_observed",
-                                        "fraction_suspect"});
+    if (auto sc = em.optional("score")) {
+      const std::vector<yaml::Value> items =
+          sc->is_sequence() ? sc->as_sequence() : std::vector<yaml::Value>{*sc};
+      if (items.empty()) sc->fail("expected at least one conflict-score aggregation");
+      std::vector<std::string> names;
+      for (std::string_view n : score_aggregation_names()) names.emplace_back(n);
+      c.evaluation.scores.clear();
+      for (const yaml::Value& item : items) {
+        const ScoreAggregation how = parse_score_aggregation(item.as_choice(names), item.where());
+        if (std::find(c.evaluation.scores.begin(), c.evaluation.scores.end(), how) !=
+            c.evaluation.scores.end()) {
+          item.fail("conflict score '" + std::string(to_string(how)) + "' is listed twice");
+        }
+        c.evaluation.scores.push_back(how);
+      }
+    }
     if (auto t = em.optional("error_threshold")) {
       if (t->is_scalar() && t->node.Scalar() == "kmeans") {
         c.evaluation.error_threshold.reset();
@@ -216,17 +230,19 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
     }
     if (auto b = em.optional("binarize")) {
       if (b->is_scalar()) {
-        c.evaluation.binarize = b->as_choice({"otsu"});
+        (void)b->as_choice({"otsu"});
+        c.evaluation.binarize = EvaluationConfig::Binarize::kOtsu;
       } else {
         yaml::MapReader bm(*b);
-        c.evaluation.binarize = "level";
+        c.evaluation.binarize = EvaluationConfig::Binarize::kLevel;
         c.evaluation.binarize_level = bm.required("level").as_double_in(0.0, 1.0);
         bm.finish();
       }
     }
     c.evaluation.baddeley_c = em.get_double("baddeley_c", c.evaluation.baddeley_c, 1e-9, 1e9);
-    c.evaluation.baddeley_x = em.get_choice("baddeley_x", c.evaluation.baddeley_x,
-                                            {"union", "all"});
+    c.evaluation.baddeley_x =
+        em.get_choice("baddeley_x", "union", {"union", "all"}) == "union" ? eval::BaddeleyX::kUnion
+                                                                          : eval::BaddeleyX::kAll;
     em.finish();
   }
 

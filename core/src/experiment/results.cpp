@@ -14,16 +14,6 @@ namespace dsc {
 
 namespace {
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string sensors_label(const Config& config, const RunJob& job) {
   std::string s;
   for (std::size_t i : job.sensors) s += (s.empty() ? "" : "+") + config.sensors[i].model.name;
@@ -36,149 +26,191 @@ void copy_file_to(const fs::path& from, const fs::path& to) {
   if (ec) throw DataError(Location{to.string()}, "cannot write: " + ec.message());
 }
 
+nlohmann::json threshold_json(const std::optional<double>& t) {
+  return t ? nlohmann::json(*t) : nlohmann::json("kmeans");
+}
+
+// A plugin's declared parameters (so analyze and compare never need the plugin).
+nlohmann::json schema_json(const PluginSchema& schema) {
+  static constexpr const char* kTypes[] = {"real", "integer", "bool", "choice"};
+  nlohmann::json params = nlohmann::json::array();
+  for (const ParamSpec& p : schema.params) {
+    nlohmann::json j = {{"name", p.name},
+                        {"type", kTypes[static_cast<int>(p.type)]},
+                        {"default", p.default_value},
+                        {"min", p.min},
+                        {"max", p.max},
+                        {"unit", p.unit},
+                        {"description", p.description}};
+    if (p.type == ParamType::kChoice) j["choices"] = p.choices;
+    if (p.swept) j["sweep"] = {{"min", p.sweep_min}, {"max", p.sweep_max}, {"step", p.sweep_step}};
+    params.push_back(std::move(j));
+  }
+  return {{"version", schema.version},
+          {"description", schema.description},
+          {"bounded", schema.bounded},
+          {"params", params}};
+}
+
+void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
+                    const std::vector<RunResult>& results) {
+  nlohmann::json m;
+  m["name"] = config.name;
+  m["config"] = config.file.string();
+  m["seed"] = config.seed;
+  m["dsconflict_version"] = DSC_VERSION;
+  m["build"] = {{"compiler", __VERSION__},
+#ifdef NDEBUG
+                {"type", "release"}
+#else
+                {"type", "debug"}
+#endif
+  };
+  const EvaluationConfig& ev = config.evaluation;
+  nlohmann::json scores = nlohmann::json::array();
+  for (ScoreAggregation how : ev.scores) scores.push_back(std::string(to_string(how)));
+  m["evaluation"] = {
+      {"scores", scores},
+      {"error_threshold", threshold_json(ev.error_threshold)},
+      {"binarize", ev.binarize == EvaluationConfig::Binarize::kOtsu ? "otsu" : "level"},
+      {"binarize_level", ev.binarize_level},
+      {"baddeley_c", ev.baddeley_c},
+      {"baddeley_x", ev.baddeley_x == eval::BaddeleyX::kUnion ? "union" : "all"}};
+  m["sampling"] = {{"first_m", config.sampling.first_m},
+                   {"every_m", config.sampling.every_m},
+                   {"count", config.sampling.count}};
+  m["grid"] = {{"size_m", config.grid.size_m}, {"resolution_m", config.grid.resolution_m}};
+  const auto plugin_json = [](const ResolvedPlugin& p) {
+    nlohmann::json fixed = nlohmann::json::object();
+    for (const auto& [k, v] : p.fixed.items()) fixed[k] = v;
+    nlohmann::json sweep = nlohmann::json::object();
+    for (std::size_t i = 0; i < p.swept_names.size(); ++i) sweep[p.swept_names[i]] = p.sweep[i];
+    return nlohmann::json{{"name", p.name},
+                          {"plugin", p.plugin->info->name},
+                          {"version", p.plugin->info->schema.version},
+                          {"path", p.plugin->path.string()},
+                          {"bounded", p.plugin->info->schema.bounded},
+                          {"schema", schema_json(p.plugin->info->schema)},
+                          {"fixed", fixed},
+                          {"swept", p.swept_names},
+                          {"sweep", sweep},
+                          {"points", p.point_count()},
+                          {"default_point", p.default_point()}};
+  };
+  for (const auto& p : plugins.sensors) m["sensors"].push_back(plugin_json(p));
+  m["indicators"] = nlohmann::json::array();
+  for (const auto& p : plugins.indicators) m["indicators"].push_back(plugin_json(p));
+  for (const RunResult& r : results) {
+    const RunConfig& e = config.runs[r.job.entry];
+    m["runs"].push_back({{"name", r.job.name},
+                         {"entry", e.name},
+                         {"source", e.path.string()},
+                         {"seed", r.job.seed},
+                         {"sensors", sensors_label(config, r.job)},
+                         {"distance_m", r.distance_m},
+                         {"scans", r.scans},
+                         {"readings", r.readings},
+                         {"cell_updates", r.cell_updates},
+                         {"clamped_updates", r.clamped_updates},
+                         {"skipped_readings", r.skipped_readings},
+                         {"samples", r.samples.size()},
+                         {"has_truth", r.has_truth},
+                         {"final_suspect", r.final_suspect},
+                         {"grid", {{"width", r.geometry.width()},
+                                   {"height", r.geometry.height()},
+                                   {"resolution", r.geometry.resolution()},
+                                   {"origin", {r.geometry.origin().x, r.geometry.origin().y}}}}});
+  }
+  m["analysis"] = {{"error_threshold", threshold_json(config.evaluation.error_threshold)}};
+  std::ofstream out(dir / "manifest.json");
+  out << m.dump(2) << '\n';
+  if (!out) throw DataError(Location{(dir / "manifest.json").string()}, "cannot write");
+}
+
 }  // namespace
 
-void write_results(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
-                   const std::vector<RunResult>& results) {
-  fs::create_directories(dir);
-  copy_file_to(config.file, dir / "config.yaml");
-
-  // samples.csv: one row per run × sample × indicator × parameter point.
-  {
-    auto out = fmt::output_file((dir / "samples.csv").string());
-    out.print("run,entry,sensors,seed,sample,distance_m,scans,readings,cell_updates,"
-              "observed_cells,truth_cells,error,indicator,point,score,suspect_cells\n");
-    std::vector<double> values;
-    for (const RunResult& r : results) {
-      const std::string head =
-          fmt::format("{},{},{},{}", csv_field(r.job.name), csv_field(config.runs[r.job.entry].name),
-                      csv_field(sensors_label(config, r.job)), r.job.seed);
-      for (const Sample& s : r.samples) {
-        const std::string error = s.error ? fmt::format("{:.9g}", *s.error) : std::string();
-        const std::string mid = fmt::format("{},{},{:.6f},{},{},{},{},{},{}", head, s.index,
-                                            s.distance_m, s.scans, s.readings, s.cell_updates,
-                                            s.observed_cells, s.truth_cells, error);
-        for (std::size_t i = 0; i < s.indicators.size(); ++i) {
-          const ResolvedPlugin& ind = plugins.indicators[i];
-          for (std::size_t p = 0; p < s.indicators[i].score.size(); ++p) {
-            ind.point(p, values);
-            out.print("{},{},{},{:.9g},{}\n", mid, csv_field(ind.name),
-                      csv_field(format_point(ind, values)), s.indicators[i].score[p],
-                      s.indicators[i].suspect[p]);
-          }
+SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugins,
+                              const std::vector<RunResult>& results) {
+  SampleTable t;
+  t.name = config.name;
+  t.scores = config.evaluation.scores;
+  for (const ResolvedPlugin& p : plugins.indicators) {
+    TableIndicator ind;
+    ind.name = p.name;
+    ind.plugin = p.plugin->info->name;
+    ind.version = p.plugin->info->schema.version;
+    ind.bounded = p.plugin->info->schema.bounded;
+    ind.swept = p.swept_names;
+    ind.sweep = p.sweep;
+    ind.default_point = p.default_point();
+    t.indicators.push_back(std::move(ind));
+  }
+  for (const RunResult& r : results) {
+    TableRun run;
+    run.name = r.job.name;
+    run.entry = config.runs[r.job.entry].name;
+    run.sensors = sensors_label(config, r.job);
+    run.seed = r.job.seed;
+    run.has_truth = r.has_truth;
+    run.distance_m = r.distance_m;
+    run.scans = r.scans;
+    run.readings = r.readings;
+    run.cell_updates = r.cell_updates;
+    run.clamped_updates = r.clamped_updates;
+    run.skipped_readings = r.skipped_readings;
+    run.width = r.geometry.width();
+    run.height = r.geometry.height();
+    run.final_suspect = r.final_suspect;
+    for (const Sample& s : r.samples) {
+      TableSample ts;
+      ts.run = t.runs.size();
+      ts.index = s.index;
+      ts.distance_m = s.distance_m;
+      ts.scans = s.scans;
+      ts.readings = s.readings;
+      ts.cell_updates = s.cell_updates;
+      ts.observed_cells = s.observed_cells;
+      ts.truth_cells = s.truth_cells;
+      ts.error = s.error;
+      t.samples.push_back(ts);
+    }
+    t.runs.push_back(std::move(run));
+  }
+  t.allocate();
+  // The table holds what samples.csv holds: distances as printed (%.6f), so
+  // a table read back from the folder is identical to this one.
+  for (TableSample& ts : t.samples) ts.distance_m = std::stod(fmt::format("{:.6f}", ts.distance_m));
+  std::size_t row = 0;
+  const std::size_t k_scores = t.scores.size();
+  for (const RunResult& r : results) {
+    for (const Sample& s : r.samples) {
+      for (std::size_t i = 0; i < s.indicators.size(); ++i) {
+        const IndicatorSample& is = s.indicators[i];
+        for (std::size_t p = 0; p < is.suspect.size(); ++p) {
+          const std::size_t g = t.offset(i) + p;
+          for (std::size_t k = 0; k < k_scores; ++k) t.score(row, g, k) = is.score[p * k_scores + k];
+          t.suspect(row, g) = is.suspect[p];
+          if (!is.delta2.empty()) t.delta2(row, g) = is.delta2[p];
         }
       }
+      ++row;
     }
   }
+  return t;
+}
 
-  // summary.csv and summary.md: per run, the final state at each indicator's
-  // default point.
-  {
-    auto csv = fmt::output_file((dir / "summary.csv").string());
-    auto md = fmt::output_file((dir / "summary.md").string());
-    csv.print("run,sensors,seed,distance_m,scans,readings,cell_updates,clamped_updates,samples,"
-              "final_error,indicator,default_point,suspect_cells\n");
-    md.print("# {}\n\nSuspect cells per indicator at its default parameter point, final grid "
-             "state of each run.\n\n",
-             config.name);
-    md.print("| run | m | scans | samples | Error (last sample) |");
-    for (const ResolvedPlugin& ind : plugins.indicators) md.print(" {} |", ind.name);
-    md.print("\n|---|---|---|---|---|");
-    for (std::size_t i = 0; i < plugins.indicators.size(); ++i) md.print("---|");
-    md.print("\n");
-    std::vector<double> values;
-    for (const RunResult& r : results) {
-      const std::string error = (!r.samples.empty() && r.samples.back().error)
-                                    ? fmt::format("{:.1f}", *r.samples.back().error)
-                                    : std::string("—");
-      md.print("| {} | {:.2f} | {} | {}/{} | {} |", r.job.name, r.distance_m, r.scans,
-               r.samples.size(), config.sampling.count, error);
-      for (std::size_t i = 0; i < plugins.indicators.size(); ++i) {
-        const ResolvedPlugin& ind = plugins.indicators[i];
-        ind.point(ind.default_point(), values);
-        const std::uint32_t suspect = i < r.final_suspect.size() ? r.final_suspect[i] : 0;
-        md.print(" {} |", suspect);
-        csv.print("{},{},{},{:.6f},{},{},{},{},{},{},{},{},{}\n", csv_field(r.job.name),
-                  csv_field(sensors_label(config, r.job)), r.job.seed, r.distance_m, r.scans,
-                  r.readings, r.cell_updates, r.clamped_updates, r.samples.size(),
-                  error == "—" ? std::string() : error, csv_field(ind.name),
-                  csv_field(format_point(ind, values)), suspect);
-      }
-      md.print("\n");
-    }
-    md.print("\nDefault points:");
-    for (const ResolvedPlugin& ind : plugins.indicators) {
-      ind.point(ind.default_point(), values);
-      md.print(" {} ({}){}", ind.name, format_point(ind, values),
-               &ind == &plugins.indicators.back() ? "." : ";");
-    }
-    md.print("\n");
-  }
-
-  // manifest.json: what produced these results.
-  {
-    nlohmann::json m;
-    m["name"] = config.name;
-    m["config"] = config.file.string();
-    m["seed"] = config.seed;
-    m["dsconflict_version"] = DSC_VERSION;
-    m["build"] = {{"compiler", __VERSION__},
-#ifdef NDEBUG
-                  {"type", "release"}
-#else
-                  {"type", "debug"}
-#endif
-    };
-    m["evaluation"] = {{"score", config.evaluation.score},
-                       {"error_threshold", config.evaluation.error_threshold
-                                               ? nlohmann::json(*config.evaluation.error_threshold)
-                                               : nlohmann::json("kmeans")},
-                       {"binarize", config.evaluation.binarize},
-                       {"binarize_level", config.evaluation.binarize_level},
-                       {"baddeley_c", config.evaluation.baddeley_c},
-                       {"baddeley_x", config.evaluation.baddeley_x}};
-    m["sampling"] = {{"first_m", config.sampling.first_m},
-                     {"every_m", config.sampling.every_m},
-                     {"count", config.sampling.count}};
-    m["grid"] = {{"size_m", config.grid.size_m}, {"resolution_m", config.grid.resolution_m}};
-    const auto plugin_json = [](const ResolvedPlugin& p) {
-      nlohmann::json fixed = nlohmann::json::object();
-      for (const auto& [k, v] : p.fixed.items()) fixed[k] = v;
-      nlohmann::json sweep = nlohmann::json::object();
-      for (std::size_t i = 0; i < p.swept_names.size(); ++i) sweep[p.swept_names[i]] = p.sweep[i];
-      return nlohmann::json{{"name", p.name},
-                            {"plugin", p.plugin->info->name},
-                            {"version", p.plugin->info->schema.version},
-                            {"path", p.plugin->path.string()},
-                            {"fixed", fixed},
-                            {"sweep", sweep},
-                            {"points", p.point_count()}};
-    };
-    for (const auto& p : plugins.sensors) m["sensors"].push_back(plugin_json(p));
-    m["indicators"] = nlohmann::json::array();
-    for (const auto& p : plugins.indicators) m["indicators"].push_back(plugin_json(p));
-    for (const RunResult& r : results) {
-      const RunConfig& e = config.runs[r.job.entry];
-      m["runs"].push_back({{"name", r.job.name},
-                           {"entry", e.name},
-                           {"source", e.path.string()},
-                           {"seed", r.job.seed},
-                           {"sensors", sensors_label(config, r.job)},
-                           {"distance_m", r.distance_m},
-                           {"scans", r.scans},
-                           {"readings", r.readings},
-                           {"cell_updates", r.cell_updates},
-                           {"clamped_updates", r.clamped_updates},
-                           {"skipped_readings", r.skipped_readings},
-                           {"samples", r.samples.size()},
-                           {"has_truth", r.has_truth},
-                           {"grid", {{"width", r.geometry.width()},
-                                     {"height", r.geometry.height()},
-                                     {"resolution", r.geometry.resolution()},
-                                     {"origin", {r.geometry.origin().x, r.geometry.origin().y}}}}});
-    }
-    std::ofstream(dir / "manifest.json") << m.dump(2) << '\n';
-  }
+Analysis write_results(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
+                       const std::vector<RunResult>& results) {
+  fs::create_directories(dir);
+  copy_file_to(config.file, dir / "config.yaml");
+  write_manifest(dir, config, plugins, results);
+  const SampleTable table = make_sample_table(config, plugins, results);
+  AnalysisOptions options;
+  options.error_threshold = config.evaluation.error_threshold;
+  const Analysis analysis = analyze(table, options);
+  write_samples_csv(dir / "samples.csv", table, analysis.degraded);
+  write_analysis(dir, table, analysis);
+  return analysis;
 }
 
 }  // namespace dsc

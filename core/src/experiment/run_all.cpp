@@ -3,10 +3,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <atomic>
-#include <cstdio>
 #include <exception>
-#include <mutex>
 
 #include "dsc/experiment.hpp"
 
@@ -17,8 +14,6 @@ std::vector<RunResult> run_all(const Config& config, const ResolvedPlugins& plug
                                const RunOptions& options) {
   std::vector<RunResult> results(jobs.size());
   std::vector<std::exception_ptr> errors(jobs.size());
-  std::atomic<std::size_t> done{0};
-  std::mutex print;
   const int threads = options.jobs > 0 ? options.jobs : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
   arena.execute([&] {
@@ -32,15 +27,16 @@ std::vector<RunResult> run_all(const Config& config, const ResolvedPlugins& plug
                           } catch (...) {
                             errors[i] = std::current_exception();
                           }
-                          const std::size_t n = ++done;
                           if (options.progress) {
-                            std::lock_guard lock(print);
-                            const RunResult& r = results[i];
-                            std::fprintf(stderr, "[%zu/%zu] %s: %.2f m, %llu scans, %zu samples, %.2f s%s\n",
-                                         n, jobs.size(), jobs[i].name.c_str(), r.distance_m,
-                                         static_cast<unsigned long long>(r.scans),
-                                         r.samples.size(), r.seconds,
-                                         errors[i] ? " — FAILED" : "");
+                            RunProgress p;
+                            p.job = &jobs[i];
+                            p.distance_m = results[i].distance_m;
+                            p.scans = results[i].scans;
+                            p.samples = static_cast<int>(results[i].samples.size());
+                            p.finished = true;
+                            p.failed = static_cast<bool>(errors[i]);
+                            p.seconds = results[i].seconds;
+                            options.progress(p);
                           }
                         }
                       },

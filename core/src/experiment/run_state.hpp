@@ -1,0 +1,61 @@
+// Working state of one run shared by its steps (replay.cpp, sampler.cpp,
+// run_images.cpp). Internal to core.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "dsc/config.hpp"
+#include "dsc/eval/baddeley.hpp"
+#include "dsc/experiment.hpp"
+#include "dsc/fusion_grid.hpp"
+#include "dsc/indicator.hpp"
+#include "dsc/map_io.hpp"
+
+namespace dsc::detail {
+
+// One indicator of a run: the plugin's object, its resolved use, and the map
+// and point buffers reused by every evaluate().
+struct IndicatorState {
+  std::unique_ptr<Indicator> indicator;
+  const ResolvedPlugin* plugin = nullptr;
+  IndicatorMap map;
+  std::vector<double> point;
+
+  // Evaluates point p into `map`.
+  void evaluate(std::size_t p) {
+    plugin->point(p, point);
+    indicator->evaluate(ParamPoint{point}, map);
+  }
+};
+
+// Takes the samples of one run: Error, and for every indicator and point the
+// conflict scores, suspect cells and Δ² against the binarized error image.
+// Buffers are sized once; a sample allocates only its result vectors.
+class Sampler {
+ public:
+  Sampler(const EvaluationConfig& evaluation, const GridGeometry& geometry,
+          const LabelMap* truth);
+
+  // The sample of the grid's current state; counters (travel, scans, ...) are
+  // filled by the caller.
+  [[nodiscard]] Sample take(int index, const FusionGrid& grid,
+                            std::vector<IndicatorState>& indicators);
+
+ private:
+  const EvaluationConfig& evaluation_;
+  GridGeometry geometry_;
+  const LabelMap* truth_;
+  std::vector<float> error_;
+  std::vector<std::uint8_t> counted_;
+  std::vector<std::uint8_t> error_mask_;  // the binarized error image
+  eval::Baddeley baddeley_;
+};
+
+// Writes the pictures and maps of a run's final state into `dir`.
+void write_final_images(const std::filesystem::path& dir, const RunOptions& options,
+                        const FusionGrid& grid, const std::optional<LabelMap>& truth,
+                        std::vector<IndicatorState>& indicators);
+
+}  // namespace dsc::detail

@@ -1,0 +1,329 @@
+// The sample table, samples.csv and reading a result folder back
+// (sample_table.hpp, docs/evaluation.md).
+#include "dsc/sample_table.hpp"
+
+#include <fmt/core.h>
+#include <fmt/os.h>
+
+#include <charconv>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string_view>
+
+#include "dsc/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dsc {
+
+std::size_t TableIndicator::point_count() const {
+  std::size_t n = 1;
+  for (const auto& s : sweep) n *= s.size();
+  return n;
+}
+
+std::vector<double> TableIndicator::point(std::size_t i) const {
+  std::vector<double> values(sweep.size());
+  for (std::size_t k = sweep.size(); k-- > 0;) {
+    values[k] = sweep[k][i % sweep[k].size()];
+    i /= sweep[k].size();
+  }
+  return values;
+}
+
+std::string TableIndicator::point_label(std::size_t i) const { return format_point(swept, point(i)); }
+
+std::string format_point(const std::vector<std::string>& names, const std::vector<double>& values) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) s << ';';
+    s << names[i] << '=' << values[i];
+  }
+  return s.str();
+}
+
+void SampleTable::allocate() {
+  offsets_.clear();
+  points_ = 0;
+  for (const TableIndicator& ind : indicators) {
+    offsets_.push_back(points_);
+    points_ += ind.point_count();
+  }
+  score_.assign(samples.size() * points_ * scores.size(), 0.0);
+  suspect_.assign(samples.size() * points_, 0);
+  delta2_.assign(samples.size() * points_, std::nan(""));
+}
+
+std::size_t SampleTable::indicator_of(std::size_t point) const {
+  std::size_t i = 0;
+  while (i + 1 < offsets_.size() && offsets_[i + 1] <= point) ++i;
+  return i;
+}
+
+std::vector<std::size_t> SampleTable::run_starts() const {
+  std::vector<std::size_t> starts;
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    if (s == 0 || samples[s].run != samples[s - 1].run) starts.push_back(s);
+  }
+  starts.push_back(samples.size());
+  return starts;
+}
+
+namespace {
+
+constexpr std::string_view kHeader =
+    "run,entry,sensors,seed,sample,distance_m,scans,readings,cell_updates,observed_cells,"
+    "truth_cells,error,indicator,point,score,conflict_score,suspect_cells,delta2,degraded";
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// Splits one CSV line into fields (RFC 4180 quotes, no embedded newlines).
+// Returns false on an unterminated quote.
+bool split_csv(std::string_view line, std::vector<std::string>& fields) {
+  fields.clear();
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          cur += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(std::move(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  fields.push_back(std::move(cur));
+  return !quoted;
+}
+
+}  // namespace
+
+void write_samples_csv(const fs::path& file, const SampleTable& table,
+                       const std::vector<std::optional<bool>>& degraded) {
+  try {
+    auto out = fmt::output_file(file.string());
+    out.print("{}\n", kHeader);
+    std::vector<std::string> labels;
+    for (std::size_t s = 0; s < table.samples.size(); ++s) {
+      const TableSample& smp = table.samples[s];
+      const TableRun& run = table.runs[smp.run];
+      const std::string error = smp.error ? fmt::format("{}", *smp.error) : std::string();
+      const std::string flag =
+          (s < degraded.size() && degraded[s]) ? (*degraded[s] ? "1" : "0") : "";
+      const std::string head = fmt::format(
+          "{},{},{},{},{},{:.6f},{},{},{},{},{},{}", csv_field(run.name), csv_field(run.entry),
+          csv_field(run.sensors), run.seed, smp.index, smp.distance_m, smp.scans, smp.readings,
+          smp.cell_updates, smp.observed_cells, smp.truth_cells, error);
+      for (std::size_t i = 0; i < table.indicators.size(); ++i) {
+        const TableIndicator& ind = table.indicators[i];
+        const std::string name = csv_field(ind.name);
+        for (std::size_t p = 0; p < ind.point_count(); ++p) {
+          const std::size_t g = table.offset(i) + p;
+          const std::string label = csv_field(ind.point_label(p));
+          const double d2 = table.delta2(s, g);
+          const std::string delta2 = std::isnan(d2) ? std::string() : fmt::format("{}", d2);
+          for (std::size_t k = 0; k < table.scores.size(); ++k) {
+            out.print("{},{},{},{},{},{},{},{}\n", head, name, label, to_string(table.scores[k]),
+                      table.score(s, g, k), table.suspect(s, g), delta2, flag);
+          }
+        }
+      }
+    }
+  } catch (const std::system_error& e) {
+    throw DataError(Location{file.string()}, std::string("cannot write: ") + e.what());
+  }
+}
+
+namespace {
+
+nlohmann::json read_json(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw DataError(Location{file.string()},
+                    "not a dsconflict result folder: this file is missing or not a regular file");
+  }
+  std::ifstream in(file);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(Location{file.string()}, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+template <typename T>
+T json_get(const nlohmann::json& j, const char* key, const fs::path& file, const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) {
+    throw DataError(Location{file.string()}, "missing key '" + path + key + "'");
+  }
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw DataError(Location{file.string()}, "key '" + path + key + "' has the wrong type");
+  }
+}
+
+template <typename T>
+bool parse_number(const std::string& s, T& out) {
+  const char* end = s.data() + s.size();
+  auto [p, ec] = std::from_chars(s.data(), end, out);
+  return ec == std::errc() && p == end;
+}
+
+void read_manifest(const fs::path& file, SampleTable& t) {
+  const nlohmann::json m = read_json(file);
+  if (!m.is_object() || !m.contains("dsconflict_version")) {
+    throw DataError(Location{file.string()}, "not a dsconflict manifest (no 'dsconflict_version')");
+  }
+  t.name = json_get<std::string>(m, "name", file, "");
+  const auto eval = json_get<nlohmann::json>(m, "evaluation", file, "");
+  for (const auto& s : json_get<std::vector<std::string>>(eval, "scores", file, "evaluation.")) {
+    const auto how = try_parse_score_aggregation(s);
+    if (!how) throw DataError(Location{file.string()}, "unknown conflict score '" + s + "'");
+    t.scores.push_back(*how);
+  }
+  for (const auto& j : json_get<nlohmann::json>(m, "indicators", file, "")) {
+    TableIndicator ind;
+    ind.name = json_get<std::string>(j, "name", file, "indicators[].");
+    ind.plugin = json_get<std::string>(j, "plugin", file, "indicators[].");
+    ind.version = json_get<std::string>(j, "version", file, "indicators[].");
+    ind.bounded = json_get<bool>(j, "bounded", file, "indicators[].");
+    ind.swept = json_get<std::vector<std::string>>(j, "swept", file, "indicators[].");
+    const auto sweep = json_get<nlohmann::json>(j, "sweep", file, "indicators[].");
+    for (const std::string& p : ind.swept) {
+      ind.sweep.push_back(json_get<std::vector<double>>(sweep, p.c_str(), file, "indicators[].sweep."));
+      if (ind.sweep.back().empty()) {
+        throw DataError(Location{file.string()}, "indicator '" + ind.name + "': empty sweep");
+      }
+    }
+    ind.default_point = json_get<std::size_t>(j, "default_point", file, "indicators[].");
+    t.indicators.push_back(std::move(ind));
+  }
+  for (const auto& j : json_get<nlohmann::json>(m, "runs", file, "")) {
+    TableRun r;
+    r.name = json_get<std::string>(j, "name", file, "runs[].");
+    r.entry = json_get<std::string>(j, "entry", file, "runs[].");
+    r.sensors = json_get<std::string>(j, "sensors", file, "runs[].");
+    r.seed = json_get<std::uint64_t>(j, "seed", file, "runs[].");
+    r.has_truth = json_get<bool>(j, "has_truth", file, "runs[].");
+    r.distance_m = json_get<double>(j, "distance_m", file, "runs[].");
+    r.scans = json_get<std::uint64_t>(j, "scans", file, "runs[].");
+    r.readings = json_get<std::uint64_t>(j, "readings", file, "runs[].");
+    r.cell_updates = json_get<std::uint64_t>(j, "cell_updates", file, "runs[].");
+    r.clamped_updates = json_get<std::uint64_t>(j, "clamped_updates", file, "runs[].");
+    r.skipped_readings = json_get<std::uint64_t>(j, "skipped_readings", file, "runs[].");
+    const auto grid = json_get<nlohmann::json>(j, "grid", file, "runs[].");
+    r.width = json_get<int>(grid, "width", file, "runs[].grid.");
+    r.height = json_get<int>(grid, "height", file, "runs[].grid.");
+    r.final_suspect = json_get<std::vector<std::uint32_t>>(j, "final_suspect", file, "runs[].");
+    if (r.final_suspect.size() != t.indicators.size()) {
+      throw DataError(Location{file.string()},
+                      "run '" + r.name + "': final_suspect does not list every indicator");
+    }
+    const auto samples = json_get<std::size_t>(j, "samples", file, "runs[].");
+    for (std::size_t k = 0; k < samples; ++k) {
+      TableSample s;
+      s.run = t.runs.size();
+      s.index = static_cast<int>(k);
+      t.samples.push_back(s);
+    }
+    t.runs.push_back(std::move(r));
+  }
+}
+
+}  // namespace
+
+SampleTable read_sample_table(const fs::path& dir) {
+  SampleTable t;
+  read_manifest(dir / "manifest.json", t);
+  t.allocate();
+  const fs::path file = dir / "samples.csv";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw DataError(Location{file.string()}, "missing or not a regular file");
+  }
+  std::ifstream in(file);
+  std::string line;
+  int line_no = 1;
+  if (!std::getline(in, line) || line != kHeader) {
+    throw DataError(Location{file.string(), 1},
+                    "not the samples.csv header of this dsconflict version: expected '" +
+                        std::string(kHeader) + "'");
+  }
+  std::vector<std::string> f;
+  const auto fail = [&](const std::string& what) {
+    throw DataError(Location{file.string(), line_no}, what);
+  };
+  for (std::size_t s = 0; s < t.samples.size(); ++s) {
+    TableSample& smp = t.samples[s];
+    const TableRun& run = t.runs[smp.run];
+    bool first = true;
+    for (std::size_t i = 0; i < t.indicators.size(); ++i) {
+      const TableIndicator& ind = t.indicators[i];
+      for (std::size_t p = 0; p < ind.point_count(); ++p) {
+        const std::size_t g = t.offset(i) + p;
+        const std::string label = ind.point_label(p);
+        for (std::size_t k = 0; k < t.scores.size(); ++k) {
+          ++line_no;
+          if (!std::getline(in, line)) fail("the file ends early (manifest.json lists more samples)");
+          if (!split_csv(line, f) || f.size() != 19) fail("expected 19 fields");
+          if (f[0] != run.name || f[12] != ind.name || f[13] != label ||
+              f[14] != to_string(t.scores[k]) || f[4] != std::to_string(smp.index)) {
+            fail("expected the row of run '" + run.name + "', sample " +
+                 std::to_string(smp.index) + ", " + ind.name + " " + label + ", " +
+                 std::string(to_string(t.scores[k])) + " (rows are in the order dsconflict writes them)");
+          }
+          if (first) {
+            first = false;
+            bool ok = parse_number(f[5], smp.distance_m) && parse_number(f[6], smp.scans) &&
+                      parse_number(f[7], smp.readings) && parse_number(f[8], smp.cell_updates) &&
+                      parse_number(f[9], smp.observed_cells) && parse_number(f[10], smp.truth_cells);
+            if (!f[11].empty()) {
+              double e = 0.0;
+              ok = ok && parse_number(f[11], e);
+              smp.error = e;
+            }
+            if (!ok) fail("a sample field is not a number");
+          }
+          double score = 0.0;
+          if (!parse_number(f[15], score)) fail("conflict_score is not a number");
+          t.score(s, g, k) = score;
+          if (k == 0) {
+            if (!parse_number(f[16], t.suspect(s, g))) fail("suspect_cells is not a count");
+            if (!f[17].empty() && !parse_number(f[17], t.delta2(s, g))) {
+              fail("delta2 is not a number");
+            }
+          }
+        }
+      }
+    }
+  }
+  if (std::getline(in, line) && !line.empty()) {
+    ++line_no;
+    fail("more rows than manifest.json lists samples");
+  }
+  return t;
+}
+
+}  // namespace dsc
