@@ -7,9 +7,12 @@
 //   (Shafer mO before ≥ belief_level  or  Shafer mE before ≥ belief_level)
 //   and  Smets m∅ after − Smets m∅ before ≥ increase,
 // i.e. the cell already held a firm belief and this reading's evidence put at
-// least `increase` of new mass on ∅. "10%" is read as an absolute rise of 0.1
-// in m∅ (not a relative one). belief_level = 0.5 and increase = 0.1 are fixed
-// (not swept) parameters. CellUpdate carries these masses in single
+// least `increase` of new mass on ∅. "Increased by at least 10%" is
+// ambiguous; `rise` chooses (docs/indicators.md):
+//   absolute (default)  m∅ after − m∅ before ≥ increase (a rise of 0.1 in m∅)
+//   relative            m∅ after − m∅ before ≥ increase · m∅ before, and > 0
+//                       (10 % of what m∅ already held; from m∅ = 0 any rise)
+// belief_level = 0.5 and increase = 0.1 are fixed (not swept) parameters. CellUpdate carries these masses in single
 // precision, so the two comparisons allow a slack of 1e-6 (far above float
 // rounding, ~1e-7, far below any meaningful difference): an m∅ rise of exactly
 // 0.1 counts however it was rounded. Suspect when the count is > 0 and
@@ -25,7 +28,8 @@ class Gambino final : public Indicator {
 
   explicit Gambino(const ParamValues& fixed)
       : belief_cut_(fixed.get("belief_level") - kFloatSlack),
-        increase_cut_(fixed.get("increase") - kFloatSlack) {}
+        increase_(fixed.get("increase")),
+        relative_(fixed.get_int("rise") == 1) {}
 
   static PluginSchema schema() {
     PluginSchema s;
@@ -38,7 +42,10 @@ class Gambino final : public Indicator {
                 real_param("belief_level", 0.5, 0.0, 1.0, "",
                            "Shafer mO or mE before the update must be at least this"),
                 real_param("increase", 0.1, 0.0, 1.0, "",
-                           "Smets m_empty must rise by at least this in the update")};
+                           "Smets m_empty must rise by at least this in the update"),
+                choice_param("rise", {"absolute", "relative"}, 0,
+                             "absolute: the rise is at least `increase`; relative: at least "
+                             "`increase` times m_empty before (and positive)")};
     return s;
   }
 
@@ -48,13 +55,23 @@ class Gambino final : public Indicator {
 
   void observe(std::span<const CellUpdate> updates) override {
     const double belief = belief_cut_;
-    const double increase = increase_cut_;
-    events_.observe_if(updates, [belief, increase](const CellUpdate& u) {
-      const bool firm =
-          static_cast<double>(u.o_before) >= belief || static_cast<double>(u.e_before) >= belief;
-      const double rise = static_cast<double>(u.phi_after) - static_cast<double>(u.phi_before);
-      return firm && rise >= increase;
-    });
+    const double increase = increase_;
+    const auto firm = [belief](const CellUpdate& u) {
+      return static_cast<double>(u.o_before) >= belief || static_cast<double>(u.e_before) >= belief;
+    };
+    const auto rise = [](const CellUpdate& u) {
+      return static_cast<double>(u.phi_after) - static_cast<double>(u.phi_before);
+    };
+    if (relative_) {
+      events_.observe_if(updates, [&](const CellUpdate& u) {
+        const double r = rise(u);
+        return firm(u) && r > kFloatSlack &&
+               r >= increase * static_cast<double>(u.phi_before) - kFloatSlack;
+      });
+    } else {
+      events_.observe_if(updates,
+                         [&](const CellUpdate& u) { return firm(u) && rise(u) >= increase - kFloatSlack; });
+    }
   }
 
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
@@ -66,7 +83,8 @@ class Gambino final : public Indicator {
 
  private:
   double belief_cut_;
-  double increase_cut_;
+  double increase_;
+  bool relative_;
   acc::EventCount events_;
 };
 

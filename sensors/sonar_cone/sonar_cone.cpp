@@ -21,6 +21,7 @@ class SonarCone final : public SensorModel {
       : no_echo_free_(p.get_int("no_echo") == 0),
         range_resolution_cm_(p.get("range_resolution")),
         update_rate_hz_(p.get("update_rate")),
+        angular_resolution_deg_(p.get("angular_resolution")),
         min_range_m_(p.get("min_range")) {
     model_.max_range = p.get("max_range");
     model_.half_angle = p.get("beta") * std::numbers::pi / 180.0;
@@ -45,14 +46,19 @@ class SonarCone final : public SensorModel {
         real_param("range_resolution", 1.0, 0.001, 1000.0, "cm",
                    "range quantization (trait for the range_resolution indicator)"),
         real_param("update_rate", 10.0, 0.001, 10000.0, "Hz",
-                   "mean readings per second (trait for the update_rate indicator)"),
+                   "mean scans per second: firing cycles of the ring, every transducer once "
+                   "(trait for the update_rate indicator)"),
+        real_param("angular_resolution", 0.0, 0.0, 360.0, "deg",
+                   "trait for the angular_resolution indicator; 0 = the beam width 2 beta"),
     };
     return s;
   }
 
   SensorTraits traits() const override {
     SensorTraits t;
-    t.angular_resolution_deg = 2.0 * model_.half_angle * 180.0 / std::numbers::pi;
+    t.angular_resolution_deg = angular_resolution_deg_ > 0.0
+                                   ? angular_resolution_deg_
+                                   : 2.0 * model_.half_angle * 180.0 / std::numbers::pi;
     t.range_resolution_cm = range_resolution_cm_;
     t.update_rate_hz = update_rate_hz_;
     t.max_range_m = model_.max_range;
@@ -96,6 +102,7 @@ class SonarCone final : public SensorModel {
   bool no_echo_free_;
   double range_resolution_cm_;
   double update_rate_hz_;
+  double angular_resolution_deg_;
   double min_range_m_;
   GridGeometry geometry_;
   std::size_t bound_ = 0;

@@ -85,9 +85,34 @@ TEST(IndicatorGambino, FixedParametersChangeTheTest) {
   EXPECT_EQ(m.value, (std::vector<float>{3.0F, 1.0F, 1.0F, 0.0F}));
 }
 
+// rise: relative — the rise must be at least increase · m∅ before (and > 0):
+//   cell 0: a 0.25 -> 0.35 (rise 0.1 ≥ 0.025) counts; b not firm; c 0.55 -> 0.6
+//           (0.05 ≥ 0.055? no); d 0.6 -> 0.9 (0.3 ≥ 0.06) counts         -> 2
+//   cell 1: 0.2 -> 0.2999 (0.0999 ≥ 0.02) counts (absolute: not)        -> 1
+//   cell 2: 0 -> 0.5 (any positive rise from 0)                          -> 1
+//   cell 3: a firm update whose m∅ does not rise (0.4 -> 0.4)           -> 0
+TEST(IndicatorGambino, RelativeRiseCountsTenPercentOfThePreviousMass) {
+  ParamValues relative;
+  relative.set("rise", 1.0);
+  auto ind = make("gambino", relative);
+  ind->reset(context(4, 1));
+  std::vector<CellUpdate> h = history();
+  h.push_back(masses(3, 0.9F, 0.0F, 0.4F, 0.4F));
+  ind->observe(h);
+  const IndicatorMap m = evaluate(*ind, {0.5});
+  EXPECT_EQ(m.value, (std::vector<float>{2.0F, 1.0F, 1.0F, 0.0F}));
+  // The default (absolute) on the same history: cell 1 does not count.
+  auto abs = make("gambino");
+  abs->reset(context(4, 1));
+  abs->observe(h);
+  EXPECT_EQ(evaluate(*abs, {0.5}).value, (std::vector<float>{2.0F, 0.0F, 1.0F, 0.0F}));
+}
+
 TEST(IndicatorGambino, SchemaHasFixedBeliefLevelAndIncrease) {
   const PluginSchema& s = test::plugin("gambino").info->schema;
-  ASSERT_EQ(s.params.size(), 3U);
+  ASSERT_EQ(s.params.size(), 4U);
+  EXPECT_EQ(s.params[3].name, "rise");
+  EXPECT_EQ(s.params[3].choices, (std::vector<std::string>{"absolute", "relative"}));
   EXPECT_EQ(s.params[0].name, "threshold");
   EXPECT_TRUE(s.params[0].swept);
   EXPECT_EQ(s.params[1].name, "belief_level");

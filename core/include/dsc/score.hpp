@@ -46,4 +46,18 @@ inline constexpr ScoreAggregation kDefaultScoreAggregation = ScoreAggregation::k
 [[nodiscard]] double conflict_score(const IndicatorMap& map, ScoreAggregation how,
                                     std::span<const std::uint32_t> update_counts = {});
 
+// The sums a score is made of, taken in one pass over a map, so that every
+// aggregation of one map costs one pass (the sampler computes several).
+struct MapTotals {
+  double sum = 0.0;          // Σ value
+  std::size_t suspect = 0;   // #suspect cells
+  std::size_t cells = 0;     // #cells of the grid
+};
+[[nodiscard]] MapTotals map_totals(const IndicatorMap& map) noexcept;
+
+// The score from the totals; `observed` = #cells updated at least once
+// (mean_observed only). Equal to conflict_score(map, how, counts).
+[[nodiscard]] double conflict_score(const MapTotals& totals, ScoreAggregation how,
+                                    std::size_t observed) noexcept;
+
 }  // namespace dsc

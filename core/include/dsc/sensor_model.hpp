@@ -22,7 +22,9 @@ namespace dsc {
 struct SensorTraits {
   double angular_resolution_deg = 0.0;  // beam width (sonar) or beam spacing (laser)
   double range_resolution_cm = 0.0;     // range quantization
-  double update_rate_hz = 0.0;          // mean readings of this sensor per second
+  // Mean *scans* of the device per second: laser sweeps, or firing cycles of a
+  // sonar ring (every transducer once). One definition for every model.
+  double update_rate_hz = 0.0;
   double max_range_m = 0.0;             // readings at/after this are "no echo"
   double min_range_m = 0.0;
 };

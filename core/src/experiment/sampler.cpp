@@ -41,11 +41,11 @@ Sample Sampler::take(int index, const FusionGrid& grid, std::vector<IndicatorSta
     if (truth_ != nullptr) is.delta2.resize(n);
     for (std::size_t p = 0; p < n; ++p) {
       st.evaluate(p);
+      const MapTotals totals = map_totals(st.map);
       for (std::size_t k = 0; k < scores.size(); ++k) {
-        is.score[p * scores.size() + k] = conflict_score(st.map, scores[k], counts);
+        is.score[p * scores.size() + k] = conflict_score(totals, scores[k], s.observed_cells);
       }
-      is.suspect[p] = static_cast<std::uint32_t>(
-          std::count(st.map.suspect.begin(), st.map.suspect.end(), std::uint8_t{1}));
+      is.suspect[p] = static_cast<std::uint32_t>(totals.suspect);
       if (truth_ != nullptr) is.delta2[p] = baddeley_.delta2(st.map.suspect);
     }
     s.indicators.push_back(std::move(is));

@@ -34,8 +34,7 @@ ScoreAggregation parse_score_aggregation(std::string_view name, const Location& 
   throw ConfigError(where, msg);
 }
 
-double conflict_score(const IndicatorMap& map, ScoreAggregation how,
-                      std::span<const std::uint32_t> update_counts) {
+MapTotals map_totals(const IndicatorMap& map) noexcept {
   const std::size_t cells = map.value.size();
   // Four partial sums over cells i ≡ 0, 1, 2, 3 (mod 4), added in a fixed
   // order: deterministic, and not bound by the latency of one addition chain.
@@ -54,25 +53,33 @@ double conflict_score(const IndicatorMap& map, ScoreAggregation how,
     part[0] += static_cast<double>(value[i]);
     suspect += mask[i] != 0 ? 1U : 0U;
   }
-  const double sum = (part[0] + part[1]) + (part[2] + part[3]);
+  return MapTotals{(part[0] + part[1]) + (part[2] + part[3]), suspect, cells};
+}
+
+double conflict_score(const MapTotals& t, ScoreAggregation how, std::size_t observed) noexcept {
   switch (how) {
     case ScoreAggregation::kMeanSuspect:
-      return suspect == 0 ? 0.0 : sum / static_cast<double>(suspect);
+      return t.suspect == 0 ? 0.0 : t.sum / static_cast<double>(t.suspect);
     case ScoreAggregation::kMeanGrid:
-      return cells == 0 ? 0.0 : sum / static_cast<double>(cells);
-    case ScoreAggregation::kMeanObserved: {
-      if (update_counts.size() != cells) {
-        throw std::invalid_argument(
-            "conflict_score(mean_observed) needs one update count per cell");
-      }
-      std::size_t observed = 0;
-      for (const std::uint32_t n : update_counts) observed += n != 0 ? 1U : 0U;
-      return observed == 0 ? 0.0 : sum / static_cast<double>(observed);
-    }
+      return t.cells == 0 ? 0.0 : t.sum / static_cast<double>(t.cells);
+    case ScoreAggregation::kMeanObserved:
+      return observed == 0 ? 0.0 : t.sum / static_cast<double>(observed);
     case ScoreAggregation::kFractionSuspect:
-      return cells == 0 ? 0.0 : static_cast<double>(suspect) / static_cast<double>(cells);
+      return t.cells == 0 ? 0.0 : static_cast<double>(t.suspect) / static_cast<double>(t.cells);
   }
   return 0.0;
+}
+
+double conflict_score(const IndicatorMap& map, ScoreAggregation how,
+                      std::span<const std::uint32_t> update_counts) {
+  std::size_t observed = 0;
+  if (how == ScoreAggregation::kMeanObserved) {
+    if (update_counts.size() != map.value.size()) {
+      throw std::invalid_argument("conflict_score(mean_observed) needs one update count per cell");
+    }
+    for (const std::uint32_t n : update_counts) observed += n != 0 ? 1U : 0U;
+  }
+  return conflict_score(map_totals(map), how, observed);
 }
 
 }  // namespace dsc
