@@ -22,8 +22,8 @@
 
 namespace dsc {
 
-enum class Test { kEstimation, kIsolation, kClassification };
-[[nodiscard]] std::string_view to_string(Test test) noexcept;
+enum class EvalTest { kEstimation, kIsolation, kClassification };
+[[nodiscard]] std::string_view to_string(EvalTest test) noexcept;
 
 struct AnalysisOptions {
   // A sample is degraded when Error >= this; nullopt: the threshold of the
@@ -54,7 +54,7 @@ struct PointStats {
 struct TestSummary {
   std::size_t indicator = 0;
   std::size_t score = 0;
-  Test test = Test::kEstimation;
+  EvalTest test = EvalTest::kEstimation;
   std::size_t n = 0;         // points where the statistic is defined
   std::size_t n_points = 0;  // points of the indicator
   std::optional<double> mean, variance;  // over the n points (population variance)

@@ -9,13 +9,13 @@
 
 namespace dsc {
 
-std::string_view to_string(Test test) noexcept {
+std::string_view to_string(EvalTest test) noexcept {
   switch (test) {
-    case Test::kEstimation:
+    case EvalTest::kEstimation:
       return "estimation";
-    case Test::kIsolation:
+    case EvalTest::kIsolation:
       return "isolation";
-    case Test::kClassification:
+    case EvalTest::kClassification:
       return "classification";
   }
   return "?";
@@ -143,7 +143,7 @@ PointStats point_stats(const SampleTable& table, const Analysis& a, const PointI
 
 // The summary of one indicator and test over its points.
 TestSummary summarize(const SampleTable& table, const std::vector<PointStats>& points,
-                      std::size_t first, std::size_t indicator, std::size_t k, Test test) {
+                      std::size_t first, std::size_t indicator, std::size_t k, EvalTest test) {
   const TableIndicator& ind = table.indicators[indicator];
   TestSummary t;
   t.indicator = indicator;
@@ -153,16 +153,16 @@ TestSummary summarize(const SampleTable& table, const std::vector<PointStats>& p
   std::vector<double> values;
   for (std::size_t p = 0; p < t.n_points; ++p) {
     const PointStats& ps = points[first + table.offset(indicator) + p];
-    const std::optional<double> v = test == Test::kEstimation ? ps.r
-                                    : test == Test::kIsolation ? ps.delta2_mean
+    const std::optional<double> v = test == EvalTest::kEstimation ? ps.r
+                                    : test == EvalTest::kIsolation ? ps.delta2_mean
                                                                : ps.fld;
     if (!v) continue;
     values.push_back(*v);
     // Best: largest r (largest |r| for a bounded score), smallest Δ²,
     // largest FLD; ties keep the first point.
     const auto key = [&](double x) {
-      if (test == Test::kIsolation) return -x;
-      if (test == Test::kEstimation && ind.bounded) return std::abs(x);
+      if (test == EvalTest::kIsolation) return -x;
+      if (test == EvalTest::kEstimation && ind.bounded) return std::abs(x);
       return x;
     };
     if (!t.best || key(*v) > key(*t.best)) {
@@ -177,7 +177,7 @@ TestSummary summarize(const SampleTable& table, const std::vector<PointStats>& p
     t.mean = mv->mean;
     t.variance = mv->variance;
   }
-  if (test != Test::kEstimation) t.best_significant = t.best_significant_bonferroni = false;
+  if (test != EvalTest::kEstimation) t.best_significant = t.best_significant_bonferroni = false;
   return t;
 }
 
@@ -201,7 +201,7 @@ Analysis analyze(const SampleTable& table, const AnalysisOptions& options) {
       a.points.push_back(point_stats(table, a, in, g, k, scores, normal, degraded));
     }
     for (std::size_t i = 0; i < table.indicators.size(); ++i) {
-      for (const Test test : {Test::kEstimation, Test::kIsolation, Test::kClassification}) {
+      for (const EvalTest test : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
         a.summary.push_back(summarize(table, a.points, first, i, k, test));
       }
     }

@@ -32,14 +32,14 @@ std::string opt(const std::optional<double>& v) { return v ? fmt::format("{}", *
 
 // A statistic as the paper's tables print it: r with 3 decimals, Δ² with 2,
 // FLD in E notation with 3 significant digits; "—" when undefined.
-std::string shown(const std::optional<double>& v, Test test) {
+std::string shown(const std::optional<double>& v, EvalTest test) {
   if (!v) return "—";
   switch (test) {
-    case Test::kEstimation:
+    case EvalTest::kEstimation:
       return fmt::format("{:.3f}", *v);
-    case Test::kIsolation:
+    case EvalTest::kIsolation:
       return fmt::format("{:.2f}", *v);
-    case Test::kClassification:
+    case EvalTest::kClassification:
       break;
   }
   if (*v == 0.0) return "0";
@@ -49,10 +49,10 @@ std::string shown(const std::optional<double>& v, Test test) {
   return s.substr(0, e) + "E" + std::to_string(exp);
 }
 
-std::string variance_shown(const std::optional<double>& v, Test test) {
+std::string variance_shown(const std::optional<double>& v, EvalTest test) {
   if (!v) return "—";
-  if (test == Test::kClassification) return shown(v, test);
-  return test == Test::kEstimation ? fmt::format("{:.3f}", *v) : fmt::format("{:.2f}", *v);
+  if (test == EvalTest::kClassification) return shown(v, test);
+  return test == EvalTest::kEstimation ? fmt::format("{:.3f}", *v) : fmt::format("{:.2f}", *v);
 }
 
 std::string stars(bool sig, bool bonferroni) { return bonferroni ? "**" : sig ? "*" : ""; }
@@ -68,7 +68,7 @@ std::vector<std::size_t> alphabetical(const SampleTable& t) {
 }
 
 const TestSummary* find_summary(const Analysis& a, std::size_t k, std::size_t indicator,
-                                Test test) {
+                                EvalTest test) {
   for (const TestSummary& s : a.summary) {
     if (s.score == k && s.indicator == indicator && s.test == test) return &s;
   }
@@ -121,7 +121,7 @@ std::string group_block(const Analysis& a) {
   return s;
 }
 
-std::string test_table(const SampleTable& t, const Analysis& a, std::size_t k, Test test) {
+std::string test_table(const SampleTable& t, const Analysis& a, std::size_t k, EvalTest test) {
   static constexpr const char* kTitles[] = {
       "Table 2(a) — estimation: Pearson r of conflict score and Error (best: largest r, largest "
       "|r| for bounded scores)",
@@ -220,19 +220,19 @@ std::string findings(const SampleTable& t, const Analysis& a, std::size_t k) {
   }
   // The best indicator of each test.
   const struct {
-    Test test;
+    EvalTest test;
     const char* paper;
-  } kBest[] = {{Test::kEstimation, "gambino (0.765)"},
-               {Test::kIsolation, "gambino and increase frequency (7.37)"},
-               {Test::kClassification, "maximum increase (1.95E-2)"}};
+  } kBest[] = {{EvalTest::kEstimation, "gambino (0.765)"},
+               {EvalTest::kIsolation, "gambino and increase frequency (7.37)"},
+               {EvalTest::kClassification, "maximum increase (1.95E-2)"}};
   for (const auto& b : kBest) {
     const TestSummary* best = nullptr;
     for (const TestSummary& ts : a.summary) {
       if (ts.score != k || ts.test != b.test || !ts.best) continue;
-      const bool bounded = t.indicators[ts.indicator].bounded && b.test == Test::kEstimation;
+      const bool bounded = t.indicators[ts.indicator].bounded && b.test == EvalTest::kEstimation;
       const auto key = [&](const TestSummary& x) {
         const double v = *x.best;
-        if (b.test == Test::kIsolation) return -v;
+        if (b.test == EvalTest::kIsolation) return -v;
         return bounded ? std::abs(v) : v;
       };
       if (best == nullptr || key(ts) > key(*best)) best = &ts;
@@ -291,7 +291,7 @@ std::string format_tables(const SampleTable& t, const Analysis& a) {
   for (const std::size_t k : a.scores) {
     s += fmt::format("\n## Conflict score `{}`\n\n", to_string(t.scores[k]));
     s += "**Findings against the paper.** " + findings(t, a, k) + "\n\n";
-    for (const Test test : {Test::kEstimation, Test::kIsolation, Test::kClassification}) {
+    for (const EvalTest test : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
       s += test_table(t, a, k, test);
     }
   }

@@ -39,15 +39,15 @@ constexpr std::array<Entry, 11> kPaper = {{
 
 }  // namespace
 
-std::optional<PaperRow> paper_row(std::string_view plugin, Test test) {
+std::optional<PaperRow> paper_row(std::string_view plugin, EvalTest test) {
   for (const Entry& e : kPaper) {
     if (e.plugin != plugin) continue;
     switch (test) {
-      case Test::kEstimation:
+      case EvalTest::kEstimation:
         return e.estimation;
-      case Test::kIsolation:
+      case EvalTest::kIsolation:
         return e.isolation;
-      case Test::kClassification:
+      case EvalTest::kClassification:
         return e.classification;
     }
   }

@@ -16,7 +16,7 @@ struct PaperRow {
 };
 
 // The paper's row for a plugin (by plugin name, e.g. "gambino") and test.
-[[nodiscard]] std::optional<PaperRow> paper_row(std::string_view plugin, Test test);
+[[nodiscard]] std::optional<PaperRow> paper_row(std::string_view plugin, EvalTest test);
 
 // The paper's reported Gambino figures at threshold 2.0 (§5): r = 0.77,
 // 0 % false positives, 7 % false negatives.
