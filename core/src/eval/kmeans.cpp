@@ -9,10 +9,18 @@ namespace dsc::eval {
 
 namespace {
 
+// Relative difference below which two costs count as equally good.
+constexpr double kTieTolerance = 1e-12;
+
 // Welford's running mean and Σ(x − mean)² of weighted values.
 struct Running {
   double count = 0.0, mean = 0.0, ssq = 0.0;
   void add(double v, double weight) {
+    if (count == 0.0) {  // exactly v (v·w/w can miss it by an ulp)
+      count = weight;
+      mean = v;
+      return;
+    }
     count += weight;
     const double d = v - mean;
     mean += d * weight / count;
@@ -68,7 +76,9 @@ std::vector<Cluster> kmeans_1d(std::span<const double> xs, std::size_t k) {
       // The first cluster jj..i leaves m − i − 1 >= c − 1 values.
       for (std::size_t i = jj; i + c <= m; ++i) {
         const double cost = ssq[i] + next[i + 1];
-        if (cost < best) {
+        // Costs are >= 0; a later i must be better by more than the tie
+        // tolerance (rounding must not break ties of equal real sums).
+        if (i == jj || cost < best - kTieTolerance * best) {
           best = cost;
           best_i = i;
         }

@@ -23,9 +23,10 @@ struct Cluster {
 // deterministic, no initialisation to choose. Clusters sorted by value; fewer
 // than k when xs has fewer than k distinct values (equal values always share a
 // cluster). Ties between equally good splits: the split with the smallest
-// first boundary (then the smallest second, and so on; "equally good" in the
-// computed sums, each cluster's Σ(x − mean)² taken by Welford's update over
-// its sorted distinct values). Empty xs: no cluster; k == 0 or a NaN:
+// first boundary (then the smallest second, and so on; "equally good" means
+// within a relative 1e-12 of the computed sums, so that rounding does not
+// break real ties; each cluster's Σ(x − mean)² is taken by Welford's update
+// over its sorted distinct values). Empty xs: no cluster; k == 0 or a NaN:
 // std::invalid_argument. O(k·m²) time for m distinct values, O(k·m) memory.
 //
 // Method: the values are sorted and merged into m distinct values with
