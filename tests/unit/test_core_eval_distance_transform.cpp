@@ -128,6 +128,37 @@ TEST(CoreEvalDistanceTransform, SubRectanglesMatchRestrictedBruteForce) {
   }
 }
 
+// The row-selective form writes the selected rows of the rectangle, each
+// equal to brute force, and leaves every other pixel untouched.
+TEST(CoreEvalDistanceTransform, SelectedRowsOnly) {
+  std::mt19937 rng(9);
+  DistanceTransform dt;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 1 + trial % 37, h = 1 + (trial * 7) % 29;
+    const auto mask = random_mask(w, h, trial % 4 == 0 ? 0.01 : 0.08, rng);
+    std::uniform_int_distribution<int> px(0, w), py(0, h);
+    int x0 = px(rng), x1 = px(rng), y0 = py(rng), y1 = py(rng);
+    if (x0 > x1) std::swap(x0, x1);
+    if (y0 > y1) std::swap(y0, y1);
+    const RasterRect r{x0, y0, x1, y1};
+    std::vector<std::uint8_t> rows(static_cast<std::size_t>(y1 - y0));
+    for (auto& f : rows) f = rng() % 3 == 0 ? 1 : 0;
+    std::vector<float> want = brute_force(mask, w, r);
+    for (int y = y0; y < y1; ++y) {
+      if (rows[static_cast<std::size_t>(y - y0)] != 0) continue;
+      for (int x = x0; x < x1; ++x) want[static_cast<std::size_t>(y * w + x)] = kUntouched;
+    }
+    std::vector<float> out(mask.size(), kUntouched);
+    if (r.empty()) rows.clear();
+    dt.squared(mask, w, h, r, rows, out);
+    expect_equal(out, want, "trial " + std::to_string(trial));
+  }
+  std::vector<std::uint8_t> mask(6, 1), two_rows(2, 1);
+  std::vector<float> out(6);
+  EXPECT_THROW(dt.squared(mask, 3, 2, RasterRect{0, 0, 3, 1}, two_rows, out),
+               std::invalid_argument);
+}
+
 // Set pixels outside the rectangle do not count: the one set pixel at (0, 0)
 // is outside [1, 3) × [0, 2), so every pixel inside is +∞.
 TEST(CoreEvalDistanceTransform, SetPixelsOutsideTheRectangleAreIgnored) {

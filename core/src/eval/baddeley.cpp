@@ -18,14 +18,16 @@ struct RowScan {
 
 RowScan scan_row(const std::uint8_t* row, int width) {
   RowScan r;
-  std::size_t count = 0;
-  for (int x = 0; x < width; ++x) count += row[x] != 0 ? 1 : 0;  // vectorizes
-  r.count = count;
-  if (count == 0) return r;
+  std::uint8_t any = 0;
+  for (int x = 0; x < width; ++x) any |= row[x];  // vectorizes
+  if (any == 0) return r;
   int first = 0;
   while (row[first] == 0) ++first;
   int last = width - 1;
   while (row[last] == 0) --last;
+  std::size_t count = 0;
+  for (int x = first; x <= last; ++x) count += row[x] != 0 ? 1 : 0;
+  r.count = count;
   r.first = first;
   r.last = last;
   return r;
@@ -130,15 +132,35 @@ double Baddeley::delta2(std::span<const std::uint8_t> b) {
       u = RasterRect{std::min(u.x0, a_box_.x0), std::min(u.y0, a_box_.y0),
                      std::max(u.x1, a_box_.x1), std::max(u.y1, a_box_.y1)};
     }
-    dt_.squared(b, width_, height_, u, std::span<float>(db_));
+    // d(x, B) is needed for x ∈ A \ B only (it is 0 on B): flag their rows.
+    const auto box_w = static_cast<std::size_t>(u.x1 - u.x0);
+    rows_.resize(static_cast<std::size_t>(u.y1 - u.y0));
+    bool any_row = false;
+    for (int y = u.y0; y < u.y1; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * stride + static_cast<std::size_t>(u.x0);
+      const std::uint8_t* ar = a_.data() + row;
+      const std::uint8_t* br = b.data() + row;
+      std::uint8_t flag = 0;
+      for (std::size_t x = 0; x < box_w; ++x) {
+        flag |= static_cast<std::uint8_t>((ar[x] != 0) & (br[x] == 0));  // vectorizes
+      }
+      rows_[static_cast<std::size_t>(y - u.y0)] = flag;
+      any_row = any_row || flag != 0;
+    }
+    if (any_row) {
+      dt_.squared(b, width_, height_, u, std::span<const std::uint8_t>(rows_),
+                  std::span<float>(db_));
+    }
     std::size_t n = 0;
     for (int y = u.y0; y < u.y1; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * stride;
       for (int x = u.x0; x < u.x1; ++x) {
         const std::size_t i = row + static_cast<std::size_t>(x);
-        if (a_[i] == 0 && b[i] == 0) continue;
+        const bool in_b = b[i] != 0;
+        if (a_[i] == 0 && !in_b) continue;
         ++n;
-        const double t = cut(da_[i], c_) - cut(db_[i], c_);
+        // min(d(x, B), c) is 0 on B (db_ is not written in rows without A \ B).
+        const double t = cut(da_[i], c_) - (in_b ? 0.0 : cut(db_[i], c_));
         sum += t * t;
       }
     }

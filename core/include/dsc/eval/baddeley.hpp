@@ -47,7 +47,9 @@ class Baddeley {
   //  * B empty, or equal to A as a set: answered without a transform (kUnion:
   //    c or 0; kAll: from a sum kept by set_reference(), or 0).
   //  * kUnion: B's transform only over the bounding box of A ∪ B (every x ∈ X
-  //    lies in it, and so does all of B, hence each x's nearest B pixel).
+  //    lies in it, and so does all of B, hence each x's nearest B pixel), and
+  //    its row pass only in the rows holding a pixel of A \ B (for x ∈ B,
+  //    d(x, B) = 0).
   //  * kAll: B's transform over the whole raster.
   [[nodiscard]] double delta2(std::span<const std::uint8_t> b);
 
@@ -56,11 +58,12 @@ class Baddeley {
   double c_ = 100.0;
   BaddeleyX x_ = BaddeleyX::kUnion;
   std::vector<std::uint8_t> a_;
-  std::vector<float> da_;         // squared distances to A
-  std::vector<float> db_;         // squared distances to B (scratch)
-  RasterRect a_box_;              // bounding box of A's set pixels (empty if none)
-  std::size_t a_count_ = 0;       // set pixels of A
-  double all_b_empty_sum_ = 0.0;  // kAll: Σ_x (min(d(x, A), c) − c)²
+  std::vector<float> da_;           // squared distances to A
+  std::vector<float> db_;           // squared distances to B (scratch)
+  std::vector<std::uint8_t> rows_;  // kUnion: rows of the box that need d(x, B)
+  RasterRect a_box_;                // bounding box of A's set pixels (empty if none)
+  std::size_t a_count_ = 0;         // set pixels of A
+  double all_b_empty_sum_ = 0.0;    // kAll: Σ_x (min(d(x, A), c) − c)²
   DistanceTransform dt_;
 };
 

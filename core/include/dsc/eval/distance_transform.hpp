@@ -40,6 +40,14 @@ class DistanceTransform {
   void squared(std::span<const std::uint8_t> mask, int width, int height, RasterRect rect,
                std::span<float> out);
 
+  // The same, but writes only the rows y of `rect` with rows[y − rect.y0] != 0
+  // (rows.size() == rect height, std::invalid_argument otherwise); the other
+  // rows of `out` are not written. Their values are exact all the same (the
+  // column pass covers the whole rectangle); the per-row envelope, most of
+  // the cost, runs for the selected rows only.
+  void squared(std::span<const std::uint8_t> mask, int width, int height, RasterRect rect,
+               std::span<const std::uint8_t> rows, std::span<float> out);
+
   // The same over the whole raster.
   void squared(std::span<const std::uint8_t> mask, int width, int height, std::span<float> out);
 
@@ -47,6 +55,9 @@ class DistanceTransform {
   void squared(std::span<const std::uint8_t> mask, int width, int height, std::vector<float>& out);
 
  private:
+  void column_pass(std::span<const std::uint8_t> mask, int width, RasterRect rect);
+  void row_pass(int y, int w, float* out_row);
+
   std::vector<std::int32_t> g_;        // squared column distances of the rectangle, or kNone
   std::vector<std::int32_t> down_;     // one row: rows down to the nearest set pixel below
   std::vector<std::int32_t> v_;        // envelope: columns of its parabolas
