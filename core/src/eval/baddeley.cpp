@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -10,49 +11,56 @@ namespace dsc::eval {
 
 namespace {
 
-// Set pixels of a row and their first and last column (when count > 0).
-struct RowScan {
-  std::size_t count = 0;
-  int first = 0, last = -1;
-};
-
-RowScan scan_row(const std::uint8_t* row, int width) {
-  RowScan r;
-  std::uint8_t any = 0;
-  for (int x = 0; x < width; ++x) any |= row[x];  // vectorizes
-  if (any == 0) return r;
-  int first = 0;
-  while (row[first] == 0) ++first;
-  int last = width - 1;
-  while (row[last] == 0) --last;
-  std::size_t count = 0;
-  for (int x = first; x <= last; ++x) count += row[x] != 0 ? 1 : 0;
-  r.count = count;
-  r.first = first;
-  r.last = last;
-  return r;
+// Index of the first byte != 0 of p[0, n), or n: 64 bytes per test.
+std::size_t first_set(const std::uint8_t* p, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 64 <= n; i += 64) {
+    std::uint64_t w[8];
+    std::memcpy(w, p + i, sizeof w);
+    if ((w[0] | w[1] | w[2] | w[3] | w[4] | w[5] | w[6] | w[7]) != 0) break;
+  }
+  for (; i < n; ++i) {
+    if (p[i] != 0) return i;
+  }
+  return n;
 }
 
-// Bounding box and count of the set pixels of an image.
-struct ImageScan {
-  RasterRect box;  // empty when count == 0
-  std::size_t count = 0;
-};
-
-ImageScan scan_image(std::span<const std::uint8_t> img, int width, int height) {
-  ImageScan s;
-  int x0 = width, x1 = 0, y0 = height, y1 = 0;
-  for (int y = 0; y < height; ++y) {
-    const RowScan r = scan_row(img.data() + static_cast<std::size_t>(y) * width, width);
-    if (r.count == 0) continue;
-    s.count += r.count;
-    x0 = std::min(x0, r.first);
-    x1 = std::max(x1, r.last + 1);
-    if (y0 == height) y0 = y;
-    y1 = y + 1;
+// Index of the last byte != 0 of p[0, n), or n if none.
+std::size_t last_set(const std::uint8_t* p, std::size_t n) {
+  std::size_t e = n;  // p[e, n) is all 0
+  for (; e >= 64; e -= 64) {
+    std::uint64_t w[8];
+    std::memcpy(w, p + e - 64, sizeof w);
+    if ((w[0] | w[1] | w[2] | w[3] | w[4] | w[5] | w[6] | w[7]) != 0) break;
   }
-  if (s.count > 0) s.box = RasterRect{x0, y0, x1, y1};
-  return s;
+  while (e > 0) {
+    if (p[--e] != 0) return e;
+  }
+  return n;
+}
+
+// Bounding box of the set pixels of an image (empty if none): the first and
+// last set byte give the rows, the rows between them the columns.
+RasterRect bounding_box(std::span<const std::uint8_t> img, int width) {
+  const std::size_t n = img.size();
+  const std::size_t first = first_set(img.data(), n);
+  if (first == n) return RasterRect{};
+  const std::size_t last = last_set(img.data(), n);
+  const auto w = static_cast<std::size_t>(width);
+  const int y0 = static_cast<int>(first / w), y1 = static_cast<int>(last / w) + 1;
+  std::size_t x0 = w, x1 = 0;
+  for (int y = y0; y < y1; ++y) {
+    const std::uint8_t* row = img.data() + static_cast<std::size_t>(y) * w;
+    const std::size_t f = first_set(row, w);
+    if (f == w) continue;
+    x0 = std::min(x0, f);
+    x1 = std::max(x1, last_set(row, w) + 1);
+  }
+  return RasterRect{static_cast<int>(x0), y0, static_cast<int>(x1), y1};
+}
+
+bool same_box(RasterRect a, RasterRect b) {
+  return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
 }
 
 // min(d, c) for a squared distance d² (exact integer, or +∞).
@@ -87,10 +95,8 @@ void Baddeley::set_reference(std::span<const std::uint8_t> a, int width, int hei
   a_.assign(a.begin(), a.end());
   da_.resize(cells);
   db_.resize(cells);
-  const ImageScan s = scan_image(a, width, height);
-  a_box_ = s.box;
-  a_count_ = s.count;
-  if (a_count_ > 0) {
+  a_box_ = bounding_box(a, width);
+  if (!a_box_.empty()) {
     dt_.squared(a, width, height, std::span<float>(da_));
   } else {
     std::fill(da_.begin(), da_.end(), std::numeric_limits<float>::infinity());
@@ -107,28 +113,25 @@ void Baddeley::set_reference(std::span<const std::uint8_t> a, int width, int hei
 double Baddeley::delta2(std::span<const std::uint8_t> b) {
   const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   if (b.size() != cells) throw std::invalid_argument("Baddeley: B needs width·height entries");
-  const ImageScan sb = scan_image(b, width_, height_);
+  const RasterRect b_box = bounding_box(b, width_);
+  const bool a_empty = a_box_.empty(), b_empty = b_box.empty();
 
   if (x_ == BaddeleyX::kUnion) {
-    if (sb.count == 0 && a_count_ == 0) return 0.0;
+    if (b_empty && a_empty) return 0.0;
     // One empty: X is the other's pixels, each term (0 − c)², Δ² = c.
-    if (sb.count == 0 || a_count_ == 0) return c_;
+    if (b_empty || a_empty) return c_;
   } else {
-    if (sb.count == 0) {
+    if (b_empty) {
       return cells == 0 ? 0.0 : std::sqrt(all_b_empty_sum_ / static_cast<double>(cells));
     }
   }
-  if (sb.count == a_count_ && sb.box.x0 == a_box_.x0 && sb.box.x1 == a_box_.x1 &&
-      sb.box.y0 == a_box_.y0 && sb.box.y1 == a_box_.y1 &&
-      same_set(a_.data(), b.data(), width_, a_box_)) {
-    return 0.0;
-  }
+  if (same_box(b_box, a_box_) && same_set(a_.data(), b.data(), width_, a_box_)) return 0.0;
 
   const std::size_t stride = static_cast<std::size_t>(width_);
   double sum = 0.0;
   if (x_ == BaddeleyX::kUnion) {
-    RasterRect u = sb.box;
-    if (a_count_ > 0) {
+    RasterRect u = b_box;
+    if (!a_empty) {
       u = RasterRect{std::min(u.x0, a_box_.x0), std::min(u.y0, a_box_.y0),
                      std::max(u.x1, a_box_.x1), std::max(u.y1, a_box_.y1)};
     }

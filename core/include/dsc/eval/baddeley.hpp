@@ -62,7 +62,6 @@ class Baddeley {
   std::vector<float> db_;           // squared distances to B (scratch)
   std::vector<std::uint8_t> rows_;  // kUnion: rows of the box that need d(x, B)
   RasterRect a_box_;                // bounding box of A's set pixels (empty if none)
-  std::size_t a_count_ = 0;         // set pixels of A
   double all_b_empty_sum_ = 0.0;    // kAll: Σ_x (min(d(x, A), c) − c)²
   DistanceTransform dt_;
 };
