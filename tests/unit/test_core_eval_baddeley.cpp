@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -13,6 +16,20 @@
 #include <vector>
 
 #include "dsc/eval/baddeley.hpp"
+
+// Every allocation of this test program is counted, so that a test can
+// check that warmed-up Δ² calls allocate nothing.
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace dsc::eval {
 namespace {
@@ -195,6 +212,34 @@ TEST(CoreEvalBaddeley, ClassMatchesBruteForceOnRandomMasks) {
     }
   }
   EXPECT_EQ(compared, 6 * 2 * 4 * 4 * 6);
+}
+
+// Once an instance has seen a raster size, set_reference() (same size) and
+// delta2() allocate nothing, for every kind of B and both modes.
+TEST(CoreEvalBaddeley, WarmedUpCallsDoNotAllocate) {
+  std::mt19937 rng(8);
+  const int w = 60, h = 40;
+  const Image a1 = random_image(w, h, 0.03, rng), a2 = random_image(w, h, 0.1, rng);
+  const std::vector<Image> bs = {random_image(w, h, 0.01, rng), random_image(w, h, 0.3, rng),
+                                 perturb(a1, w, h, rng), a1, Image(a1.size(), 0)};
+  Baddeley metric;
+  Image whole(a1.size(), 1);  // the largest A ∪ B box: warms the scratch up fully
+  const std::size_t cold = g_allocations.load();
+  for (const BaddeleyX mode : {kU, kAll}) {
+    metric.set_reference(a1, w, h, 100.0, mode);
+    (void)metric.delta2(whole);
+  }
+  const std::size_t before = g_allocations.load();
+  ASSERT_GT(before, cold);  // the counter sees the library's allocations
+  double sum = 0.0;
+  for (const BaddeleyX mode : {kU, kAll}) {
+    for (const Image* a : {&a1, &a2}) {
+      metric.set_reference(*a, w, h, 100.0, mode);
+      for (const Image& b : bs) sum += metric.delta2(b);
+    }
+  }
+  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_GT(sum, 0.0);
 }
 
 TEST(CoreEvalBaddeley, BadArgumentsThrow) {
