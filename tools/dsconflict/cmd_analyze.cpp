@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "dsc/analysis.hpp"
 #include "dsc/error.hpp"
+#include "dsc/report/report.hpp"
 #include "dsc/sample_table.hpp"
 
 namespace fs = std::filesystem;
@@ -87,7 +88,10 @@ void analyze_folder(const AnalyzeArgs& args) {
     if (options.score) a["score"] = std::string(to_string(*options.score));
     manifest["analysis"] = a;
     std::ofstream(tmp / "manifest.json") << manifest.dump(2) << '\n';
-    for (const char* f : {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json"}) {
+    // The report links the folder's pictures: written for `dir`.
+    report::write_report(dir, table, analysis, tmp / "report.html");
+    for (const char* f : {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json",
+                          "report.html"}) {
       fs::rename(tmp / f, dir / f, ec);
       if (ec) throw DataError(Location{(dir / f).string()}, "cannot replace: " + ec.message());
     }

@@ -13,6 +13,7 @@
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
+#include "dsc/report/report.hpp"
 #include "sources.hpp"
 
 namespace fs = std::filesystem;
@@ -44,15 +45,9 @@ class TempDir {
 std::atomic<bool> g_cancel{false};
 extern "C" void on_signal(int /*sig*/) { g_cancel.store(true); }
 
-struct RunArgs {
-  std::string config;
-  std::string data_dir;
-  std::string out;
-  int jobs = 0;
-  bool quiet = false;
-};
+}  // namespace
 
-void run(const RunArgs& args) {
+void run_experiment(const RunArgs& args) {
   LoadOptions opts;
   if (!args.data_dir.empty()) opts.data_dir = args.data_dir;
   Config config = load_config(args.config, opts);
@@ -119,7 +114,8 @@ void run(const RunArgs& args) {
   ::sigaction(SIGINT, &sa, nullptr);
   ::sigaction(SIGTERM, &sa, nullptr);
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
-  const Analysis analysis = write_results(tmp, config, plugins, results);
+  const WrittenResults written = write_results(tmp, config, plugins, results);
+  report::write_report(tmp, written.table, written.analysis);
 
   // Swap into place: the old results (if any) are removed only after the new
   // ones are complete.
@@ -138,13 +134,10 @@ void run(const RunArgs& args) {
   if (had_old) fs::remove_all(old, ec);
 
   if (!args.quiet) {
-    fmt::print("{}\nResults: {} (summary.md, points.csv, samples.csv)\n",
-               format_tables(make_sample_table(config, plugins, results), analysis),
-               final_dir.string());
+    fmt::print("{}\nResults: {} (report.html, summary.md, points.csv, samples.csv)\n",
+               format_tables(written.table, written.analysis), final_dir.string());
   }
 }
-
-}  // namespace
 
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run an experiment config and write its result folder");
@@ -155,7 +148,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "No progress or summary output");
-  cmd->callback([args]() { run(*args); });
+  cmd->callback([args]() { run_experiment(*args); });
 }
 
 }  // namespace dsc::cli

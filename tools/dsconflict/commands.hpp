@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace dsc::cli {
 
@@ -13,6 +14,18 @@ void add_run_command(CLI::App& app);
 void add_new_indicator_command(CLI::App& app);  // cmd_new_indicator.cpp
 void add_simulate_command(CLI::App& app);       // cmd_simulate.cpp
 void add_analyze_command(CLI::App& app);        // cmd_analyze.cpp
+
+void add_compare_command(CLI::App& app);        // cmd_compare.cpp
+
+// `run` as a function (compare runs configs with it).
+struct RunArgs {
+  std::string config;
+  std::string data_dir;
+  std::string out;  // empty: the config's output.dir
+  int jobs = 0;
+  bool quiet = false;
+};
+void run_experiment(const RunArgs& args);
 
 // Exit status for bad input (config, data, plugin): DESIGN §8.
 inline constexpr int kExitBadInput = 2;

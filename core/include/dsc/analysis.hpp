@@ -99,4 +99,24 @@ void write_analysis(const std::filesystem::path& dir, const SampleTable& table,
 // the body of summary.md).
 [[nodiscard]] std::string format_tables(const SampleTable& table, const Analysis& analysis);
 
+// Formatting shared by summary.md, the report and compare.
+// A statistic as the paper's tables print it: r with 3 decimals, Δ² with 2,
+// FLD in E notation with 3 significant digits ("1.83E-2"); "—" if undefined.
+[[nodiscard]] std::string format_statistic(const std::optional<double>& v, EvalTest test);
+[[nodiscard]] std::string format_variance(const std::optional<double>& v, EvalTest test);
+// "**" Bonferroni-significant, "*" significant, "" otherwise.
+[[nodiscard]] std::string significance_stars(bool significant, bool bonferroni);
+// Indicator indices in alphabetical order of their names (the paper's layout).
+[[nodiscard]] std::vector<std::size_t> alphabetical_indicators(const SampleTable& table);
+[[nodiscard]] const TestSummary* find_summary(const Analysis& a, std::size_t score,
+                                              std::size_t indicator, EvalTest test) noexcept;
+[[nodiscard]] const PointStats* find_point(const Analysis& a, std::size_t score,
+                                           std::size_t global_point) noexcept;
+// The classification rule and significance levels, one sentence each.
+[[nodiscard]] std::string rule_description(const SampleTable& table, const Analysis& a);
+// One paragraph: which of the paper's findings this analysis reproduces, with
+// the numbers (aggregation `score`, a table index).
+[[nodiscard]] std::string findings_paragraph(const SampleTable& table, const Analysis& a,
+                                             std::size_t score);
+
 }  // namespace dsc

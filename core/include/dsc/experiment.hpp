@@ -145,9 +145,13 @@ class Interrupted : public Error {
 // and the analysis (points.csv, summary.csv, summary.md: write_analysis());
 // the per-run image folders are already in `dir`/runs. Used by the CLI on a
 // temporary folder that it renames at the end (no half-written result folder
-// is ever left under the final name). Returns the analysis (the CLI prints
-// its tables).
-Analysis write_results(const std::filesystem::path& dir, const Config& config,
+// is ever left under the final name). Returns the table and its analysis
+// (the CLI prints the tables and writes the report from them).
+struct WrittenResults {
+  SampleTable table;
+  Analysis analysis;
+};
+WrittenResults write_results(const std::filesystem::path& dir, const Config& config,
                              const ResolvedPlugins& plugins, const std::vector<RunResult>& results);
 
 }  // namespace dsc

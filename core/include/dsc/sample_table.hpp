@@ -122,6 +122,13 @@ class SampleTable {
   std::vector<double> delta2_;
 };
 
+// The table restricted to the samples `keep` (indices into table.samples,
+// ascending, no repeats): their values, and the runs they belong to (runs
+// without a kept sample are dropped; run indices renumbered). Used to analyse
+// a subset (one environment, the samples two folders share).
+[[nodiscard]] SampleTable select_samples(const SampleTable& table,
+                                         const std::vector<std::size_t>& keep);
+
 // samples.csv: one row per run × sample × indicator × point × aggregation,
 // in table order, with the `degraded` flag of each sample (1/0, empty without
 // Error). Doubles are written as the shortest text that reads back to the same

@@ -9,7 +9,7 @@
 
 #include "dsc/analysis.hpp"
 #include "dsc/error.hpp"
-#include "paper_values.hpp"
+#include "dsc/paper_values.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,9 +30,9 @@ std::string csv_field(const std::string& s) {
 // Shortest round-trip text of a value, empty when undefined.
 std::string opt(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
 
-// A statistic as the paper's tables print it: r with 3 decimals, Δ² with 2,
-// FLD in E notation with 3 significant digits; "—" when undefined.
-std::string shown(const std::optional<double>& v, EvalTest test) {
+}  // namespace
+
+std::string format_statistic(const std::optional<double>& v, EvalTest test) {
   if (!v) return "—";
   switch (test) {
     case EvalTest::kEstimation:
@@ -49,16 +49,17 @@ std::string shown(const std::optional<double>& v, EvalTest test) {
   return s.substr(0, e) + "E" + std::to_string(exp);
 }
 
-std::string variance_shown(const std::optional<double>& v, EvalTest test) {
+std::string format_variance(const std::optional<double>& v, EvalTest test) {
   if (!v) return "—";
-  if (test == EvalTest::kClassification) return shown(v, test);
+  if (test == EvalTest::kClassification) return format_statistic(v, test);
   return test == EvalTest::kEstimation ? fmt::format("{:.3f}", *v) : fmt::format("{:.2f}", *v);
 }
 
-std::string stars(bool sig, bool bonferroni) { return bonferroni ? "**" : sig ? "*" : ""; }
+std::string significance_stars(bool significant, bool bonferroni) {
+  return bonferroni ? "**" : significant ? "*" : "";
+}
 
-// Indicators in alphabetical order of their names (the paper's layout).
-std::vector<std::size_t> alphabetical(const SampleTable& t) {
+std::vector<std::size_t> alphabetical_indicators(const SampleTable& t) {
   std::vector<std::size_t> order(t.indicators.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -68,21 +69,21 @@ std::vector<std::size_t> alphabetical(const SampleTable& t) {
 }
 
 const TestSummary* find_summary(const Analysis& a, std::size_t k, std::size_t indicator,
-                                EvalTest test) {
+                                EvalTest test) noexcept {
   for (const TestSummary& s : a.summary) {
     if (s.score == k && s.indicator == indicator && s.test == test) return &s;
   }
   return nullptr;
 }
 
-const PointStats* find_point(const Analysis& a, std::size_t k, std::size_t global) {
+const PointStats* find_point(const Analysis& a, std::size_t k, std::size_t global) noexcept {
   for (const PointStats& p : a.points) {
     if (p.score == k && p.point == global) return &p;
   }
   return nullptr;
 }
 
-std::string rule_line(const SampleTable& t, const Analysis& a) {
+std::string rule_description(const SampleTable& t, const Analysis& a) {
   std::string s;
   if (a.options.error_threshold) {
     s = fmt::format("A sample is *degraded* when its Error ≥ {} (fixed threshold).",
@@ -104,6 +105,8 @@ std::string rule_line(const SampleTable& t, const Analysis& a) {
                    a.options.alpha, a.alpha_bonferroni, t.point_count());
   return s;
 }
+
+namespace {
 
 std::string group_block(const Analysis& a) {
   std::string s = "| environment | sensors | runs | samples | degraded | mean Error |\n"
@@ -131,23 +134,23 @@ std::string test_table(const SampleTable& t, const Analysis& a, std::size_t k, E
   std::string s = fmt::format("### {}\n\n", kTitles[static_cast<int>(test)]);
   s += "| indicator | mean | σ² | best | best point | N | points | paper mean | paper σ² | paper "
        "best | paper N |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const std::size_t i : alphabetical(t)) {
+  for (const std::size_t i : alphabetical_indicators(t)) {
     const TestSummary* ts = find_summary(a, k, i, test);
     if (ts == nullptr) continue;
     const TableIndicator& ind = t.indicators[i];
     const std::string best =
-        shown(ts->best, test) + stars(ts->best_significant, ts->best_significant_bonferroni);
+        format_statistic(ts->best, test) + significance_stars(ts->best_significant, ts->best_significant_bonferroni);
     const std::string point = ts->best_point ? ind.point_label(*ts->best_point) : "—";
-    const auto paper = detail::paper_row(ind.plugin, test);
+    const auto paper = paper_row(ind.plugin, test);
     std::string pm = "", pv = "", pb = "", pn = "";
     if (paper) {
-      pm = shown(paper->mean, test);
-      pv = variance_shown(paper->variance, test);
-      pb = shown(paper->best, test) + stars(paper->stars >= 1, paper->stars >= 2);
+      pm = format_statistic(paper->mean, test);
+      pv = format_variance(paper->variance, test);
+      pb = format_statistic(paper->best, test) + significance_stars(paper->stars >= 1, paper->stars >= 2);
       pn = std::to_string(paper->n);
     }
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", ind.name,
-                     shown(ts->mean, test), variance_shown(ts->variance, test), best, point, ts->n,
+                     format_statistic(ts->mean, test), format_variance(ts->variance, test), best, point, ts->n,
                      ts->n_points, pm, pv, pb, pn);
   }
   return s + "\n";
@@ -173,8 +176,9 @@ std::string pct(const std::optional<double>& v) {
   return v ? fmt::format("{:.0f} %", 100.0 * *v) : "undefined";
 }
 
-// One paragraph: which of the paper's findings this analysis reproduces.
-std::string findings(const SampleTable& t, const Analysis& a, std::size_t k) {
+}  // namespace
+
+std::string findings_paragraph(const SampleTable& t, const Analysis& a, std::size_t k) {
   std::string s;
   // Table 2 of the paper: sonar poor everywhere; laser good in narrow and
   // wide, poor in window. "Poor" here: at least half the samples degraded.
@@ -239,11 +243,13 @@ std::string findings(const SampleTable& t, const Analysis& a, std::size_t k) {
     }
     if (best != nullptr) {
       s += fmt::format("Best on {}: {} ({}; paper: {}). ", to_string(b.test),
-                       t.indicators[best->indicator].name, shown(best->best, b.test), b.paper);
+                       t.indicators[best->indicator].name, format_statistic(best->best, b.test), b.paper);
     }
   }
   return s;
 }
+
+namespace {
 
 std::string runs_table(const SampleTable& t) {
   std::string s = "| run | m | scans | samples | Error (last sample) |";
@@ -287,10 +293,10 @@ void write_file(const fs::path& file, F&& body) {
 }  // namespace
 
 std::string format_tables(const SampleTable& t, const Analysis& a) {
-  std::string s = rule_line(t, a) + "\n\n## Samples by environment and sensor\n\n" + group_block(a);
+  std::string s = rule_description(t, a) + "\n\n## Samples by environment and sensor\n\n" + group_block(a);
   for (const std::size_t k : a.scores) {
     s += fmt::format("\n## Conflict score `{}`\n\n", to_string(t.scores[k]));
-    s += "**Findings against the paper.** " + findings(t, a, k) + "\n\n";
+    s += "**Findings against the paper.** " + findings_paragraph(t, a, k) + "\n\n";
     for (const EvalTest test : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
       s += test_table(t, a, k, test);
     }

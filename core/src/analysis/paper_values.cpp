@@ -1,8 +1,8 @@
-#include "paper_values.hpp"
+#include "dsc/paper_values.hpp"
 
 #include <array>
 
-namespace dsc::detail {
+namespace dsc {
 
 namespace {
 
@@ -54,4 +54,4 @@ std::optional<PaperRow> paper_row(std::string_view plugin, EvalTest test) {
   return std::nullopt;
 }
 
-}  // namespace dsc::detail
+}  // namespace dsc

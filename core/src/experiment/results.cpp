@@ -116,6 +116,7 @@ void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlu
                          {"samples", r.samples.size()},
                          {"has_truth", r.has_truth},
                          {"final_suspect", r.final_suspect},
+                         {"seconds", r.seconds},
                          {"grid", {{"width", r.geometry.width()},
                                    {"height", r.geometry.height()},
                                    {"resolution", r.geometry.resolution()},
@@ -199,18 +200,18 @@ SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugi
   return t;
 }
 
-Analysis write_results(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
+WrittenResults write_results(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
                        const std::vector<RunResult>& results) {
   fs::create_directories(dir);
   copy_file_to(config.file, dir / "config.yaml");
   write_manifest(dir, config, plugins, results);
-  const SampleTable table = make_sample_table(config, plugins, results);
+  WrittenResults w{make_sample_table(config, plugins, results), {}};
   AnalysisOptions options;
   options.error_threshold = config.evaluation.error_threshold;
-  const Analysis analysis = analyze(table, options);
-  write_samples_csv(dir / "samples.csv", table, analysis.degraded);
-  write_analysis(dir, table, analysis);
-  return analysis;
+  w.analysis = analyze(w.table, options);
+  write_samples_csv(dir / "samples.csv", w.table, w.analysis.degraded);
+  write_analysis(dir, w.table, w.analysis);
+  return w;
 }
 
 }  // namespace dsc

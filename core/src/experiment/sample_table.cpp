@@ -70,6 +70,33 @@ std::vector<std::size_t> SampleTable::run_starts() const {
   return starts;
 }
 
+SampleTable select_samples(const SampleTable& t, const std::vector<std::size_t>& keep) {
+  SampleTable out;
+  out.name = t.name;
+  out.scores = t.scores;
+  out.indicators = t.indicators;
+  std::vector<std::size_t> run_map(t.runs.size(), static_cast<std::size_t>(-1));
+  for (const std::size_t s : keep) {
+    TableSample smp = t.samples.at(s);
+    if (run_map[smp.run] == static_cast<std::size_t>(-1)) {
+      run_map[smp.run] = out.runs.size();
+      out.runs.push_back(t.runs[smp.run]);
+    }
+    smp.run = run_map[smp.run];
+    out.samples.push_back(smp);
+  }
+  out.allocate();
+  const std::size_t points = t.point_count();
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    for (std::size_t p = 0; p < points; ++p) {
+      for (std::size_t k = 0; k < t.scores.size(); ++k) out.score(i, p, k) = t.score(keep[i], p, k);
+      out.suspect(i, p) = t.suspect(keep[i], p);
+      out.delta2(i, p) = t.delta2(keep[i], p);
+    }
+  }
+  return out;
+}
+
 namespace {
 
 constexpr std::string_view kHeader =

@@ -1,5 +1,5 @@
-// The paper's own results (Carlson & Murphy, Tables 2(a), 3(a), 4(a)), printed
-// beside ours. Internal to core.
+// The paper's own results (Carlson & Murphy, Tables 2(a), 3(a), 4(a)), shown
+// beside ours in summary.md, the report and compare.
 #pragma once
 
 #include <optional>
@@ -7,7 +7,7 @@
 
 #include "dsc/analysis.hpp"
 
-namespace dsc::detail {
+namespace dsc {
 
 struct PaperRow {
   double mean, variance, best;
@@ -24,4 +24,4 @@ inline constexpr double kPaperGambinoR = 0.765;
 inline constexpr double kPaperGambinoFp = 0.0;
 inline constexpr double kPaperGambinoFn = 0.07;
 
-}  // namespace dsc::detail
+}  // namespace dsc

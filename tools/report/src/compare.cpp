@@ -1,0 +1,315 @@
+// compare (report.hpp, docs/report.md).
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "dsc/report/charts.hpp"
+#include "dsc/report/report.hpp"
+#include "page.hpp"
+
+namespace dsc::report {
+
+namespace {
+
+constexpr EvalTest kTests[] = {EvalTest::kEstimation, EvalTest::kIsolation,
+                               EvalTest::kClassification};
+
+// Larger is better after this key: r (|r| if bounded), −Δ², FLD.
+double better_key(double v, EvalTest test, bool bounded) {
+  if (test == EvalTest::kIsolation) return -v;
+  if (test == EvalTest::kEstimation && bounded) return std::abs(v);
+  return v;
+}
+
+struct Key {
+  std::string run;
+  int index;
+  bool operator<(const Key& o) const { return run != o.run ? run < o.run : index < o.index; }
+};
+
+// The score aggregation every folder has (the first folder's order).
+std::optional<ScoreAggregation> shared_score(const std::vector<Folder>& folders) {
+  for (const ScoreAggregation s : folders.front().table.scores) {
+    if (std::all_of(folders.begin(), folders.end(), [&](const Folder& f) {
+          return std::find(f.table.scores.begin(), f.table.scores.end(), s) != f.table.scores.end();
+        })) {
+      return s;
+    }
+  }
+  return std::nullopt;
+}
+
+std::size_t score_index(const SampleTable& t, ScoreAggregation s) {
+  return static_cast<std::size_t>(std::find(t.scores.begin(), t.scores.end(), s) - t.scores.begin());
+}
+
+// Each folder restricted to the samples (run, index, with an Error) that all
+// folders have; `note` says what was dropped.
+std::vector<Folder> on_shared_samples(const std::vector<Folder>& folders, std::string& note) {
+  std::set<Key> shared;
+  bool first = true;
+  for (const Folder& f : folders) {
+    std::set<Key> keys;
+    for (const TableSample& s : f.table.samples) {
+      if (s.error) keys.insert(Key{f.table.runs[s.run].name, s.index});
+    }
+    if (first) {
+      shared = keys;
+      first = false;
+    } else {
+      std::set<Key> both;
+      std::set_intersection(shared.begin(), shared.end(), keys.begin(), keys.end(),
+                            std::inserter(both, both.begin()));
+      shared = std::move(both);
+    }
+  }
+  std::vector<Folder> out;
+  bool same = true;
+  std::size_t error_differs = 0;
+  for (const Folder& f : folders) {
+    std::vector<std::size_t> keep;
+    for (std::size_t s = 0; s < f.table.samples.size(); ++s) {
+      const TableSample& smp = f.table.samples[s];
+      if (smp.error && shared.count(Key{f.table.runs[smp.run].name, smp.index})) keep.push_back(s);
+    }
+    if (keep.size() != f.table.samples.size()) same = false;
+    Folder g{f.label, f.dir, select_samples(f.table, keep), {}};
+    g.analysis = analyze(g.table, f.analysis.options);
+    out.push_back(std::move(g));
+  }
+  for (std::size_t s = 0; s < out.front().table.samples.size() && out.size() > 1; ++s) {
+    for (std::size_t j = 1; j < out.size(); ++j) {
+      if (out[j].table.samples.size() == out[0].table.samples.size() &&
+          out[j].table.samples[s].error != out[0].table.samples[s].error) {
+        ++error_differs;
+        break;
+      }
+    }
+  }
+  if (!same) {
+    note += fmt::format("The folders' samples differ: compared on the {} samples (run, sample "
+                        "index, with an Error) they share",
+                        shared.size());
+    for (const Folder& f : folders) {
+      note += fmt::format("; {} has {}", f.label, f.table.samples.size());
+    }
+    note += ". ";
+  }
+  if (error_differs > 0) {
+    note += fmt::format("Error differs on {} of the shared samples (another sensor model, truth "
+                        "map or build): each folder's statistics use its own Errors. ",
+                        error_differs);
+  }
+  return out;
+}
+
+struct Row {
+  std::string indicator;
+  std::vector<std::optional<double>> values;  // per folder (nullopt: absent or undefined)
+  std::vector<bool> present;
+  std::optional<std::size_t> winner;
+};
+
+std::vector<Row> rows_for(const std::vector<Folder>& fs_, ScoreAggregation score, EvalTest test) {
+  std::set<std::string> names;
+  for (const Folder& f : fs_) {
+    for (const TableIndicator& i : f.table.indicators) names.insert(i.name);
+  }
+  std::vector<Row> rows;
+  for (const std::string& name : names) {
+    Row r;
+    r.indicator = name;
+    bool bounded = false;
+    for (const Folder& f : fs_) {
+      const auto it = std::find_if(f.table.indicators.begin(), f.table.indicators.end(),
+                                   [&](const TableIndicator& i) { return i.name == name; });
+      if (it == f.table.indicators.end()) {
+        r.values.push_back(std::nullopt);
+        r.present.push_back(false);
+        continue;
+      }
+      bounded = bounded || it->bounded;
+      const auto idx = static_cast<std::size_t>(it - f.table.indicators.begin());
+      const TestSummary* s = find_summary(f.analysis, score_index(f.table, score), idx, test);
+      r.values.push_back(s ? s->best : std::nullopt);
+      r.present.push_back(true);
+    }
+    for (std::size_t j = 0; j < r.values.size(); ++j) {
+      if (!r.values[j]) continue;
+      if (!r.winner ||
+          better_key(*r.values[j], test, bounded) > better_key(*r.values[*r.winner], test, bounded)) {
+        r.winner = j;
+      }
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+const char* test_title(EvalTest t) {
+  switch (t) {
+    case EvalTest::kEstimation:
+      return "Estimation — best Pearson r (largest; |r| for bounded scores)";
+    case EvalTest::kIsolation:
+      return "Isolation — best Δ² (smallest)";
+    case EvalTest::kClassification:
+      break;
+  }
+  return "Classification — best FLD (largest)";
+}
+
+std::string verdict(const std::vector<Folder>& fs_, const std::vector<Row>& rows, EvalTest test) {
+  std::vector<int> wins(fs_.size(), 0);
+  std::optional<std::size_t> top_row;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
+    if (r.winner && everywhere) ++wins[*r.winner];
+    if (r.winner && (!top_row || better_key(*r.values[*r.winner], test, false) >
+                                     better_key(*rows[*top_row].values[*rows[*top_row].winner],
+                                                test, false))) {
+      top_row = i;
+    }
+  }
+  std::string s = "**Verdict:**";
+  for (std::size_t j = 0; j < fs_.size(); ++j) {
+    s += fmt::format(" {} wins {} indicator{} present in every folder{}", fs_[j].label, wins[j],
+                     wins[j] == 1 ? "" : "s", j + 1 < fs_.size() ? ";" : ".");
+  }
+  if (top_row) {
+    const Row& r = rows[*top_row];
+    s += fmt::format(" Best overall: {} in {} ({}).", r.indicator, fs_[*r.winner].label,
+                     format_statistic(r.values[*r.winner], test));
+  }
+  return s;
+}
+
+std::string markdown_table(const std::vector<Folder>& fs_, const std::vector<Row>& rows,
+                           EvalTest test) {
+  std::string s = "| indicator |";
+  for (const Folder& f : fs_) s += " " + f.label + " |";
+  for (std::size_t j = 1; j < fs_.size(); ++j) s += " " + fs_[j].label + " − " + fs_[0].label + " |";
+  s += " wins |\n|---|";
+  for (std::size_t j = 0; j < 2 * fs_.size(); ++j) s += "---|";
+  s += "\n";
+  for (const Row& r : rows) {
+    s += "| " + r.indicator + " |";
+    for (std::size_t j = 0; j < fs_.size(); ++j) {
+      s += fmt::format(" {} |", r.present[j] ? format_statistic(r.values[j], test) : "absent");
+    }
+    for (std::size_t j = 1; j < fs_.size(); ++j) {
+      const bool both = r.values[j] && r.values[0];
+      s += fmt::format(" {} |", both ? format_statistic(*r.values[j] - *r.values[0], test) : "—");
+    }
+    const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
+    std::string only;
+    if (!everywhere) {
+      for (std::size_t j = 0; j < fs_.size(); ++j) {
+        if (!r.present[j]) continue;
+        only += only.empty() ? "only in " : ", ";
+        only += fs_[j].label;
+      }
+    }
+    s += fmt::format(" {} |\n", !everywhere ? only : r.winner ? fs_[*r.winner].label : "—");
+  }
+  return s;
+}
+
+// Environment × sensor groups every folder has.
+std::vector<std::pair<std::string, std::string>> shared_groups(const std::vector<Folder>& fs_) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const GroupSummary& g : fs_.front().analysis.groups) {
+    const bool all = std::all_of(fs_.begin(), fs_.end(), [&](const Folder& f) {
+      return std::any_of(f.analysis.groups.begin(), f.analysis.groups.end(), [&](const GroupSummary& h) {
+        return h.environment == g.environment && h.sensors == g.sensors && h.with_error > 0;
+      });
+    });
+    if (all && g.with_error > 0) out.emplace_back(g.environment, g.sensors);
+  }
+  return out;
+}
+
+std::vector<Folder> group_subset(const std::vector<Folder>& fs_, const std::string& env,
+                                 const std::string& sensors) {
+  std::vector<Folder> out;
+  for (const Folder& f : fs_) {
+    std::vector<std::size_t> keep;
+    for (std::size_t s = 0; s < f.table.samples.size(); ++s) {
+      const TableRun& r = f.table.runs[f.table.samples[s].run];
+      if (r.entry == env && r.sensors == sensors) keep.push_back(s);
+    }
+    Folder g{f.label, f.dir, select_samples(f.table, keep), {}};
+    g.analysis = analyze(g.table, f.analysis.options);
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace
+
+Comparison compare(const std::vector<Folder>& folders) {
+  Comparison c;
+  std::string note;
+  const std::vector<Folder> fs_ = on_shared_samples(folders, note);
+  const auto score = shared_score(fs_);
+  std::string title = "Comparison: ";
+  for (std::size_t j = 0; j < fs_.size(); ++j) {
+    if (j > 0) title += " vs ";
+    title += fs_[j].label;
+  }
+  std::string md = "# " + title + "\n\n";
+  if (!score) {
+    md += "The folders have no conflict-score aggregation in common: nothing to compare.\n";
+    c.markdown = md;
+    c.html = page("dsconflict compare", "<pre>" + html_escape(md) + "</pre>");
+    return c;
+  }
+  md += note;
+  md += fmt::format("Conflict score `{}`; each folder's own classification rule; Best over each "
+                    "indicator's points (docs/evaluation.md).\n\n",
+                    to_string(*score));
+  std::string html = "<h1>" + html_escape(title) + "</h1>\n<p>" + html_escape(note) + "</p>\n";
+  for (const EvalTest test : kTests) {
+    const std::vector<Row> rows = rows_for(fs_, *score, test);
+    md += fmt::format("## {}\n\n{}\n{}\n\n", test_title(test), markdown_table(fs_, rows, test),
+                      verdict(fs_, rows, test));
+    GroupedBars g;
+    g.title = test_title(test);
+    g.y_label = test == EvalTest::kEstimation ? "r" : test == EvalTest::kIsolation ? "Δ²" : "FLD";
+    for (const Folder& f : fs_) g.series.push_back(f.label);
+    g.values.resize(fs_.size());
+    for (const Row& r : rows) {
+      g.categories.push_back(r.indicator);
+      for (std::size_t j = 0; j < fs_.size(); ++j) g.values[j].push_back(r.values[j]);
+    }
+    html += "<h2>" + html_escape(test_title(test)) + "</h2>\n<figure class=test>" +
+            grouped_bars(g) + "</figure>\n<pre>" + html_escape(markdown_table(fs_, rows, test)) +
+            "</pre>\n<p>" + html_escape(verdict(fs_, rows, test)) + "</p>\n";
+  }
+  const auto groups = shared_groups(fs_);
+  if (!groups.empty()) {
+    md += "## Per environment × sensor\n\n";
+    html += "<h2>Per environment × sensor</h2>\n";
+    for (const auto& [env, sensors] : groups) {
+      const std::vector<Folder> sub = group_subset(fs_, env, sensors);
+      md += fmt::format("### {} × {}\n\n", env, sensors);
+      html += fmt::format("<h3>{} × {}</h3>\n", html_escape(env), html_escape(sensors));
+      for (const EvalTest test : kTests) {
+        const std::vector<Row> rows = rows_for(sub, *score, test);
+        md += fmt::format("{}\n\n{}\n{}\n\n", test_title(test), markdown_table(sub, rows, test),
+                          verdict(sub, rows, test));
+        html += "<p><b>" + html_escape(test_title(test)) + "</b></p><pre>" +
+                html_escape(markdown_table(sub, rows, test)) + "</pre><p>" +
+                html_escape(verdict(sub, rows, test)) + "</p>\n";
+      }
+    }
+  }
+  c.markdown = md;
+  c.html = page("dsconflict compare", html);
+  return c;
+}
+
+}  // namespace dsc::report
