@@ -16,10 +16,12 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev
           libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libtbb-dev libgtest-dev
           libbenchmark-dev)
+# The test command also opens the HTML report in a headless browser.
+TEST_PACKAGES=(chromium)
 
-install_packages() {
+install_packages() {  # install_packages [EXTRA_PACKAGE...]
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -47,7 +49,7 @@ case "$cmd" in
     exec build/release/tools/dsconflict/dsconflict run "$config" "$@"
     ;;
   test)
-    install_packages
+    install_packages "${TEST_PACKAGES[@]}"
     build release
     ctest --preset release -j "$(nproc)"
     build asan

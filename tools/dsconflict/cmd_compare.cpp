@@ -41,11 +41,12 @@ class Scratch {
   fs::path path_;
 };
 
-report::Folder load_folder(const std::string& label, const fs::path& dir) {
+// A folder labelled by its experiment's name (the config's `name`).
+report::Folder load_folder(const fs::path& dir) {
   report::Folder f;
-  f.label = label;
   f.dir = dir;
   f.table = read_sample_table(dir);
+  f.label = f.table.name;
   nlohmann::json m;
   {
     std::ifstream in(dir / "manifest.json");
@@ -67,9 +68,7 @@ void compare_inputs(const CompareArgs& args) {
     const fs::path p = args.inputs[i];
     std::error_code ec;
     if (fs::is_directory(p, ec)) {
-      folders.push_back(load_folder(p.filename().empty() ? p.parent_path().filename().string()
-                                                         : p.filename().string(),
-                                    p));
+      folders.push_back(load_folder(p));
     } else if (fs::is_regular_file(p, ec) &&
                (p.extension() == ".yaml" || p.extension() == ".yml")) {
       RunArgs run;
@@ -80,7 +79,7 @@ void compare_inputs(const CompareArgs& args) {
       run.quiet = true;
       fmt::print(stderr, "compare: running {}\n", p.string());
       run_experiment(run);
-      folders.push_back(load_folder(p.stem().string(), run.out));
+      folders.push_back(load_folder(run.out));
     } else {
       throw DataError(Location{p.string()},
                       "neither a result folder nor a config (.yaml) file: compare needs folders "

@@ -7,7 +7,10 @@
 #include <atomic>
 #include <csignal>
 
+#include <chrono>
+#include <cstdio>
 #include <mutex>
+#include <vector>
 
 #include "commands.hpp"
 #include "dsc/config.hpp"
@@ -89,19 +92,37 @@ void run_experiment(const RunArgs& args) {
   }
   RunOptions ro;
   ro.jobs = args.jobs;
+  // Progress: on a terminal, one line updated in place (runs done, samples,
+  // elapsed time, ETA from the samples taken); nothing when stdout is not a
+  // terminal or with --quiet.
   std::mutex print;
   std::size_t done = 0;
-  if (!args.quiet) {
+  std::vector<int> samples_of(jobs.size(), 0);
+  const auto started = std::chrono::steady_clock::now();
+  auto last_line = started - std::chrono::seconds(1);
+  const bool terminal = !args.quiet && ::isatty(STDOUT_FILENO) == 1;
+  const std::size_t total_samples = jobs.size() * static_cast<std::size_t>(config.sampling.count);
+  if (terminal) {
     ro.progress = [&](const RunProgress& p) {
       std::lock_guard lock(print);
+      const auto index = static_cast<std::size_t>(p.job - jobs.data());
+      if (index < samples_of.size()) samples_of[index] = p.samples;
       if (p.finished) {
         ++done;
-        fmt::print(stderr, "[{}/{}] {}: {:.2f} m, {} scans, {} samples, {:.2f} s{}\n", done,
-                   jobs.size(), p.job->name, p.distance_m, p.scans, p.samples, p.seconds,
-                   p.failed ? " — FAILED" : "");
-      } else if (static_cast<long>(p.seconds) % 5 == 0 && p.seconds >= 5.0) {  // every ~5 s
-        fmt::print(stderr, "  {}: {:.1f} m, {} scans...\n", p.job->name, p.distance_m, p.scans);
+        if (index < samples_of.size()) samples_of[index] = config.sampling.count;
       }
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_line < std::chrono::milliseconds(200) && done < jobs.size()) return;
+      last_line = now;
+      std::size_t taken = 0;
+      for (const int n : samples_of) taken += static_cast<std::size_t>(n);
+      const double elapsed = std::chrono::duration<double>(now - started).count();
+      const double frac = total_samples == 0 ? 0.0 : static_cast<double>(taken) / total_samples;
+      const std::string eta =
+          frac > 0.02 ? fmt::format("ETA {:.0f} s", elapsed * (1.0 - frac) / frac) : "ETA —";
+      fmt::print("\r\x1b[K[{}/{} runs] {}/{} samples  {:.1f} s  {}", done, jobs.size(), taken,
+                 total_samples, elapsed, eta);
+      std::fflush(stdout);
     };
   }
   ro.image_dir = tmp / "runs";
@@ -114,7 +135,11 @@ void run_experiment(const RunArgs& args) {
   ::sigaction(SIGINT, &sa, nullptr);
   ::sigaction(SIGTERM, &sa, nullptr);
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
+  if (terminal) fmt::print("\r\x1b[K");
   const WrittenResults written = write_results(tmp, config, plugins, results);
+  if (config.output.images) {
+    write_best_maps(tmp / "runs", config, inputs, results, written.table, written.analysis);
+  }
   report::write_report(tmp, written.table, written.analysis);
 
   // Swap into place: the old results (if any) are removed only after the new

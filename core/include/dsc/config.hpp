@@ -58,10 +58,19 @@ struct EvaluationConfig {
   eval::BaddeleyX baddeley_x = eval::BaddeleyX::kUnion;
 };
 
+// A conflict map to draw at a chosen point (output.maps_at): the indicator's
+// swept parameters listed here take these values, the others their default.
+struct MapAt {
+  std::string indicator;  // an indicator's name in this config
+  std::vector<std::pair<std::string, double>> values;
+  Location where;
+};
+
 struct OutputConfig {
   std::filesystem::path dir;  // relative paths are relative to the working directory
   bool images = true;
   bool maps = true;  // map_server YAML + PGM of the final grid
+  std::vector<MapAt> maps_at;
 };
 
 // Where a run's scans come from: a log file or a simulated world.
@@ -135,6 +144,11 @@ struct ResolvedPlugins {
 // Checks params (as YAML) against a schema; used by resolve_plugins and by
 // tools that build plugin uses themselves.
 [[nodiscard]] ResolvedPlugin resolve_plugin_use(const PluginUse& use, const LoadedPlugin& plugin);
+
+// The point of `use` (an entry of OutputConfig::maps_at) of `plugin`: the
+// default point with the listed parameters replaced. Throws ConfigError at
+// use.where naming a parameter that is not swept by the plugin.
+[[nodiscard]] std::vector<double> map_at_point(const MapAt& use, const ResolvedPlugin& plugin);
 
 // "threshold=0.25;size=50" for point `values` of `plugin`.
 [[nodiscard]] std::string format_point(const ResolvedPlugin& plugin,

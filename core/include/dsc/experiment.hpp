@@ -89,6 +89,10 @@ struct RunResult {
   bool has_truth = false;
   // Suspect cells of each indicator at its default point, final state.
   std::vector<std::uint32_t> final_suspect;
+  // The suspect cells (indices) of every point of every indicator, final
+  // state; kept only when the run writes images (RunOptions), for the maps at
+  // the analysis' best points (write_best_maps).
+  std::vector<std::vector<std::vector<std::uint32_t>>> final_maps;
   double seconds = 0.0;  // wall time of the run (informational, not in results)
 };
 
@@ -136,6 +140,18 @@ class Interrupted : public Error {
                                              const RunInputs& inputs,
                                              const std::vector<RunJob>& jobs,
                                              const RunOptions& options);
+
+// "conflict_<indicator>_<point>.png", the point's ';' as '_' (e.g.
+// conflict_area_threshold=0.25_size=50.png).
+[[nodiscard]] std::string conflict_map_file(const std::string& indicator,
+                                            const std::string& point_label);
+
+// After the analysis: each run's conflict map of each indicator at its best
+// isolation point (smallest mean Δ², primary score), final state, as
+// image_dir/<run>/conflict_<indicator>_best.png. Needs RunResult::final_maps.
+void write_best_maps(const std::filesystem::path& image_dir, const Config& config,
+                     const RunInputs& inputs, const std::vector<RunResult>& results,
+                     const SampleTable& table, const Analysis& analysis);
 
 // The sample table of a finished experiment (sample_table.hpp).
 [[nodiscard]] SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugins,

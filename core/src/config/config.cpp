@@ -252,6 +252,21 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
     if (auto d = om.optional("dir")) c.output.dir = fs::path(d->as_string());
     c.output.images = om.get_bool("images", c.output.images);
     c.output.maps = om.get_bool("maps", c.output.maps);
+    if (auto m = om.optional("maps_at")) {
+      yaml::MapReader mm(*m);
+      for (const std::string& name : mm.keys()) {
+        yaml::MapReader pm = mm.map(name);
+        MapAt at;
+        at.indicator = name;
+        at.where = pm.where();
+        for (const std::string& param : pm.keys()) {
+          at.values.emplace_back(param, pm.required(param).as_double());
+        }
+        if (at.values.empty()) pm.fail("expected at least one parameter value, e.g. {threshold: 2.0}");
+        c.output.maps_at.push_back(std::move(at));
+      }
+      mm.finish();
+    }
     om.finish();
   }
 
@@ -387,7 +402,36 @@ ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) 
     out.indicators.push_back(resolve_plugin_use(use, find(use, PluginKind::kIndicator)));
     try_construct(out.indicators.back(), use.where);
   }
+  for (const MapAt& at : config.output.maps_at) {
+    const auto it = std::find_if(out.indicators.begin(), out.indicators.end(),
+                                 [&](const ResolvedPlugin& p) { return p.name == at.indicator; });
+    if (it == out.indicators.end()) {
+      std::string names;
+      for (const ResolvedPlugin& p : out.indicators) names += (names.empty() ? "" : ", ") + p.name;
+      throw ConfigError(at.where, "output.maps_at." + at.indicator +
+                                      ": no indicator of that name in this config (it has: " +
+                                      names + ")");
+    }
+    (void)map_at_point(at, *it);
+  }
   return out;
+}
+
+std::vector<double> map_at_point(const MapAt& use, const ResolvedPlugin& plugin) {
+  std::vector<double> values;
+  plugin.point(plugin.default_point(), values);
+  for (const auto& [name, value] : use.values) {
+    const auto it = std::find(plugin.swept_names.begin(), plugin.swept_names.end(), name);
+    if (it == plugin.swept_names.end()) {
+      std::string swept;
+      for (const std::string& n : plugin.swept_names) swept += (swept.empty() ? "" : ", ") + n;
+      throw ConfigError(use.where, "output.maps_at." + use.indicator + "." + name +
+                                       ": not a swept parameter of '" + plugin.name +
+                                       "' (swept: " + (swept.empty() ? "none" : swept) + ")");
+    }
+    values[static_cast<std::size_t>(it - plugin.swept_names.begin())] = value;
+  }
+  return values;
 }
 
 std::size_t ResolvedPlugin::point_count() const {

@@ -200,8 +200,9 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
         std::count(st.map.suspect.begin(), st.map.suspect.end(), std::uint8_t{1})));
   }
   if (!options.image_dir.empty() && (options.images || options.maps)) {
-    detail::write_final_images(options.image_dir / job.name, options, grid, setup.truth,
-                               setup.indicators);
+    detail::write_final_images(options.image_dir / job.name, options, config.output, grid,
+                               setup.truth, setup.indicators);
+    if (options.images) result.final_maps = detail::final_maps(setup.indicators);
   }
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;

@@ -1,4 +1,5 @@
 // The pictures and maps of a run's final state (README, docs/maps.md).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,8 +11,8 @@ namespace fs = std::filesystem;
 
 namespace dsc::detail {
 
-void write_final_images(const fs::path& dir, const RunOptions& options, const FusionGrid& grid,
-                        const std::optional<LabelMap>& truth,
+void write_final_images(const fs::path& dir, const RunOptions& options, const OutputConfig& output,
+                        const FusionGrid& grid, const std::optional<LabelMap>& truth,
                         std::vector<IndicatorState>& indicators) {
   fs::create_directories(dir);
   if (options.images) {
@@ -23,6 +24,14 @@ void write_final_images(const fs::path& dir, const RunOptions& options, const Fu
       write_png(dir / ("conflict_" + s.plugin->name + ".png"),
                 render_mask(grid.geometry(), s.map.suspect, {255, 0, 0}, {255, 255, 255},
                             truth ? &*truth : nullptr));
+      for (const MapAt& at : output.maps_at) {
+        if (at.indicator != s.plugin->name) continue;
+        s.point = map_at_point(at, *s.plugin);
+        s.indicator->evaluate(ParamPoint{s.point}, s.map);
+        write_png(dir / conflict_map_file(s.plugin->name, format_point(*s.plugin, s.point)),
+                  render_mask(grid.geometry(), s.map.suspect, {255, 0, 0}, {255, 255, 255},
+                              truth ? &*truth : nullptr));
+      }
     }
     if (truth) {
       std::vector<float> err;
@@ -52,4 +61,55 @@ void write_final_images(const fs::path& dir, const RunOptions& options, const Fu
   }
 }
 
+std::vector<std::vector<std::vector<std::uint32_t>>> final_maps(
+    std::vector<IndicatorState>& indicators) {
+  std::vector<std::vector<std::vector<std::uint32_t>>> out(indicators.size());
+  for (std::size_t i = 0; i < indicators.size(); ++i) {
+    IndicatorState& s = indicators[i];
+    out[i].resize(s.plugin->point_count());
+    for (std::size_t p = 0; p < out[i].size(); ++p) {
+      s.evaluate(p);
+      for (std::size_t c = 0; c < s.map.suspect.size(); ++c) {
+        if (s.map.suspect[c] != 0) out[i][p].push_back(static_cast<std::uint32_t>(c));
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace dsc::detail
+
+namespace dsc {
+
+std::string conflict_map_file(const std::string& indicator, const std::string& point_label) {
+  std::string name = "conflict_" + indicator + "_";
+  for (const char c : point_label) name += (c == ';') ? '_' : c;
+  return name + ".png";
+}
+
+void write_best_maps(const fs::path& image_dir, const Config& config, const RunInputs& inputs,
+                     const std::vector<RunResult>& results, const SampleTable& table,
+                     const Analysis& analysis) {
+  if (analysis.scores.empty()) return;
+  const std::size_t k = analysis.scores.front();
+  for (const RunResult& r : results) {
+    if (r.final_maps.empty()) continue;
+    const fs::path dir = image_dir / r.job.name;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::optional<LabelMap> truth;
+    if (inputs.truth) truth = inputs.truth(config.runs[r.job.entry], r.job.seed, r.geometry);
+    std::vector<std::uint8_t> mask(r.geometry.cell_count());
+    for (std::size_t i = 0; i < table.indicators.size() && i < r.final_maps.size(); ++i) {
+      const TestSummary* s = find_summary(analysis, k, i, EvalTest::kIsolation);
+      if (s == nullptr || !s->best_point) continue;
+      std::fill(mask.begin(), mask.end(), std::uint8_t{0});
+      for (const std::uint32_t c : r.final_maps[i][*s->best_point]) mask[c] = 1;
+      write_png(dir / ("conflict_" + table.indicators[i].name + "_best.png"),
+                render_mask(r.geometry, mask, {255, 0, 0}, {255, 255, 255},
+                            truth ? &*truth : nullptr));
+    }
+  }
+}
+
+}  // namespace dsc

@@ -53,9 +53,17 @@ class Sampler {
   eval::Baddeley baddeley_;
 };
 
-// Writes the pictures and maps of a run's final state into `dir`.
+// Writes the pictures and maps of a run's final state into `dir`: the grid,
+// truth, error image, each indicator's conflict map at its default point and
+// at the points of output.maps_at.
 void write_final_images(const std::filesystem::path& dir, const RunOptions& options,
-                        const FusionGrid& grid, const std::optional<LabelMap>& truth,
+                        const OutputConfig& output, const FusionGrid& grid,
+                        const std::optional<LabelMap>& truth,
                         std::vector<IndicatorState>& indicators);
+
+// The suspect cells of every point of every indicator, final state
+// (RunResult::final_maps).
+[[nodiscard]] std::vector<std::vector<std::vector<std::uint32_t>>> final_maps(
+    std::vector<IndicatorState>& indicators);
 
 }  // namespace dsc::detail

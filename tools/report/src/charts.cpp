@@ -325,7 +325,7 @@ std::string heat_map(const HeatMap& h) {
 namespace dsc::report {
 
 std::string grouped_bars(const GroupedBars& g) {
-  const double left = 70, top = 30, plot_h = 200, bottom_labels = 110;
+  const double left = 70, top = 40, plot_h = 200, bottom_labels = 110;
   const std::size_t n = g.categories.size(), m = std::max<std::size_t>(1, g.series.size());
   const double bw = 12, group_w = static_cast<double>(m) * (bw + 2) + 14;
   const double plot_w = std::max(1.0, static_cast<double>(n)) * group_w;
@@ -336,7 +336,7 @@ std::string grouped_bars(const GroupedBars& g) {
     }
   }
   const Axis ya = axis_for(all, true, top + plot_h, top);
-  Svg svg(left + plot_w + 20, top + plot_h + bottom_labels);
+  Svg svg(std::max(460.0, left + plot_w + 20), top + plot_h + bottom_labels);
   svg.text(left, 16, g.title, R"(font-weight="bold" font-size="12")");
   draw_y_axis(svg, ya, left, left + plot_w, false, g.y_label);
   svg.line(left, ya.at(0.0), left + plot_w, ya.at(0.0), R"(stroke="#333")");
@@ -357,8 +357,7 @@ std::string grouped_bars(const GroupedBars& g) {
   }
   double lx = left;
   for (std::size_t s = 0; s < g.series.size(); ++s) {
-    svg.rect(lx, top - 12, 10, 10, fmt::format(R"(fill="{}")", palette(s)))
-        .text(lx + 13, top - 3, g.series[s]);
+    svg.rect(lx, 22, 10, 10, fmt::format(R"(fill="{}")", palette(s))).text(lx + 13, 31, g.series[s]);
     lx += 20 + 7.0 * static_cast<double>(g.series[s].size());
   }
   return svg.str();

@@ -24,6 +24,34 @@ double better_key(double v, EvalTest test, bool bounded) {
   return v;
 }
 
+// A Markdown table (as markdown_table() writes it) as an HTML table.
+std::string html_table(const std::string& md) {
+  std::string out = "<table>\n";
+  std::size_t line_no = 0;
+  std::size_t pos = 0;
+  while (pos < md.size()) {
+    const std::size_t end = md.find('\n', pos);
+    const std::string line = md.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    pos = end == std::string::npos ? md.size() : end + 1;
+    if (line.size() < 2 || line[0] != '|') continue;
+    if (line_no++ == 1) continue;  // the |---| row
+    const char* cell = line_no == 1 ? "th" : "td";
+    out += "<tr>";
+    std::size_t a = 1;
+    while (a < line.size()) {
+      const std::size_t b = line.find('|', a);
+      if (b == std::string::npos) break;
+      std::string v = line.substr(a, b - a);
+      while (!v.empty() && v.front() == ' ') v.erase(v.begin());
+      while (!v.empty() && v.back() == ' ') v.pop_back();
+      out += fmt::format("<{0}>{1}</{0}>", cell, html_escape(v));
+      a = b + 1;
+    }
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
 struct Key {
   std::string run;
   int index;
@@ -110,7 +138,8 @@ struct Row {
   std::string indicator;
   std::vector<std::optional<double>> values;  // per folder (nullopt: absent or undefined)
   std::vector<bool> present;
-  std::optional<std::size_t> winner;
+  std::optional<std::size_t> winner;  // the best folder (when not a tie)
+  bool tie = false;                    // the best value is shared (as printed)
 };
 
 std::vector<Row> rows_for(const std::vector<Folder>& fs_, ScoreAggregation score, EvalTest test) {
@@ -137,11 +166,21 @@ std::vector<Row> rows_for(const std::vector<Folder>& fs_, ScoreAggregation score
       r.values.push_back(s ? s->best : std::nullopt);
       r.present.push_back(true);
     }
+    // The winner is strictly better than every other folder; equal values
+    // (e.g. the same indicator on the same data) are a tie: no winner.
     for (std::size_t j = 0; j < r.values.size(); ++j) {
       if (!r.values[j]) continue;
       if (!r.winner ||
           better_key(*r.values[j], test, bounded) > better_key(*r.values[*r.winner], test, bounded)) {
         r.winner = j;
+      }
+    }
+    if (r.winner) {
+      for (std::size_t j = 0; j < r.values.size(); ++j) {
+        if (j != *r.winner && r.values[j] &&
+            format_statistic(r.values[j], test) == format_statistic(r.values[*r.winner], test)) {
+          r.tie = true;
+        }
       }
     }
     rows.push_back(std::move(r));
@@ -167,14 +206,14 @@ std::string verdict(const std::vector<Folder>& fs_, const std::vector<Row>& rows
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
-    if (r.winner && everywhere) ++wins[*r.winner];
+    if (r.winner && !r.tie && everywhere) ++wins[*r.winner];
     if (r.winner && (!top_row || better_key(*r.values[*r.winner], test, false) >
                                      better_key(*rows[*top_row].values[*rows[*top_row].winner],
                                                 test, false))) {
       top_row = i;
     }
   }
-  std::string s = "**Verdict:**";
+  std::string s = "Verdict:";
   for (std::size_t j = 0; j < fs_.size(); ++j) {
     s += fmt::format(" {} wins {} indicator{} present in every folder{}", fs_[j].label, wins[j],
                      wins[j] == 1 ? "" : "s", j + 1 < fs_.size() ? ";" : ".");
@@ -213,7 +252,10 @@ std::string markdown_table(const std::vector<Folder>& fs_, const std::vector<Row
         only += fs_[j].label;
       }
     }
-    s += fmt::format(" {} |\n", !everywhere ? only : r.winner ? fs_[*r.winner].label : "—");
+    s += fmt::format(" {} |\n", !everywhere ? only
+                                 : r.tie     ? std::string("tie")
+                                 : r.winner  ? fs_[*r.winner].label
+                                             : std::string("—"));
   }
   return s;
 }
@@ -286,8 +328,8 @@ Comparison compare(const std::vector<Folder>& folders) {
       for (std::size_t j = 0; j < fs_.size(); ++j) g.values[j].push_back(r.values[j]);
     }
     html += "<h2>" + html_escape(test_title(test)) + "</h2>\n<figure class=test>" +
-            grouped_bars(g) + "</figure>\n<pre>" + html_escape(markdown_table(fs_, rows, test)) +
-            "</pre>\n<p>" + html_escape(verdict(fs_, rows, test)) + "</p>\n";
+            grouped_bars(g) + "</figure>\n" + html_table(markdown_table(fs_, rows, test)) +
+            "<p><b>" + html_escape(verdict(fs_, rows, test)) + "</b></p>\n";
   }
   const auto groups = shared_groups(fs_);
   if (!groups.empty()) {
@@ -301,8 +343,8 @@ Comparison compare(const std::vector<Folder>& folders) {
         const std::vector<Row> rows = rows_for(sub, *score, test);
         md += fmt::format("{}\n\n{}\n{}\n\n", test_title(test), markdown_table(sub, rows, test),
                           verdict(sub, rows, test));
-        html += "<p><b>" + html_escape(test_title(test)) + "</b></p><pre>" +
-                html_escape(markdown_table(sub, rows, test)) + "</pre><p>" +
+        html += "<p><b>" + html_escape(test_title(test)) + "</b></p>" +
+                html_table(markdown_table(sub, rows, test)) + "<p>" +
                 html_escape(verdict(sub, rows, test)) + "</p>\n";
       }
     }

@@ -222,11 +222,17 @@ std::string runs_html(const fs::path& dir, const SampleTable& t, const Analysis&
     if (best) c.lines.push_back(std::move(score));
     std::string cell = "<figure class=card>" + line_chart(c) + "<div class=thumbs>";
     const fs::path run_dir = fs::path("runs") / run.name;
+    // The run's pictures: grid, truth, error image, then every conflict map
+    // (default point, best point, output.maps_at points) in name order.
     std::vector<std::string> pictures = {"grid.png", "truth.png", "error.png"};
-    for (const std::size_t i : alphabetical_indicators(t)) {
-      pictures.push_back("conflict_" + t.indicators[i].name + "_best.png");
-      pictures.push_back("conflict_" + t.indicators[i].name + ".png");
+    std::vector<std::string> maps;
+    std::error_code list_ec;
+    for (const auto& e : fs::directory_iterator(dir / run_dir, list_ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("conflict_", 0) == 0 && e.path().extension() == ".png") maps.push_back(name);
     }
+    std::sort(maps.begin(), maps.end());
+    pictures.insert(pictures.end(), maps.begin(), maps.end());
     for (const std::string& p : pictures) {
       std::error_code ec;
       if (!fs::exists(dir / run_dir / p, ec)) continue;
