@@ -82,7 +82,8 @@ TEST(CliRun, AnalyzeReproducesTheRunsFiles) {
   const fs::path cfg = t.write("small.yaml", config_text("out"));
   ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
   const fs::path out = t.path() / "out";
-  const char* files[] = {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json"};
+  const char* files[] = {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json",
+                         "report.html"};
   std::vector<std::string> before;
   for (const char* f : files) before.push_back(slurp(out / f));
   const auto r = run_cli("analyze --quiet '" + out.string() + "'", t.path());
