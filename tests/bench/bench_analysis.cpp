@@ -7,6 +7,7 @@
 #include <random>
 
 #include "dsc/analysis.hpp"
+#include "dsc/report/report.hpp"
 
 namespace {
 
@@ -91,5 +92,26 @@ void BM_WriteSamplesCsv(benchmark::State& state) {
   std::filesystem::remove(file);
 }
 BENCHMARK(BM_WriteSamplesCsv)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// report.html of the main job's table (pictures are listed from a folder
+// that has none here; the main job's page adds ~30 × 26 links).
+void BM_ReportHtml(benchmark::State& state) {
+  const dsc::SampleTable t = main_job_table();
+  const dsc::Analysis a = dsc::analyze(t, dsc::AnalysisOptions{});
+  const nlohmann::json manifest = nlohmann::json::object();
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string html =
+        dsc::report::report_html(std::filesystem::temp_directory_path(), t, a, manifest, "");
+    bytes = html.size();
+    benchmark::DoNotOptimize(html.data());
+  }
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_ReportHtml)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -108,15 +108,18 @@ std::vector<Folder> on_shared_samples(const std::vector<Folder>& folders, std::s
     g.analysis = analyze(g.table, f.analysis.options);
     out.push_back(std::move(g));
   }
-  for (std::size_t s = 0; s < out.front().table.samples.size() && out.size() > 1; ++s) {
-    for (std::size_t j = 1; j < out.size(); ++j) {
-      if (out[j].table.samples.size() == out[0].table.samples.size() &&
-          out[j].table.samples[s].error != out[0].table.samples[s].error) {
-        ++error_differs;
-        break;
-      }
+  std::map<Key, std::optional<double>> first_error;
+  for (const TableSample& smp : out.front().table.samples) {
+    first_error[Key{out.front().table.runs[smp.run].name, smp.index}] = smp.error;
+  }
+  std::set<Key> differs;
+  for (std::size_t j = 1; j < out.size(); ++j) {
+    for (const TableSample& smp : out[j].table.samples) {
+      const Key key{out[j].table.runs[smp.run].name, smp.index};
+      if (first_error[key] != smp.error) differs.insert(key);
     }
   }
+  error_differs = differs.size();
   if (!same) {
     note += fmt::format("The folders' samples differ: compared on the {} samples (run, sample "
                         "index, with an Error) they share",
@@ -241,7 +244,12 @@ std::string markdown_table(const std::vector<Folder>& fs_, const std::vector<Row
     }
     for (std::size_t j = 1; j < fs_.size(); ++j) {
       const bool both = r.values[j] && r.values[0];
-      s += fmt::format(" {} |", both ? format_statistic(*r.values[j] - *r.values[0], test) : "—");
+      // Values that print alike differ by "0", never by "-0.000".
+      const bool same_text =
+          both && format_statistic(r.values[j], test) == format_statistic(r.values[0], test);
+      s += fmt::format(" {} |", !both       ? std::string("—")
+                                : same_text ? std::string("0")
+                                            : format_statistic(*r.values[j] - *r.values[0], test));
     }
     const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
     std::string only;
