@@ -19,10 +19,36 @@
 //    |r − s| ≤ max(tolerance, resolution/2), else empty. A cell in both sets
 //    is taken from the cone, so each cell still gets one piece of evidence.
 //  * A mass of 0 makes that evidence vacuous; vacuous cells are not listed.
+//  * Where the empty part ends (`empty_until`, line model and walk; the cone
+//    mode ignores it):
+//      - `tolerance` (the model before version 1.1): at s − tolerance, as
+//        above;
+//      - `surface` (default): where the beam comes within one cell (plus
+//        `surface_margin`) of the surface it hit. A surface is a line through
+//        the hit point h = p + s·u with unit direction d; a cell of side res
+//        spans res·(|d_x| + |d_y|) across it, so a cell the beam ENTERS at a
+//        distance ≥ W = res·(|d_x| + |d_y|) + surface_margin from the line
+//        does not come within surface_margin of it. The beam's distance from
+//        the line at t is (s − t)·|u × d|, so the empty part is [0, e],
+//        e = max(0, s − W/|u × d|), cut at s − tolerance and max_used_range:
+//        exactly the cells the segment [0, e] crosses are empty; cells after
+//        e that are not in the occupied band get nothing. d comes from the
+//        neighbouring returns of the same scan (Reading::prev_end /
+//        next_end; a neighbour counts if it is closer than max_range): the
+//        chord next − prev when both exist and the one-sided directions
+//        h − prev and next − h agree within `surface_agreement`; otherwise
+//        (a corner, a depth edge, one neighbour) the one-sided line that
+//        gives the smaller e. Without a neighbour the tolerance rule applies.
+//        A no-echo beam's empty part ends no_echo_margin before its range
+//        (a surface may lie just beyond the range at a grazing angle), and it
+//        gives no evidence at all when a neighbouring return lies within
+//        res·√2 + surface_margin of its line. The occupied band is the same
+//        in both modes.
 #include <algorithm>
 #include <cmath>
 #include <dsc/plugin.hpp>
 #include <dsc/raster.hpp>
+#include <limits>
 #include <numbers>
 
 namespace dsc::plugins {
@@ -38,16 +64,21 @@ class LaserBeam final : public SensorModel {
         min_range_(p.get("min_range")),
         no_echo_free_(p.get_int("no_echo") == 0),
         cone_half_angle_(p.get("cone_half_angle") * std::numbers::pi / 180.0),
+        surface_rule_(p.get_int("empty_until") == 0),
+        cos_agreement_(std::cos(p.get("surface_agreement") * std::numbers::pi / 180.0)),
+        surface_margin_(p.get("surface_margin")),
+        no_echo_margin_(p.get("no_echo_margin")),
         angular_resolution_deg_(p.get("angular_resolution")),
         range_resolution_cm_(p.get("range_resolution")),
         update_rate_hz_(p.get("update_rate")) {}
 
   static PluginSchema schema() {
     PluginSchema s;
-    s.version = "1.0";
+    s.version = "1.1";
     s.description =
-        "Laser beam: empty along the exact cell walk, occupied where the beam ends; "
-        "optional narrow cone";
+        "Laser beam: empty along the exact cell walk until one cell before the surface hit "
+        "(estimated from the neighbouring beams), occupied where the beam ends; optional "
+        "narrow cone";
     s.params = {
         real_param("occupied_mass", 0.8, 0.0, 1.0, "", "mO of the cell(s) where the beam ends"),
         real_param("empty_mass", 0.6, 0.0, 1.0, "", "mE of the cells the beam crosses before"),
@@ -61,6 +92,18 @@ class LaserBeam final : public SensorModel {
                      "no-echo beams: empty evidence up to max_used_range, or no evidence"),
         real_param("cone_half_angle", 0.0, 0.0, 45.0, "deg",
                    "0: the beam is a line; > 0: also the cells whose centres lie in this cone"),
+        choice_param("empty_until", {"surface", "tolerance"}, 0,
+                     "surface: the empty part ends where the beam comes within one cell of the "
+                     "surface it hit (direction from the neighbouring returns); tolerance: at "
+                     "range - tolerance (the model before 1.1)"),
+        real_param("surface_agreement", 10.0, 0.0, 90.0, "deg",
+                   "surface rule: the directions to the previous and to the next return must "
+                   "agree within this, else the tolerance rule applies"),
+        real_param("surface_margin", 0.05, 0.0, 1.0, "m",
+                   "surface rule: the empty part ends this much farther from the surface than "
+                   "one cell (range noise)"),
+        real_param("no_echo_margin", 0.5, 0.0, 100.0, "m",
+                   "surface rule: no-echo beams clear up to this much less than their range"),
         real_param("angular_resolution", 0.5, 0.001, 360.0, "deg",
                    "beam spacing (trait for the angular_resolution indicator)"),
         real_param("range_resolution", 1.0, 0.001, 1000.0, "cm",
@@ -84,8 +127,10 @@ class LaserBeam final : public SensorModel {
         std::max(std::min(max_range_, max_used_range_) + tolerance_, max_used_range_) +
         g.resolution();
     // + 3: the line model writes the cells of [0, a] and of [a, t_end] (the
-    // cell at a twice) and one scratch slot after each.
-    bound_ = raster::walk_cell_bound(g, longest) + 3;
+    // cell at a twice) and one scratch slot after each; + 8: the surface
+    // rule's `reach` segment (2 cells long: at most 7 cells and a scratch
+    // slot) is written as scratch after the empty cells.
+    bound_ = raster::walk_cell_bound(g, longest) + 3 + 8;
     if (cone_half_angle_ > 0.0) bound_ += raster::cone_cell_bound(g, longest);
   }
 
@@ -105,33 +150,46 @@ class LaserBeam final : public SensorModel {
     // No hit: empty out to max_used_range, but never past the range the
     // device reported (its maximum for a no-echo reading).
     const double t_end = hit ? s + tolerance_ : std::min(max_used_range_, s);
+    // Where the tolerance rule ends the empty part: the cells of [0, a] are
+    // empty except the one in which a hit reaches a (it is occupied).
+    const double a = hit ? std::max(0.0, occupied_from) : t_end;
+    // Where the surface rule ends it (≥ a: the tolerance rule applies).
+    const double e = !surface_rule_ ? a
+                     : no_echo      ? std::min(a - no_echo_margin_, no_echo_end(reading, p, ux, uy))
+                                    : std::min(a, surface_end(reading, p, ux, uy, s));
 
     if (!(cone_half_angle_ > 0.0) && occupied_ > 0.0F && empty_ > 0.0F) {
-      const double a = hit ? std::max(0.0, occupied_from) : t_end;
-      const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, a);
+      const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, e);
       const raster::SegmentCells band(geometry_, p, ux, uy, a, hit ? t_end : a);
-      // A beam ending on the grid's edge: if either part took walk_segment's
-      // cells, the two parts could round differently where they meet, so the
+      // When the surface rule ends the empty part before a, the cell in which
+      // the beam reaches a is the last cell of a short segment ending at a
+      // (the last cell of a SegmentCells depends on its end alone, so it is
+      // the cell the tolerance rule takes); otherwise `reach` is empty.
+      const double reach_from = hit && e < a ? std::max(e, a - 2.0 * geometry_.resolution()) : a;
+      const raster::SegmentCells reach(geometry_, p, ux, uy, reach_from, a);
+      // A beam ending on the grid's edge: if any part took walk_segment's
+      // cells, the parts could round differently where they meet, so the
       // whole beam takes the walk below.
-      if (!before.uses_walk() && !band.uses_walk()) {
-        return rasterize_line(before, band, hit, a, out);
+      if (!before.uses_walk() && !band.uses_walk() && !reach.uses_walk()) {
+        return rasterize_line(before, reach, band, hit, a, out);
       }
     }
     std::size_t n = 0;
     if (!(cone_half_angle_ > 0.0)) {
       // Copies of the masses and flags in locals: the closure then holds no
       // reference that a store into `out` (floats) could alias, so they stay
-      // in registers along the walk.
+      // in registers along the walk. A cell is empty if the beam enters it
+      // before e (t_in < e: the segment [0, e] crosses it), unless occupied.
       const float occupied = occupied_;
       const float empty = empty_;
       const bool list_occupied = hit && occupied > 0.0F;
       const bool list_empty = empty > 0.0F;
       raster::walk_segment(geometry_, p, ux, uy, t_end,
-                           [out, &n, hit, occupied_from, occupied, empty, list_occupied,
-                            list_empty](std::uint32_t cell, double /*t_in*/, double t_out) {
+                           [out, &n, hit, occupied_from, occupied, empty, list_occupied, list_empty,
+                            e](std::uint32_t cell, double t_in, double t_out) {
                              if (hit && t_out >= occupied_from) {
                                if (list_occupied) out[n++] = CellEvidence{cell, occupied, 0.0F};
-                             } else if (list_empty) {
+                             } else if (list_empty && t_in < e) {
                                out[n++] = CellEvidence{cell, 0.0F, empty};
                              }
                            });
@@ -171,16 +229,93 @@ class LaserBeam final : public SensorModel {
   }
 
  private:
+  // The end of the empty part by the surface rule (see the file comment):
+  // e = max(0, s − w/|u × d|) with w = res·(|d_x| + |d_y|) for the
+  // estimated surface direction d (unit). For any direction vector D = L·d
+  // this is s − res·(|D_x| + |D_y|)/|u × D|: no normalization needed.
+  // Neighbours that agree: D = the chord next − prev. Otherwise the more
+  // grazing (smaller e) of the one-sided directions hit − prev and
+  // next − hit that exist. +∞ (the tolerance rule) without a neighbour.
+  // A handful of flops and one square root per beam.
+  [[nodiscard]] double surface_end(const Reading& r, Point2 p, double ux, double uy,
+                                   double s) const noexcept {
+    constexpr double none = std::numeric_limits<double>::infinity();
+    const double res = geometry_.resolution();
+    const Point2 q = r.prev_end;
+    const Point2 m = r.next_end;
+    // A neighbour counts if it is a return of this model (closer than
+    // max_range); NaN fails the comparison.
+    const auto valid = [&](Point2 x) {
+      const double dx = x.x - p.x;
+      const double dy = x.y - p.y;
+      return dx * dx + dy * dy < max_range_ * max_range_;
+    };
+    const bool has_q = valid(q);
+    const bool has_m = valid(m);
+    if (!has_q && !has_m) return none;
+    // The end for the surface along (dx, dy), any length; +∞ if zero.
+    const double margin = surface_margin_;
+    const auto end_along = [&](double dx, double dy) {
+      // = (res·(|d_x| + |d_y|) + margin)·L
+      const double w =
+          res * (std::fabs(dx) + std::fabs(dy)) + margin * std::sqrt(dx * dx + dy * dy);
+      if (!(w > 0.0)) return none;
+      const double cross = std::fabs(ux * dy - uy * dx);  // = |u × d|·L = |u · n|·L
+      // s − w/cross < 0 ⇔ cross·s < w (also catches cross = 0).
+      return cross * s > w ? s - w / cross : 0.0;
+    };
+    const double hx = p.x + s * ux;
+    const double hy = p.y + s * uy;
+    const double ax = hx - q.x;  // previous return → hit
+    const double ay = hy - q.y;
+    const double bx = m.x - hx;  // hit → next return
+    const double by = m.y - hy;
+    if (has_q && has_m) {
+      const double la2 = ax * ax + ay * ay;
+      const double lb2 = bx * bx + by * by;
+      const double dot = ax * bx + ay * by;
+      // They agree: the angle between a and b is at most surface_agreement.
+      if (la2 > 0.0 && lb2 > 0.0 && dot >= cos_agreement_ * std::sqrt(la2 * lb2)) {
+        return end_along(m.x - q.x, m.y - q.y);
+      }
+      return std::min(end_along(ax, ay), end_along(bx, by));
+    }
+    return has_q ? end_along(ax, ay) : end_along(bx, by);
+  }
+
+  // The end of a no-echo beam's empty part by the surface rule: 0 (no empty
+  // evidence) when a neighbouring beam returned at a point q within
+  // res·√2 + margin of this beam's line (the surface it saw may run along
+  // this beam, just beyond the range; its direction is unknown, and a cell
+  // spans at most res·√2 across any line); +∞ (unchanged) otherwise.
+  [[nodiscard]] double no_echo_end(const Reading& r, Point2 p, double ux,
+                                   double uy) const noexcept {
+    const double reach = std::numbers::sqrt2 * geometry_.resolution() + surface_margin_;
+    const auto close = [&](Point2 q) {
+      const double dx = q.x - p.x;
+      const double dy = q.y - p.y;
+      // NaN (no neighbour) fails both comparisons.
+      return dx * dx + dy * dy < max_range_ * max_range_ && std::fabs(ux * dy - uy * dx) < reach;
+    };
+    return close(r.prev_end) || close(r.next_end) ? 0.0 : std::numeric_limits<double>::infinity();
+  }
+
   // The line model through raster::SegmentCells (the same cells as the walk
-  // below, column by column and without branches): the cells of [0, a],
-  // a = s − tolerance, are empty except the last, in which the beam reaches
-  // a (its t_out ≥ a) — unless the beam left the grid before a; the cells of
-  // [a, s + tolerance] are occupied, the first of them skipped when it is
-  // that same last cell. Without a hit, the cells of [0, t_end] are empty.
-  // Writes at most before.bound() + band.bound() ≤ max_cells_per_reading()
-  // entries.
-  std::size_t rasterize_line(const raster::SegmentCells& before, const raster::SegmentCells& band,
-                             bool hit, double a, CellEvidence* const w) const {
+  // below, column by column and without branches): `before` holds the cells
+  // of [0, e], e ≤ a = s − tolerance, `reach` (surface rule, e < a; else
+  // empty) those of a short segment ending at a, `band` those of
+  // [a, s + tolerance]. The cells of [0, e] are empty. The cell in which a
+  // hit reaches a (its t_out ≥ a) is occupied: the last cell of `before`
+  // when e = a (the tolerance rule), else the last cell of `reach` — unless
+  // the beam left the grid before a. The cells of [a, s + tolerance] are
+  // occupied; the first of them is skipped when it is the last cell listed
+  // (which is then occupied: the band wins). Without a hit, the cells of
+  // [0, e] are empty. Writes at most before.bound() + max(reach.bound(),
+  // 1 + band.bound()) ≤ max_cells_per_reading() entries (`reach` is written
+  // as scratch after the empty cells).
+  std::size_t rasterize_line(const raster::SegmentCells& before, const raster::SegmentCells& reach,
+                             const raster::SegmentCells& band, bool hit, double a,
+                             CellEvidence* const w) const {
     const float empty = empty_;
     const float occupied = occupied_;
     std::size_t n = before.emit([w, empty](std::size_t k, std::uint32_t cell) {
@@ -189,11 +324,24 @@ class LaserBeam final : public SensorModel {
     if (hit && n > 0 && before.clipped_end() >= a) {
       w[n - 1] = CellEvidence{w[n - 1].cell, occupied, 0.0F};
     }
+    CellEvidence* const r = w + n;
+    const std::size_t nr = reach.emit([r](std::size_t k, std::uint32_t cell) {
+      r[k] = CellEvidence{cell, 0.0F, 0.0F};
+    });
+    if (nr > 0 && reach.clipped_end() >= a) {
+      const std::uint32_t cell = r[nr - 1].cell;
+      if (n > 0 && w[n - 1].cell == cell) {
+        w[n - 1] = CellEvidence{cell, occupied, 0.0F};
+      } else {
+        w[n++] = CellEvidence{cell, occupied, 0.0F};
+      }
+    }
     CellEvidence* const b = w + n;
     std::size_t m = band.emit([b, occupied](std::size_t k, std::uint32_t cell) {
       b[k] = CellEvidence{cell, occupied, 0.0F};
     });
     if (m > 0 && n > 0 && b[0].cell == w[n - 1].cell) {
+      w[n - 1] = CellEvidence{w[n - 1].cell, occupied, 0.0F};
       std::copy(b + 1, b + m, b);
       --m;
     }
@@ -208,6 +356,10 @@ class LaserBeam final : public SensorModel {
   double min_range_;
   bool no_echo_free_;
   double cone_half_angle_;
+  bool surface_rule_;      // empty_until: surface
+  double cos_agreement_;   // cos(surface_agreement)
+  double surface_margin_;  // metres added to the one-cell distance
+  double no_echo_margin_;  // metres
   double angular_resolution_deg_;
   double range_resolution_cm_;
   double update_rate_hz_;

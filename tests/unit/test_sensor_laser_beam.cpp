@@ -25,6 +25,10 @@ dsc::Reading beam(double x, double y, double heading, double range, bool no_echo
   return dsc::test::reading_at(x, y, heading, range, no_echo);
 }
 
+// empty_until: choice index 1 = tolerance (the rule before ABI 4), 0 = surface.
+constexpr double kTolerance = 1.0;
+constexpr double kSurface = 0.0;
+
 std::unique_ptr<dsc::SensorModel> make_laser(
     const std::vector<std::pair<std::string, double>>& overrides = {}) {
   return dsc::test::make_sensor("dsc_laser_beam.so", overrides);
@@ -389,7 +393,10 @@ TEST(LaserBeam, LineModelEqualsTheWalkRuleAndStaysInItsBuffer) {
   std::uniform_real_distribution<double> len(0.0, 12.0);
   std::size_t occupied_cells = 0;
   for (const double tol : {0.0, 0.3}) {
-    auto model = make_laser({{"tolerance", tol}, {"max_used_range", 3.0}, {"max_range", 10.0}});
+    auto model = make_laser({{"tolerance", tol},
+                             {"max_used_range", 3.0},
+                             {"max_range", 10.0},
+                             {"empty_until", kTolerance}});
     model->bind(g);
     const std::size_t need = model->max_cells_per_reading();
     for (int i = 0; i < 300; ++i) {
@@ -452,12 +459,13 @@ TEST(LaserBeam, LatticePosesOutsideRobotsAndLongNoEchoBeams) {
   // beams from cell centres and corners (inside and outside the grid) at
   // headings k·45°, all ranges, some no-echo.
   const dsc::GridGeometry paper = dsc::GridGeometry::centred(28.0, 0.1016, {0.0, 0.0});
-  auto sick8 = make_laser({{"max_range", 8.0}});  // max_used_range stays 15
+  auto sick8 =
+      make_laser({{"max_range", 8.0}, {"empty_until", kTolerance}});  // max_used_range stays 15
   sick8->bind(paper);
   EXPECT_EQ(rasterize_guarded(*sick8, paper, beam(0.0, 0.0, 0.7, 14.0)).size(), 194U);
 
   const dsc::GridGeometry g(40, 30, 0.1016, {-2.032, -1.524});
-  auto banded = make_laser({{"tolerance", 0.1016}});
+  auto banded = make_laser({{"tolerance", 0.1016}, {"empty_until", kTolerance}});
   banded->bind(g);
   const auto ev = rasterize_guarded(
       *banded, g,
@@ -503,7 +511,7 @@ TEST(LaserBeam, NoEchoAndMaxUsedRange) {
   // max_used_range (5 m) is clipped the same way. A beam flagged no-echo at
   // range 1.0 (a device whose maximum is 1 m) is empty only out to 1.0:
   // x ∈ [0.05, 1.05], cells 0..10 (11 cells) — never past what it can see.
-  auto model = make_laser({{"max_used_range", 2.0}});
+  auto model = make_laser({{"max_used_range", 2.0}, {"empty_until", kTolerance}});
   const dsc::GridGeometry g(100, 40, 0.1, {0.0, 0.0});
   model->bind(g);
   const std::pair<dsc::Reading, int> cases[] = {{beam(0.05, 0.35, 0.0, 81.91), 21},

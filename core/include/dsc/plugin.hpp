@@ -29,7 +29,9 @@
 // PluginInfo, ParamSpec, ParamValues). The registry refuses a mismatch.
 // 3: sensor models implement rasterize_into(reading, buffer) (was
 //    rasterize(reading, vector&)).
-#define DSC_PLUGIN_ABI_VERSION 3
+// 4: Reading carries prev_end / next_end, end points of neighbouring returns
+//    of the same scan (NaN when absent; dsc/beam_neighbours.hpp).
+#define DSC_PLUGIN_ABI_VERSION 4
 
 namespace dsc {
 

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,20 @@ struct SensorTraits {
 // One range reading. `pose` is the pose of the sensor in the world at the time
 // of the reading (robot pose ∘ mounting pose); the beam axis points along
 // pose.theta + bearing.
+//
+// prev_end / next_end (plugin ABI 4): world end points of returns of the same
+// scan on either side of this beam (lower / higher beam index), samples of
+// the surface around the hit; NaN (kNoNeighbour) when there is none or the
+// caller does not know (the default: a Reading built by hand has no
+// neighbours). The replay loop fills them with dsc::BeamEnds
+// (dsc/beam_neighbours.hpp): for a return, the nearest beam on that side
+// whose end point is at least 0.2 m from this one (at most 8 beams away, not
+// across a beam without a return; the last return found if none is that
+// far); for a beam without a return, the adjacent beams b − 1 and b + 1 if
+// they returned. A laser model estimates from them the direction of the
+// surface the beam hit (docs/sensors.md).
+inline constexpr double kNoNeighbour = std::numeric_limits<double>::quiet_NaN();
+
 struct Reading {
   Pose2 pose;
   double bearing = 0.0;      // radians, relative to pose.theta (laser beam angle)
@@ -38,6 +53,8 @@ struct Reading {
   double time = 0.0;         // seconds (informational; logs' clocks are unreliable)
   std::uint16_t sensor = 0;  // index of the sensor within the run
   std::uint32_t index = 0;   // index of the reading within the run
+  Point2 prev_end{kNoNeighbour, kNoNeighbour};  // metres, world; NaN: none
+  Point2 next_end{kNoNeighbour, kNoNeighbour};  // metres, world; NaN: none
 };
 
 class SensorModel {

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <span>
 
+#include "dsc/beam_neighbours.hpp"
 #include "dsc/combine.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
@@ -214,6 +215,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   std::vector<CellEvidence> evidence(max_cells);  // every model's rasterize() buffer
   std::vector<CellUpdate> updates;
   updates.reserve(max_scan_updates);
+  BeamEnds beam_ends;  // the end points of the current scan's beams
 
   const SamplingConfig& sampling = config.sampling;
   const auto sample_distance = [&](int j) { return sampling.first_m + j * sampling.every_m; };
@@ -285,6 +287,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
                             " beams");
       }
       const SensorModel& model = *models[static_cast<std::size_t>(sensor)];
+      beam_ends.compute(scan.robot, device, scan.ranges);  // Reading::prev_end / next_end
       updates.clear();
       for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
         const double range = scan.ranges[b];
@@ -299,6 +302,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
         r.time = scan.time;
         r.sensor = static_cast<std::uint16_t>(sensor);
         r.index = reading_index++;
+        beam_ends.fill(b, r);
         const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
         grid.apply(r.sensor, r.index, std::span<const CellEvidence>(evidence).first(n), updates);
         ++result.readings;

@@ -1,0 +1,56 @@
+// BeamEnds: the end points of a scan's beams (dsc/beam_neighbours.hpp).
+#include "dsc/beam_neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dsc {
+
+void BeamEnds::compute(const Pose2& robot, const Device& device, std::span<const float> ranges) {
+  size_ = std::min(ranges.size(), device.beams.size());
+  if (ends_.size() < size_) ends_.resize(size_);
+  for (std::size_t b = 0; b < size_; ++b) {
+    const double range = ranges[b];
+    if (!std::isfinite(range) || range < device.min_range_m || range >= device.max_range_m) {
+      ends_[b] = Point2{kNoNeighbour, kNoNeighbour};
+      continue;
+    }
+    const Pose2 p = compose(robot, device.beams[b]);
+    ends_[b] = Point2{p.x + range * std::cos(p.theta), p.y + range * std::sin(p.theta)};
+  }
+}
+
+void BeamEnds::fill(std::size_t b, Reading& r) const noexcept {
+  const Point2 none{kNoNeighbour, kNoNeighbour};
+  if (b >= size_) {
+    r.prev_end = r.next_end = none;
+    return;
+  }
+  const Point2 h = ends_[b];
+  const auto valid = [](Point2 p) { return std::isfinite(p.x); };
+  // Immediate neighbours for a beam without an end point.
+  if (!valid(h) || min_spacing_ <= 0.0) {
+    r.prev_end = b > 0 ? ends_[b - 1] : none;
+    r.next_end = b + 1 < size_ ? ends_[b + 1] : none;
+    return;
+  }
+  const double min2 = min_spacing_ * min_spacing_;
+  const auto search = [&](long step) {
+    Point2 found = none;
+    for (long j = 1; j <= max_steps_; ++j) {
+      const long k = static_cast<long>(b) + step * j;
+      if (k < 0 || k >= static_cast<long>(size_)) break;
+      const Point2 q = ends_[static_cast<std::size_t>(k)];
+      if (!valid(q)) break;
+      found = q;
+      const double dx = q.x - h.x;
+      const double dy = q.y - h.y;
+      if (dx * dx + dy * dy >= min2) break;
+    }
+    return found;
+  };
+  r.prev_end = search(-1);
+  r.next_end = search(1);
+}
+
+}  // namespace dsc
