@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <dsc/beam_neighbours.hpp>
 #include <dsc/fusion_grid.hpp>
 #include <dsc/registry.hpp>
 #include <memory>
@@ -56,6 +57,24 @@ std::vector<dsc::Reading> laser_scan(double heading) {
   return v;
 }
 
+// The same scan with Reading::prev_end / next_end filled as the replay loop
+// fills them (dsc::BeamEnds): the surface rule's path (a circle of hits at
+// 8 m: every beam at normal incidence, e = s − (res + 0.05 m)).
+std::vector<dsc::Reading> laser_scan_with_neighbours(double heading) {
+  std::vector<dsc::Reading> v = laser_scan(heading);
+  dsc::Device device;
+  device.max_range_m = 80.0;
+  std::vector<float> ranges;
+  for (const dsc::Reading& r : v) {
+    device.beams.push_back(dsc::Pose2{0.0, 0.0, r.bearing});
+    ranges.push_back(static_cast<float>(r.range));
+  }
+  dsc::BeamEnds ends;
+  ends.compute(dsc::Pose2{0.013, -0.021, heading}, device, ranges);
+  for (std::size_t b = 0; b < v.size(); ++b) ends.fill(b, v[b]);
+  return v;
+}
+
 enum class Mode { kRasterize, kCombine, kRecords };
 
 void run_sonar(benchmark::State& state, Mode mode) {
@@ -85,12 +104,13 @@ void run_sonar(benchmark::State& state, Mode mode) {
   state.SetItemsProcessed(static_cast<std::int64_t>(cells));
 }
 
-void run_laser(benchmark::State& state, Mode mode) {
+void run_laser(benchmark::State& state, Mode mode, bool neighbours = false) {
   auto model = make("laser_beam");
   model->bind(paper_grid());
   dsc::FusionGrid grid(paper_grid());
-  const std::vector<std::vector<dsc::Reading>> scans = {laser_scan(0.0), laser_scan(0.7),
-                                                        laser_scan(2.0), laser_scan(-1.3)};
+  const auto scan = neighbours ? laser_scan_with_neighbours : laser_scan;
+  const std::vector<std::vector<dsc::Reading>> scans = {scan(0.0), scan(0.7), scan(2.0),
+                                                        scan(-1.3)};
   std::vector<dsc::CellEvidence> buffer(model->max_cells_per_reading());
   std::vector<dsc::CellUpdate> updates;
   updates.reserve(model->max_cells_per_reading());
@@ -120,6 +140,15 @@ void BM_SonarPing_RasterizeCombineRecords(benchmark::State& s) { run_sonar(s, Mo
 void BM_LaserScan361_Rasterize(benchmark::State& s) { run_laser(s, Mode::kRasterize); }
 void BM_LaserScan361_RasterizeCombine(benchmark::State& s) { run_laser(s, Mode::kCombine); }
 void BM_LaserScan361_RasterizeCombineRecords(benchmark::State& s) { run_laser(s, Mode::kRecords); }
+void BM_LaserScan361Neighbours_Rasterize(benchmark::State& s) {
+  run_laser(s, Mode::kRasterize, true);
+}
+void BM_LaserScan361Neighbours_RasterizeCombine(benchmark::State& s) {
+  run_laser(s, Mode::kCombine, true);
+}
+void BM_LaserScan361Neighbours_RasterizeCombineRecords(benchmark::State& s) {
+  run_laser(s, Mode::kRecords, true);
+}
 
 BENCHMARK(BM_SonarPing_Rasterize)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SonarPing_RasterizeCombine)->Unit(benchmark::kMicrosecond);
@@ -127,5 +156,8 @@ BENCHMARK(BM_SonarPing_RasterizeCombineRecords)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LaserScan361_Rasterize)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LaserScan361_RasterizeCombine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LaserScan361_RasterizeCombineRecords)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LaserScan361Neighbours_Rasterize)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LaserScan361Neighbours_RasterizeCombine)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LaserScan361Neighbours_RasterizeCombineRecords)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -609,3 +609,310 @@ TEST(LaserBeam, TraitsFromParameters) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------
+// The surface rule (empty_until: surface, the default): the empty part ends
+// where the beam comes within W = res·(|d_x| + |d_y|) + surface_margin of the
+// surface line through the hit, d estimated from Reading::prev_end/next_end.
+
+// The grazing beam of the surface tests, worked by hand: 0.1 m cells, origin
+// 0, sensor at (0.05, 0.05), heading atan(0.25), a wall y = 0.95 (cell row
+// 9). The beam hits it at x = 0.05 + 0.9/0.25 = 3.65 (cell (36, 9)), range
+// s = 3.6·√(1 + 1/16) = 3.710795; |u × d| = sin θ = 0.25/√1.0625 = 0.242536
+// for d = (1, 0). With surface_margin 0.02: W = 0.1 + 0.02 = 0.12 and
+// e = s − 0.12/0.242536 = 3.216025, where x = 3.17, y = 0.83. The beam
+// crosses rows at x = 0.4k − 0.15 (never on a column line), so the cells of
+// [0, e] are the 32 columns 0…31 plus 8 row changes: 40 empty cells, the
+// last (31, 8); (32…34, 8) and (34, 35, 9) get nothing; (36, 9) is occupied.
+// The tolerance rule empties columns 0…35 plus 9 row changes: 45 cells,
+// among them the wall cells (34, 9) and (35, 9).
+struct Grazing {
+  dsc::GridGeometry g{100, 40, 0.1, {0.0, 0.0}};
+  double theta = std::atan(0.25);
+  double s = 3.6 * std::sqrt(1.0625);
+  dsc::Reading reading() const {
+    dsc::Reading r = beam(0.05, 0.05, theta, s);
+    r.prev_end = {3.0, 0.95};  // returns on the wall, either side of the hit
+    r.next_end = {4.3, 0.95};
+    return r;
+  }
+};
+
+void expect_grazing_cells(const dsc::GridGeometry& g, const std::vector<dsc::CellEvidence>& ev,
+                          int last_empty_col, int last_empty_row) {
+  // All listed cells but the last are empty and end at (last_empty_col,
+  // last_empty_row); the last is the hit cell (36, 9), occupied.
+  ASSERT_FALSE(ev.empty());
+  for (std::size_t i = 0; i + 1 < ev.size(); ++i) {
+    EXPECT_FLOAT_EQ(ev[i].e, 0.6F) << i;
+    EXPECT_EQ(ev[i].o, 0.0F) << i;
+  }
+  const dsc::CellCoord last = g.coord(ev[ev.size() - 2].cell);
+  EXPECT_EQ(last.x, last_empty_col);
+  EXPECT_EQ(last.y, last_empty_row);
+  EXPECT_EQ(ev.back().cell, g.index({36, 9}));
+  EXPECT_FLOAT_EQ(ev.back().o, 0.8F);
+  EXPECT_EQ(ev.back().e, 0.0F);
+}
+
+TEST(LaserBeamSurface, GrazingHitByHand) {
+  const Grazing c;
+  auto surface = make_laser({{"surface_margin", 0.02}});
+  auto tolerance = make_laser({{"empty_until", kTolerance}});
+  surface->bind(c.g);
+  tolerance->bind(c.g);
+  std::vector<dsc::CellEvidence> ev;
+  surface->rasterize_append(c.reading(), ev);
+  ASSERT_EQ(ev.size(), 41U);
+  expect_grazing_cells(c.g, ev, 31, 8);
+  const auto cells = by_cell(ev);
+  for (const dsc::CellCoord gap : {dsc::CellCoord{32, 8}, dsc::CellCoord{34, 8},
+                                   dsc::CellCoord{34, 9}, dsc::CellCoord{35, 9}}) {
+    EXPECT_EQ(cells.count(c.g.index(gap)), 0U) << gap.x << "," << gap.y;
+  }
+  // The tolerance rule: 45 empty cells up to the wall cell (35, 9).
+  ev.clear();
+  tolerance->rasterize_append(c.reading(), ev);
+  ASSERT_EQ(ev.size(), 46U);
+  expect_grazing_cells(c.g, ev, 35, 9);
+  EXPECT_FLOAT_EQ(by_cell(ev).at(c.g.index({34, 9})).e, 0.6F);
+}
+
+TEST(LaserBeamSurface, CornerOneNeighbourAndOutOfRangeNeighbours) {
+  const Grazing c;
+  auto model = make_laser({{"surface_margin", 0.02}});
+  model->bind(c.g);
+  std::vector<dsc::CellEvidence> ev;
+  // A corner: the next return is on an end wall x = 3.65 going up, so the
+  // one-sided directions (1, 0) and (0, 1) disagree (90°). The line along
+  // (0, 1) gives e = s − 0.12/cos θ = 3.587 > 3.216: the more grazing wall
+  // wins, the same 41 cells as above.
+  dsc::Reading r = c.reading();
+  r.next_end = {3.65, 1.5};
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 41U);
+  expect_grazing_cells(c.g, ev, 31, 8);
+  // Only the previous return: its one-sided line is the wall: 41 cells.
+  r = c.reading();
+  r.next_end = {dsc::kNoNeighbour, dsc::kNoNeighbour};
+  ev.clear();
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 41U);
+  expect_grazing_cells(c.g, ev, 31, 8);
+  // Only the end-wall return: the line x = 3.65 (e = 3.587: x = 3.53,
+  // y = 0.92, cell (35, 9)); the beam enters (35, 9) at x = 3.5 < 3.53, so
+  // the empty part is that of the tolerance rule, 45 cells.
+  r.prev_end = {dsc::kNoNeighbour, dsc::kNoNeighbour};
+  r.next_end = {3.65, 1.5};
+  ev.clear();
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 46U);
+  expect_grazing_cells(c.g, ev, 35, 9);
+  // Neighbours at or beyond max_range (here 5 m from the sensor) are not
+  // returns of this model: no neighbour, the tolerance rule, 46 cells.
+  auto short_range = make_laser({{"surface_margin", 0.02}, {"max_range", 5.0}});
+  short_range->bind(c.g);
+  r = c.reading();
+  r.prev_end = {5.5, 0.95};
+  r.next_end = {6.0, 0.95};
+  ev.clear();
+  short_range->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 46U);
+  expect_grazing_cells(c.g, ev, 35, 9);
+}
+
+TEST(LaserBeamSurface, BeamAlongTheSurfaceGivesOnlyItsHit) {
+  // Along +x from (0.05, 0.35), range 1.0 (hit cell (10, 3)); the returns
+  // either side lie on the line through (0.5, 0.36) and (1.5, 0.34), which
+  // the beam meets at 1° (the directions agree): |u × d| = 0.02/1.0002 and
+  // s·|u × d| = 0.02 < W = 0.1 + 0.05 (default margin), so e = 0: no empty
+  // cell, the occupied hit cell only.
+  auto model = make_laser();
+  const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  dsc::Reading r = beam(0.05, 0.35, 0.0, 1.0);
+  r.prev_end = {0.5, 0.36};
+  r.next_end = {1.5, 0.34};
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 1U);
+  EXPECT_EQ(ev[0].cell, g.index({10, 3}));
+  EXPECT_FLOAT_EQ(ev[0].o, 0.8F);
+}
+
+TEST(LaserBeamSurface, NormalIncidenceKeepsTheCellsBeforeTheWall) {
+  // Along +x from (0.05, 0.35) onto a wall x = 1.08 (cell column 10), range
+  // 1.03; returns above and below on the wall: d = (0, 1), |u × d| = 1,
+  // W = 0.1 + 0.05, e = 1.03 − 0.15 = 0.88 (x = 0.93, cell 9): cells 0…9
+  // empty (cell 9 is entered at x = 0.9 < 0.93), cell 10 occupied — the
+  // same as the tolerance rule.
+  auto model = make_laser();
+  const dsc::GridGeometry g(40, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  dsc::Reading r = beam(0.05, 0.35, 0.0, 1.03);
+  r.prev_end = {1.08, 0.1};
+  r.next_end = {1.08, 0.6};
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 11U);
+  for (int i = 0; i < 10; ++i) EXPECT_FLOAT_EQ(ev[i].e, 0.6F) << i;
+  EXPECT_EQ(ev[10].cell, g.index({10, 3}));
+  EXPECT_FLOAT_EQ(ev[10].o, 0.8F);
+  // A wall at x = 1.02 (range 0.97), 0.02 m into cell 10: e = 0.82
+  // (x = 0.87); cell 9, entered at x = 0.9 (t = 0.85 > e: its far side is
+  // 0.02 < margin from the wall), gets nothing: 9 empty cells, then the
+  // occupied (10, 3). The tolerance rule would empty cell 9 too.
+  r = beam(0.05, 0.35, 0.0, 0.97);
+  r.prev_end = {1.02, 0.1};
+  r.next_end = {1.02, 0.6};
+  ev.clear();
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 10U);
+  EXPECT_EQ(ev[8].cell, g.index({8, 3}));
+  EXPECT_FLOAT_EQ(ev[8].e, 0.6F);
+  EXPECT_EQ(ev[9].cell, g.index({10, 3}));
+  EXPECT_FLOAT_EQ(ev[9].o, 0.8F);
+}
+
+TEST(LaserBeamSurface, NoEchoBeams) {
+  // max_used_range 2.0, no-echo along +x from (0.05, 0.35): the empty part
+  // ends no_echo_margin (0.5) early, at t = 1.5 (x = 1.55): cells 0…15 (16;
+  // the tolerance rule: 21). A return of a neighbouring beam within
+  // res·√2 + margin = 0.1914 of the beam's line: no evidence; 0.3 away:
+  // the 16 cells again.
+  auto model = make_laser({{"max_used_range", 2.0}});
+  const dsc::GridGeometry g(100, 40, 0.1, {0.0, 0.0});
+  model->bind(g);
+  dsc::Reading r = beam(0.05, 0.35, 0.0, 81.91);
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize_append(r, ev);
+  ASSERT_EQ(ev.size(), 16U);
+  for (int i = 0; i < 16; ++i) {
+    EXPECT_EQ(ev[i].cell, g.index({i, 3}));
+    EXPECT_FLOAT_EQ(ev[i].e, 0.6F);
+  }
+  r.prev_end = {1.9, 0.35 + 0.18};
+  ev.clear();
+  model->rasterize_append(r, ev);
+  EXPECT_TRUE(ev.empty());
+  r.prev_end = {1.9, 0.35 + 0.3};
+  ev.clear();
+  model->rasterize_append(r, ev);
+  EXPECT_EQ(ev.size(), 16U);
+}
+
+TEST(LaserBeamSurface, WithoutNeighboursHitsFollowTheToleranceRule) {
+  // A Reading built by hand (no neighbours): every hit and every return
+  // past max_used_range gives the tolerance rule's evidence.
+  const dsc::GridGeometry g = dsc::GridGeometry::centred(6.0, 0.1016, {0.0, 0.0});
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> pos(-3.5, 3.5);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> len(0.0, 5.0);
+  for (const double tol : {0.0, 0.3}) {
+    auto surface = make_laser({{"tolerance", tol}, {"max_used_range", 3.0}});
+    auto tolerance =
+        make_laser({{"tolerance", tol}, {"max_used_range", 3.0}, {"empty_until", kTolerance}});
+    surface->bind(g);
+    tolerance->bind(g);
+    for (int i = 0; i < 300; ++i) {
+      const dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng));
+      std::vector<dsc::CellEvidence> a;
+      std::vector<dsc::CellEvidence> b;
+      surface->rasterize_append(rd, a);
+      tolerance->rasterize_append(rd, b);
+      ASSERT_EQ(a.size(), b.size()) << i;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k].cell, b[k].cell) << i;
+        EXPECT_EQ(a[k].o, b[k].o) << i;
+        EXPECT_EQ(a[k].e, b[k].e) << i;
+      }
+    }
+  }
+}
+
+TEST(LaserBeamSurface, NoEmptyCellComesWithinTheMarginOfTheSurface) {
+  // 4,000 random walls (a line through a random point, random direction) on
+  // a 6 m grid (beams may leave it), a sensor on one side, a beam onto the
+  // wall and the returns of beams ±1.5° on the same line as neighbours
+  // (their directions agree: the chord is the wall). Independently of the
+  // formula for e: every empty cell's square lies on the sensor's side of
+  // the wall at a distance ≥ surface_margin (all four corners; 1e-9 slack),
+  // the hit cell is occupied, the buffer is never overrun, no cell twice.
+  // Also the walk path (occupied_mass 0: walk_segment with the same rule)
+  // lists exactly the line model's empty cells.
+  const dsc::GridGeometry g = dsc::GridGeometry::centred(6.0, 0.1016, {0.0, 0.0});
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> pos(-3.2, 3.2);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> off(0.05, 4.0);
+  std::uniform_real_distribution<double> tilt(-1.45, 1.45);  // beam vs wall normal
+  std::size_t empty_cells = 0;
+  std::size_t grazing = 0;
+  for (const double margin : {0.0, 0.05}) {
+    auto model = make_laser({{"surface_margin", margin}});
+    auto walk = make_laser({{"surface_margin", margin}, {"occupied_mass", 0.0}});
+    model->bind(g);
+    walk->bind(g);
+    for (int i = 0; i < 2000; ++i) {
+      const dsc::Point2 w0{pos(rng), pos(rng)};
+      const double phi = ang(rng);
+      const double dx = std::cos(phi);
+      const double dy = std::sin(phi);
+      const double nx = -dy;  // unit normal, towards the sensor
+      const double ny = dx;
+      const double h = off(rng);  // sensor's distance from the wall
+      const double along = pos(rng);
+      const dsc::Point2 p{w0.x + along * dx + h * nx, w0.y + along * dy + h * ny};
+      // Beam direction: −n turned by `tilt` (its incidence from the normal).
+      const double a = tilt(rng);
+      const auto hit_of = [&](double angle, double& range) {
+        const double ux = -nx * std::cos(angle) + dx * std::sin(angle);
+        const double uy = -ny * std::cos(angle) + dy * std::sin(angle);
+        range = h / std::cos(angle);  // (p + range·u − w0)·n = 0
+        return dsc::Point2{p.x + range * ux, p.y + range * uy};
+      };
+      double s = 0.0;
+      double s_prev = 0.0;
+      double s_next = 0.0;
+      const dsc::Point2 hit = hit_of(a, s);
+      const double step = 1.5 * std::numbers::pi / 180.0;
+      if (std::fabs(a) + step >= 1.55) continue;
+      dsc::Reading rd;
+      rd.pose = dsc::Pose2{p.x, p.y, std::atan2(hit.y - p.y, hit.x - p.x)};
+      rd.range = s;
+      rd.prev_end = hit_of(a - step, s_prev);
+      rd.next_end = hit_of(a + step, s_next);
+      grazing += std::fabs(a) > 1.2 ? 1U : 0U;
+      const auto ev = rasterize_guarded(*model, g, rd);
+      if (::testing::Test::HasFailure()) FAIL() << "beam " << i;
+      std::set<std::uint32_t> empty;
+      for (const auto& e : ev) {
+        if (e.e == 0.0F) continue;
+        empty.insert(e.cell);
+        const dsc::CellCoord c = g.coord(e.cell);
+        const double res = g.resolution();
+        for (int k = 0; k < 4; ++k) {
+          const double cx = g.origin().x + (c.x + (k & 1)) * res;
+          const double cy = g.origin().y + (c.y + (k >> 1)) * res;
+          const double dist = (cx - w0.x) * nx + (cy - w0.y) * ny;
+          ASSERT_GE(dist, margin - 1e-9) << "beam " << i << " cell " << c.x << "," << c.y;
+        }
+      }
+      empty_cells += empty.size();
+      if (const auto cell = g.index_of(hit)) {
+        const auto cells = by_cell(ev);
+        // The hit point lies on the wall; the cell containing it by the
+        // half-open rule may be the next one when it is on a cell line.
+        if (cells.count(*cell) != 0U) {
+          EXPECT_FLOAT_EQ(cells.at(*cell).o, 0.8F) << i;
+        }
+      }
+      std::set<std::uint32_t> walk_empty;
+      for (const auto& e : rasterize_guarded(*walk, g, rd)) walk_empty.insert(e.cell);
+      ASSERT_EQ(walk_empty, empty) << "beam " << i;
+    }
+  }
+  EXPECT_GT(empty_cells, 50000U);
+  EXPECT_GT(grazing, 300U);
+}
