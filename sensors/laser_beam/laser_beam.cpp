@@ -230,13 +230,13 @@ class LaserBeam final : public SensorModel {
 
  private:
   // The end of the empty part by the surface rule (see the file comment):
-  // e = max(0, s − w/|u × d|) with w = res·(|d_x| + |d_y|) for the
-  // estimated surface direction d (unit). For any direction vector D = L·d
-  // this is s − res·(|D_x| + |D_y|)/|u × D|: no normalization needed.
+  // e = max(0, s − W/|u × d|) with W = res·(|d_x| + |d_y|) + surface_margin
+  // for the estimated surface direction d (unit). For any direction vector
+  // D = L·d this is s − (res·(|D_x| + |D_y|) + margin·|D|)/|u × D|.
   // Neighbours that agree: D = the chord next − prev. Otherwise the more
   // grazing (smaller e) of the one-sided directions hit − prev and
   // next − hit that exist. +∞ (the tolerance rule) without a neighbour.
-  // A handful of flops and one square root per beam.
+  // A handful of flops and up to three square roots per beam.
   [[nodiscard]] double surface_end(const Reading& r, Point2 p, double ux, double uy,
                                    double s) const noexcept {
     constexpr double none = std::numeric_limits<double>::infinity();
