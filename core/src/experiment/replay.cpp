@@ -6,6 +6,7 @@
 #include <cmath>
 #include <span>
 
+#include "dsc/beam_neighbours.hpp"
 #include "dsc/error.hpp"
 #include "run_state.hpp"
 
@@ -77,10 +78,14 @@ RunSetup set_up(const Config& config, const ResolvedPlugins& plugins, const RunI
 
 // Rasterizes every valid beam of a scan into the grid; returns the updates of
 // the scan in `updates` (cleared first).
+// The neighbouring returns of each beam (Reading::prev_end/next_end, for the
+// laser model's surface rule) come from `ends`, computed once per scan.
 void integrate_scan(const Scan& scan, const Device& device, int sensor, const SensorModel& model,
                     std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
-                    FusionGrid& grid, std::vector<CellUpdate>& updates, RunResult& result) {
+                    BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
+                    RunResult& result) {
   updates.clear();
+  ends.compute(scan.robot, device, scan.ranges);
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double range = scan.ranges[b];
     if (!std::isfinite(range) || range < device.min_range_m) {
@@ -94,6 +99,7 @@ void integrate_scan(const Scan& scan, const Device& device, int sensor, const Se
     r.time = scan.time;
     r.sensor = static_cast<std::uint16_t>(sensor);
     r.index = reading_index++;
+    ends.fill(b, r);
     const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
     grid.apply(r.sensor, r.index, std::span<const CellEvidence>(evidence).first(n), updates);
     ++result.readings;
@@ -127,6 +133,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   std::vector<CellEvidence> evidence(setup.max_cells);  // every model's rasterize() buffer
   std::vector<CellUpdate> updates;
   updates.reserve(setup.max_scan_updates);
+  BeamEnds beam_ends;
 
   const SamplingConfig& sampling = config.sampling;
   const auto sample_distance = [&](int j) { return sampling.first_m + j * sampling.every_m; };
@@ -184,7 +191,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
                             " beams");
       }
       integrate_scan(scan, device, sensor, *setup.models[static_cast<std::size_t>(sensor)],
-                     reading_index, evidence, grid, updates, result);
+                     reading_index, evidence, beam_ends, grid, updates, result);
       for (detail::IndicatorState& st : setup.indicators) st.indicator->observe(updates);
     }
     if (options.progress && Clock::now() - last_report > std::chrono::seconds(1)) {
