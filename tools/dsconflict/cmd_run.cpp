@@ -16,6 +16,7 @@
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
+#include "dsc/learn.hpp"
 #include "dsc/report/report.hpp"
 #include "sources.hpp"
 
@@ -159,8 +160,9 @@ void run_experiment(const RunArgs& args) {
   if (had_old) fs::remove_all(old, ec);
 
   if (!args.quiet) {
-    fmt::print("{}\nResults: {} (report.html, summary.md, points.csv, samples.csv)\n",
-               format_tables(written.table, written.analysis), final_dir.string());
+    fmt::print("{}{}\nResults: {} (report.html, summary.md, points.csv, samples.csv)\n",
+               format_tables(written.table, written.analysis),
+               format_held_out_section(written.table, written.analysis), final_dir.string());
   }
 }
 

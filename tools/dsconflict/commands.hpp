@@ -14,6 +14,7 @@ void add_run_command(CLI::App& app);
 void add_new_indicator_command(CLI::App& app);  // cmd_new_indicator.cpp
 void add_simulate_command(CLI::App& app);       // cmd_simulate.cpp
 void add_analyze_command(CLI::App& app);        // cmd_analyze.cpp
+void add_learn_command(CLI::App& app);          // cmd_learn.cpp
 
 void add_compare_command(CLI::App& app);        // cmd_compare.cpp
 

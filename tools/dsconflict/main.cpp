@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   dsc::cli::add_simulate_command(app);
   dsc::cli::add_analyze_command(app);
   dsc::cli::add_compare_command(app);
+  dsc::cli::add_learn_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -88,6 +89,32 @@ struct Analysis {
 };
 
 [[nodiscard]] Analysis analyze(const SampleTable& table, const AnalysisOptions& options);
+
+// The building blocks of analyze(), for analyses of a part of the samples
+// (dsc/learn.hpp).
+//
+// The statistic of a test at a point: r (estimation), mean Δ² (isolation),
+// FLD (classification).
+[[nodiscard]] std::optional<double> statistic(const PointStats& point, EvalTest test);
+// The key that the Best maximizes: r (|r| for a bounded indicator's
+// estimation), −Δ², FLD.
+[[nodiscard]] double best_key(double value, EvalTest test, bool bounded);
+// The statistics of every global point under aggregation k (index into
+// table.scores) over the samples `subset` (indices into table.samples,
+// ascending; those without an Error are skipped), with `degraded` one flag per
+// table sample. Meko's autocorrelations are taken within each run's stretch of
+// the subset. analyze() is this over every sample.
+[[nodiscard]] std::vector<PointStats> point_statistics(
+    const SampleTable& table, std::span<const std::size_t> subset,
+    const std::vector<std::optional<bool>>& degraded, std::size_t k, double alpha,
+    double alpha_bonferroni);
+// The summary of `indicator` and `test` from `points`, the statistics of every
+// global point under one aggregation (as point_statistics() returns them):
+// mean and σ² over the points where the statistic is defined; Best the
+// largest best_key(), ties keeping the first point.
+[[nodiscard]] TestSummary summarize_points(const SampleTable& table,
+                                           std::span<const PointStats> points,
+                                           std::size_t indicator, EvalTest test);
 
 // points.csv, summary.csv and summary.md of an analysis (docs/evaluation.md).
 // Throws DataError naming a file that cannot be written.

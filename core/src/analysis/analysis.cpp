@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "dsc/eval/statistics.hpp"
 
@@ -78,8 +79,8 @@ void group(const SampleTable& table, Analysis& a) {
   }
 }
 
-// Per-point statistics of one aggregation. `with_error` lists the samples
-// with an Error, `starts` where each run begins within that list.
+// The samples of a subset that have an Error, where each run begins within
+// that list, and their Errors.
 struct PointInputs {
   std::vector<std::size_t> with_error;
   std::vector<std::size_t> starts;
@@ -87,9 +88,9 @@ struct PointInputs {
   std::optional<double> error_r1;
 };
 
-PointInputs point_inputs(const SampleTable& table) {
+PointInputs point_inputs(const SampleTable& table, std::span<const std::size_t> subset) {
   PointInputs in;
-  for (std::size_t s = 0; s < table.samples.size(); ++s) {
+  for (const std::size_t s : subset) {
     if (!table.samples[s].error) continue;
     if (in.with_error.empty() ||
         table.samples[in.with_error.back()].run != table.samples[s].run) {
@@ -103,7 +104,8 @@ PointInputs point_inputs(const SampleTable& table) {
   return in;
 }
 
-PointStats point_stats(const SampleTable& table, const Analysis& a, const PointInputs& in,
+PointStats point_stats(const SampleTable& table, const std::vector<std::optional<bool>>& flags,
+                       double alpha, double alpha_bonferroni, const PointInputs& in,
                        std::size_t point, std::size_t k, std::vector<double>& scores,
                        std::vector<double>& normal, std::vector<double>& degraded) {
   PointStats ps;
@@ -118,7 +120,7 @@ PointStats point_stats(const SampleTable& table, const Analysis& a, const PointI
   for (const std::size_t s : in.with_error) {
     const double v = table.score(s, point, k);
     scores.push_back(v);
-    (a.degraded[s].value_or(false) ? degraded : normal).push_back(v);
+    (flags[s].value_or(false) ? degraded : normal).push_back(v);
     const double d2 = table.delta2(s, point);
     if (!std::isnan(d2)) {
       d2_sum += d2;
@@ -130,8 +132,8 @@ PointStats point_stats(const SampleTable& table, const Analysis& a, const PointI
                                     in.error_r1);
   if (ps.r) {
     ps.p = eval::correlation_p(*ps.r, ps.n_eff);
-    ps.significant = ps.p && *ps.p < a.options.alpha;
-    ps.significant_bonferroni = ps.p && *ps.p < a.alpha_bonferroni;
+    ps.significant = ps.p && *ps.p < alpha;
+    ps.significant_bonferroni = ps.p && *ps.p < alpha_bonferroni;
   }
   ps.fld = eval::fisher_discriminant(normal, degraded);
   const eval::ErrorRates rates = eval::positive_score_rates(normal, degraded);
@@ -141,31 +143,57 @@ PointStats point_stats(const SampleTable& table, const Analysis& a, const PointI
   return ps;
 }
 
-// The summary of one indicator and test over its points.
-TestSummary summarize(const SampleTable& table, const std::vector<PointStats>& points,
-                      std::size_t first, std::size_t indicator, std::size_t k, EvalTest test) {
+}  // namespace
+
+std::optional<double> statistic(const PointStats& ps, EvalTest test) {
+  switch (test) {
+    case EvalTest::kEstimation:
+      return ps.r;
+    case EvalTest::kIsolation:
+      return ps.delta2_mean;
+    case EvalTest::kClassification:
+      return ps.fld;
+  }
+  return std::nullopt;
+}
+
+double best_key(double value, EvalTest test, bool bounded) {
+  if (test == EvalTest::kIsolation) return -value;
+  if (test == EvalTest::kEstimation && bounded) return std::abs(value);
+  return value;
+}
+
+std::vector<PointStats> point_statistics(const SampleTable& table,
+                                         std::span<const std::size_t> subset,
+                                         const std::vector<std::optional<bool>>& degraded,
+                                         std::size_t k, double alpha, double alpha_bonferroni) {
+  const PointInputs in = point_inputs(table, subset);
+  std::vector<double> scores, normal, bad;
+  std::vector<PointStats> out;
+  out.reserve(table.point_count());
+  for (std::size_t g = 0; g < table.point_count(); ++g) {
+    out.push_back(point_stats(table, degraded, alpha, alpha_bonferroni, in, g, k, scores, normal,
+                              bad));
+  }
+  return out;
+}
+
+TestSummary summarize_points(const SampleTable& table, std::span<const PointStats> points,
+                             std::size_t indicator, EvalTest test) {
   const TableIndicator& ind = table.indicators[indicator];
   TestSummary t;
   t.indicator = indicator;
-  t.score = k;
   t.test = test;
+  t.score = points.empty() ? 0 : points.front().score;
   t.n_points = ind.point_count();
   std::vector<double> values;
   for (std::size_t p = 0; p < t.n_points; ++p) {
-    const PointStats& ps = points[first + table.offset(indicator) + p];
-    const std::optional<double> v = test == EvalTest::kEstimation ? ps.r
-                                    : test == EvalTest::kIsolation ? ps.delta2_mean
-                                                               : ps.fld;
+    const PointStats& ps = points[table.offset(indicator) + p];
+    const std::optional<double> v = statistic(ps, test);
     if (!v) continue;
     values.push_back(*v);
-    // Best: largest r (largest |r| for a bounded score), smallest Δ²,
-    // largest FLD; ties keep the first point.
-    const auto key = [&](double x) {
-      if (test == EvalTest::kIsolation) return -x;
-      if (test == EvalTest::kEstimation && ind.bounded) return std::abs(x);
-      return x;
-    };
-    if (!t.best || key(*v) > key(*t.best)) {
+    // Ties keep the first point.
+    if (!t.best || best_key(*v, test, ind.bounded) > best_key(*t.best, test, ind.bounded)) {
       t.best = *v;
       t.best_point = p;
       t.best_significant = ps.significant;
@@ -181,8 +209,6 @@ TestSummary summarize(const SampleTable& table, const std::vector<PointStats>& p
   return t;
 }
 
-}  // namespace
-
 Analysis analyze(const SampleTable& table, const AnalysisOptions& options) {
   Analysis a;
   a.options = options;
@@ -193,18 +219,17 @@ Analysis analyze(const SampleTable& table, const AnalysisOptions& options) {
   for (std::size_t k = 0; k < table.scores.size(); ++k) {
     if (!options.score || table.scores[k] == *options.score) a.scores.push_back(k);
   }
-  const PointInputs in = point_inputs(table);
-  std::vector<double> scores, normal, degraded;
+  std::vector<std::size_t> all(table.samples.size());
+  std::iota(all.begin(), all.end(), 0);
   for (const std::size_t k : a.scores) {
-    const std::size_t first = a.points.size();
-    for (std::size_t g = 0; g < table.point_count(); ++g) {
-      a.points.push_back(point_stats(table, a, in, g, k, scores, normal, degraded));
-    }
+    std::vector<PointStats> points =
+        point_statistics(table, all, a.degraded, k, options.alpha, a.alpha_bonferroni);
     for (std::size_t i = 0; i < table.indicators.size(); ++i) {
       for (const EvalTest test : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
-        a.summary.push_back(summarize(table, a.points, first, i, k, test));
+        a.summary.push_back(summarize_points(table, points, i, test));
       }
     }
+    a.points.insert(a.points.end(), points.begin(), points.end());
   }
   return a;
 }

@@ -9,6 +9,7 @@
 
 #include "dsc/analysis.hpp"
 #include "dsc/error.hpp"
+#include "dsc/learn.hpp"
 #include "dsc/paper_values.hpp"
 
 namespace fs = std::filesystem;
@@ -328,9 +329,9 @@ void write_analysis(const fs::path& dir, const SampleTable& t, const Analysis& a
     }
   });
   write_file(dir / "summary.md", [&](fmt::ostream& out) {
-    out.print("# {}\n\n{}\n## Runs\n\nSuspect cells per indicator at its default parameter point, "
-              "final grid state of each run.\n\n{}",
-              t.name, format_tables(t, a), runs_table(t));
+    out.print("# {}\n\n{}{}\n## Runs\n\nSuspect cells per indicator at its default parameter "
+              "point, final grid state of each run.\n\n{}",
+              t.name, format_tables(t, a), format_held_out_section(t, a), runs_table(t));
   });
 }
 
