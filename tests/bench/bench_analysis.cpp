@@ -1,12 +1,14 @@
 // The analysis of the main job's size (issue target: under 0.5 s): 30 runs ×
 // 10 samples, 11 indicators with the paper's sweeps (355 points), two score
-// aggregations — points, summaries and groups; and writing its samples.csv.
+// aggregations — points, summaries and groups; writing its samples.csv; and
+// the learning (leave one environment out, all three tests; target 1 s).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <random>
 
 #include "dsc/analysis.hpp"
+#include "dsc/learn.hpp"
 #include "dsc/report/report.hpp"
 
 namespace {
@@ -76,6 +78,24 @@ void BM_AnalyzeMainJob(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(dsc::analyze(t, o));
 }
 BENCHMARK(BM_AnalyzeMainJob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// `dsconflict learn` at the main job's size (issue target: under 1 s): leave
+// one environment out (3 folds), all three tests, both aggregations; the
+// argument is the number of threads.
+void BM_LearnMainJob(benchmark::State& state) {
+  const dsc::SampleTable t = main_job_table();
+  dsc::LearnOptions o;
+  o.jobs = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(dsc::learn(t, o));
+}
+BENCHMARK(BM_LearnMainJob)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_FormatLearning(benchmark::State& state) {
+  const dsc::SampleTable t = main_job_table();
+  const dsc::Learning l = dsc::learn(t, dsc::LearnOptions{});
+  for (auto _ : state) benchmark::DoNotOptimize(dsc::format_learning(t, l));
+}
+BENCHMARK(BM_FormatLearning)->Unit(benchmark::kMillisecond);
 
 void BM_FormatTables(benchmark::State& state) {
   const dsc::SampleTable t = main_job_table();

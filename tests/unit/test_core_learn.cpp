@@ -90,6 +90,22 @@ std::vector<std::optional<bool>> flags(const SampleTable& t) {
   return d;
 }
 
+// Pearson's r by the textbook formula.
+double textbook_r(const std::vector<double>& x, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    mx += x[i] / static_cast<double>(x.size());
+    my += y[i] / static_cast<double>(y.size());
+  }
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  return sxy / std::sqrt(sxx * syy);
+}
+
 const LearnedChoice& choice(const Learning& l, std::size_t fold, std::size_t indicator,
                             EvalTest test) {
   for (const LearnedChoice& c : l.choices) {
@@ -213,7 +229,12 @@ TEST(Learn, EstimationChoiceAndOptimismByHand) {
   // In-sample: a1 over A ∪ B ∪ C has r = 1000/sqrt(30·300000) = 1/3 < r0.
   EXPECT_EQ(s.in_sample_point, 0U);
   EXPECT_NEAR(*s.in_sample_best, r0, 1e-12);
-  EXPECT_NEAR(*s.optimism, r0 - (2.0 * r0 - 1.0) / 3.0, 1e-12);
+  // Pooled: A and B at a0 (1.5, 1.5, 4.5, 4.5), C at a1 (5, 4, 2, 1).
+  const std::vector<double> scores = {1.5, 1.5, 4.5, 4.5, 1.5, 1.5, 4.5, 4.5, 5, 4, 2, 1};
+  const std::vector<double> errors = {100, 200, 400, 500, 100, 200, 400, 500, 100, 200, 400, 500};
+  EXPECT_EQ(s.pooled_n, 12U);
+  EXPECT_NEAR(*s.pooled, textbook_r(scores, errors), 1e-12);
+  EXPECT_NEAR(*s.optimism, r0 - textbook_r(scores, errors), 1e-12);
   EXPECT_EQ(s.modal_point, 0U);
   EXPECT_EQ(s.modal_count, 2U);
   EXPECT_EQ(s.distinct_points, 2U);
@@ -230,6 +251,7 @@ TEST(Learn, BoundedEstimationIsOriented) {
   }
   const LearnedSummary& s = summary(l, 1, EvalTest::kEstimation);
   EXPECT_NEAR(*s.in_sample_best, 1.0, 1e-12);  // |−1|
+  EXPECT_NEAR(*s.pooled, 1.0, 1e-12);  // −score, oriented: +Error/100
   EXPECT_NEAR(*s.optimism, 0.0, 1e-12);
   EXPECT_EQ(s.modal_count, 3U);
   EXPECT_EQ(s.rank, 1U);  // held-out 1: the best of the three
@@ -259,13 +281,23 @@ TEST(Learn, ClassificationPointThresholdAndRatesByHand) {
   EXPECT_EQ(*a.test_fn_rate, 0.0);
   const LearnedSummary& s = summary(l, 2, EvalTest::kClassification);
   EXPECT_NEAR(*s.test_mean, 38.0 / 3.0, 1e-9);
-  EXPECT_NEAR(*s.fp_mean, 1.0 / 3.0, 1e-12);
-  EXPECT_EQ(*s.fn_mean, 0.0);
+  // Pooled rates: 2 false positives (C's normal) of 6 normal, no miss.
+  EXPECT_NEAR(*s.fp_rate, 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(*s.fn_rate, 0.0);
   EXPECT_NEAR(*s.balanced_error, 1.0 / 6.0, 1e-12);
+  // Pooled FLD: normal 0, 1, 0, 1, 2, 3 (μ 7/6, σ² 41/36), degraded 3, 4, 3,
+  // 4, 1, 2 (μ 17/6, σ² 41/36): (10/6)²/(82/36) = 100/82.
+  EXPECT_NEAR(*s.pooled, 100.0 / 82.0, 1e-12);
   // In-sample: c1 over all has FLD (3 − 1)²/(1.25 + 1.25) = 1.6: Best c0, 18.
   EXPECT_EQ(s.in_sample_point, 0U);
   EXPECT_NEAR(*s.in_sample_best, 18.0, 1e-9);
-  EXPECT_NEAR(*s.optimism, 18.0 - 38.0 / 3.0, 1e-9);
+  EXPECT_NEAR(*s.optimism, 18.0 - 100.0 / 82.0, 1e-9);
+  // Ranked by balanced error: c (1/6) first; a and b (1/2 each: their
+  // scores fall with Error in C, or everywhere) tie, then FLD means tie (18),
+  // then the name.
+  EXPECT_EQ(s.rank, 1U);
+  EXPECT_EQ(summary(l, 0, EvalTest::kClassification).rank, 2U);
+  EXPECT_EQ(summary(l, 1, EvalTest::kClassification).rank, 3U);
 }
 
 TEST(Learn, IsolationChoosesTheSmallestTrainingDelta2) {
@@ -280,7 +312,8 @@ TEST(Learn, IsolationChoosesTheSmallestTrainingDelta2) {
   EXPECT_NEAR(*s.test_mean, 19.0 / 3.0, 1e-12);
   // In-sample a1 = 60/12 = 5 ties a0: the first point.
   EXPECT_EQ(s.in_sample_point, 0U);
-  EXPECT_NEAR(*s.optimism, 19.0 / 3.0 - 5.0, 1e-12);  // held-out − Best for Δ²
+  EXPECT_NEAR(*s.pooled, 19.0 / 3.0, 1e-12);
+  EXPECT_NEAR(*s.optimism, 19.0 / 3.0 - 5.0, 1e-12);  // pooled − Best for Δ²
   // b and c have no Δ² at all: no point, no value, no rank.
   const LearnedSummary& b = summary(l, 1, EvalTest::kIsolation);
   EXPECT_EQ(b.defined, 0U);
@@ -362,7 +395,7 @@ TEST(Learn, HeldOutSectionNeedsTwoEnvironments) {
   const Analysis a = analyze(t, AnalysisOptions{});
   const std::string md = format_held_out_section(t, a);
   EXPECT_NE(md.find("## Held-out classification (leave one environment out)"), std::string::npos);
-  EXPECT_NE(md.find("| 3 | c | 1.27E1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | c | 1.27E1 |"), std::string::npos) << md;
   for (std::size_t s = 4; s < t.samples.size(); ++s) t.samples[s].error.reset();
   EXPECT_EQ(format_held_out_section(t, analyze(t, AnalysisOptions{})), "");
 }

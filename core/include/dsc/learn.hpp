@@ -91,6 +91,7 @@ struct LearnedChoice {
   // held-out value sign(r_train)·r_test, the correlation in the direction
   // learned — a sign that flips on the held-out samples counts against it.
   std::optional<double> train_value, test_value;
+  double direction = 1.0;  // that sign(r_train) (−1 or 1); 1 for every other choice
   // Every statistic on the held-out samples at the point (plain, not
   // oriented), and the held-out rates of the threshold (classification).
   std::optional<double> test_r, test_fld, test_delta2;
@@ -107,13 +108,23 @@ struct LearnedSummary {
   // Over the folds with a held-out value: mean, population standard
   // deviation, smallest and largest.
   std::optional<double> test_mean, test_sd, test_min, test_max;
-  // Classification: mean held-out rates over the folds where defined, and
-  // their balanced error (fp + fn)/2.
-  std::optional<double> fp_mean, fn_mean, balanced_error;
+  // Pooled over the folds: every held-out sample once, each scored at the
+  // point chosen without it (for a bounded indicator's estimation, times
+  // that fold's sign), then the test's statistic over all of them together
+  // — Pearson r against Error, FLD of the two classes, mean Δ². This is the
+  // figure comparable with the in-sample Best, which also pools every
+  // sample; pooled_n counts the samples (those of folds with a point).
+  std::optional<double> pooled;
+  std::size_t pooled_n = 0;
+  // Classification: the held-out rates of the learned thresholds pooled over
+  // the folds (false positives of every fold / normal held-out samples of
+  // every fold with a threshold; likewise fn), and (fp + fn)/2.
+  std::optional<double> fp_rate, fn_rate, balanced_error;
   // The in-sample Best over every sample (summary.csv; |r| for a bounded
   // indicator's estimation, to compare with the oriented held-out value), its
-  // point, and the optimism: how much better it is than the held-out mean
-  // (in-sample − held-out; for Δ², held-out − in-sample), so > 0 = optimistic.
+  // point, and the optimism: how much better it is than the pooled held-out
+  // figure (in-sample − pooled; for Δ², pooled − in-sample), so > 0 means
+  // the in-sample figure flatters.
   std::optional<double> in_sample_best;
   std::optional<std::size_t> in_sample_point;
   std::optional<double> optimism;
@@ -122,7 +133,11 @@ struct LearnedSummary {
   std::optional<std::size_t> modal_point;
   std::size_t modal_count = 0;
   std::size_t distinct_points = 0;
-  std::size_t rank = 0;  // 1 = best held-out mean among the indicators (0: no held-out value)
+  // 1 = best held out among the indicators, 0: no held-out value. Estimation
+  // and isolation: by test_mean (largest r, smallest Δ²); classification:
+  // by the pooled balanced error (smallest; ties: larger test_mean). Ties
+  // after that: by indicator name.
+  std::size_t rank = 0;
 };
 
 struct Learning {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -185,9 +186,9 @@ LearnedChoice choose(const SampleTable& table, const Learning& l, std::size_t fo
   c.train_value = statistic(tr, which);
   c.test_value = statistic(te, which);
   if (which == EvalTest::kEstimation && table.indicators[indicator].bounded && c.train_value) {
-    const double sign = *c.train_value < 0.0 ? -1.0 : 1.0;
+    c.direction = *c.train_value < 0.0 ? -1.0 : 1.0;
     c.train_value = std::abs(*c.train_value);
-    if (c.test_value) c.test_value = sign * *c.test_value;
+    if (c.test_value) c.test_value = c.direction * *c.test_value;
   }
   c.test_r = te.r;
   c.test_fld = te.fld;
@@ -207,11 +208,6 @@ LearnedChoice choose(const SampleTable& table, const Learning& l, std::size_t fo
   return c;
 }
 
-std::optional<double> mean_of(const std::vector<double>& xs) {
-  const auto mv = eval::mean_variance(xs);
-  return mv ? std::optional<double>(mv->mean) : std::nullopt;
-}
-
 LearnedSummary summarize_folds(const SampleTable& table, const Learning& l,
                                std::span<const LearnedChoice* const> choices, std::size_t indicator,
                                std::size_t k, EvalTest which) {
@@ -220,13 +216,39 @@ LearnedSummary summarize_folds(const SampleTable& table, const Learning& l,
   s.score = k;
   s.test = which;
   s.folds = choices.size();
-  std::vector<double> values, fp, fn;
+  std::vector<double> values;
   std::map<std::size_t, std::size_t> counts;
+  // The pooled series.
+  std::vector<double> scores, errors, normal, bad;
+  double d2_sum = 0.0;
+  std::size_t d2_n = 0, fp = 0, fn = 0, n_normal = 0, n_bad = 0;
   for (const LearnedChoice* c : choices) {
     if (c->test_value) values.push_back(*c->test_value);
-    if (c->test_fp_rate) fp.push_back(*c->test_fp_rate);
-    if (c->test_fn_rate) fn.push_back(*c->test_fn_rate);
-    if (c->point) ++counts[*c->point];
+    if (!c->point) continue;
+    ++counts[*c->point];
+    const std::size_t g = table.offset(indicator) + *c->point;
+    for (const std::size_t smp : l.folds[c->fold].test) {
+      const double v = c->direction * table.score(smp, g, k);
+      const bool is_bad = l.in_sample.degraded[smp].value_or(false);
+      scores.push_back(v);
+      errors.push_back(*table.samples[smp].error);
+      (is_bad ? bad : normal).push_back(v);
+      const double d2 = table.delta2(smp, g);
+      if (!std::isnan(d2)) {
+        d2_sum += d2;
+        ++d2_n;
+      }
+      if (c->threshold) {
+        const bool flagged = table.score(smp, g, k) > *c->threshold;
+        if (is_bad) {
+          ++n_bad;
+          fn += flagged ? 0 : 1;
+        } else {
+          ++n_normal;
+          fp += flagged ? 1 : 0;
+        }
+      }
+    }
   }
   s.defined = values.size();
   if (const auto mv = eval::mean_variance(values)) {
@@ -235,9 +257,21 @@ LearnedSummary summarize_folds(const SampleTable& table, const Learning& l,
     s.test_min = *std::min_element(values.begin(), values.end());
     s.test_max = *std::max_element(values.begin(), values.end());
   }
-  s.fp_mean = mean_of(fp);
-  s.fn_mean = mean_of(fn);
-  if (s.fp_mean && s.fn_mean) s.balanced_error = (*s.fp_mean + *s.fn_mean) / 2.0;
+  s.pooled_n = scores.size();
+  switch (which) {
+    case EvalTest::kEstimation:
+      s.pooled = eval::pearson(scores, errors);
+      break;
+    case EvalTest::kIsolation:
+      if (d2_n > 0) s.pooled = d2_sum / static_cast<double>(d2_n);
+      break;
+    case EvalTest::kClassification:
+      s.pooled = eval::fisher_discriminant(normal, bad);
+      break;
+  }
+  if (n_normal > 0) s.fp_rate = static_cast<double>(fp) / static_cast<double>(n_normal);
+  if (n_bad > 0) s.fn_rate = static_cast<double>(fn) / static_cast<double>(n_bad);
+  if (s.fp_rate && s.fn_rate) s.balanced_error = (*s.fp_rate + *s.fn_rate) / 2.0;
   s.distinct_points = counts.size();
   for (const auto& [point, n] : counts) {  // ascending point: ties keep the smallest
     if (n > s.modal_count) {
@@ -251,9 +285,9 @@ LearnedSummary summarize_folds(const SampleTable& table, const Learning& l,
     s.in_sample_best = orient ? std::abs(*ts.best) : *ts.best;
     s.in_sample_point = ts.best_point;
   }
-  if (s.in_sample_best && s.test_mean) {
-    s.optimism = which == EvalTest::kIsolation ? *s.test_mean - *s.in_sample_best
-                                               : *s.in_sample_best - *s.test_mean;
+  if (s.in_sample_best && s.pooled) {
+    s.optimism = which == EvalTest::kIsolation ? *s.pooled - *s.in_sample_best
+                                               : *s.in_sample_best - *s.pooled;
   }
   return s;
 }
@@ -312,16 +346,24 @@ Learning learn(const SampleTable& table, const LearnOptions& options) {
         l.summary.push_back(
             summarize_folds(table, l, mine, i, l.scores[kk], options.tests[test]));
       }
-      // Rank by held-out mean (largest r, largest FLD, smallest Δ²; the
-      // estimation values are oriented already); ties by indicator name.
+      // Rank (learn.hpp: LearnedSummary::rank).
+      const EvalTest which = options.tests[test];
       std::vector<LearnedSummary*> ranked;
       for (std::size_t j = first; j < l.summary.size(); ++j) {
-        if (l.summary[j].test_mean) ranked.push_back(&l.summary[j]);
+        const LearnedSummary& x = l.summary[j];
+        if (which == EvalTest::kClassification ? x.balanced_error.has_value() : x.test_mean.has_value()) {
+          ranked.push_back(&l.summary[j]);
+        }
       }
+      const auto mean_key = [&](const LearnedSummary* x) {
+        return x->test_mean ? best_key(*x->test_mean, which, false)
+                            : -std::numeric_limits<double>::infinity();
+      };
       std::stable_sort(ranked.begin(), ranked.end(), [&](const LearnedSummary* a, const LearnedSummary* b) {
-        const double ka = best_key(*a->test_mean, a->test, false);
-        const double kb = best_key(*b->test_mean, b->test, false);
-        if (ka != kb) return ka > kb;
+        if (which == EvalTest::kClassification && *a->balanced_error != *b->balanced_error) {
+          return *a->balanced_error < *b->balanced_error;
+        }
+        if (mean_key(a) != mean_key(b)) return mean_key(a) > mean_key(b);
         return table.indicators[a->indicator].name < table.indicators[b->indicator].name;
       });
       for (std::size_t r = 0; r < ranked.size(); ++r) ranked[r]->rank = r + 1;

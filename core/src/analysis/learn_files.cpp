@@ -131,18 +131,22 @@ std::string test_section(const SampleTable& t, const Learning& l, std::size_t sc
   const char* name = statistic_name(test);
   std::string s = fmt::format("{} {} — held-out {} at {}\n\n", std::string(heading, '#'),
                               to_string(test), name, criterion(test));
-  s += fmt::format("| rank | indicator | held-out {} (mean) | σ | min – max | folds |", name);
+  s += fmt::format("| rank | indicator | held-out {} (mean over folds) | σ | min – max | folds | "
+                   "pooled held-out {} |",
+                   name, name);
   if (rates) s += " fp | fn | balanced error |";
   s += fmt::format(" in-sample Best | Best point | optimism | same point | chosen without each {} |\n",
                    to_string(l.options.by));
-  s += rates ? "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
-             : "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  s += rates ? "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+             : "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LearnedSummary* ls : ranked(l, k, test)) {
-    s += fmt::format("| {} | {} | {} | {} | {} | {}/{} |", ls->rank == 0 ? "—" : std::to_string(ls->rank),
+    s += fmt::format("| {} | {} | {} | {} | {} | {}/{} | {} |",
+                     ls->rank == 0 ? "—" : std::to_string(ls->rank),
                      t.indicators[ls->indicator].name, shown(ls->test_mean, test),
-                     shown(ls->test_sd, test), spread(*ls), ls->defined, ls->folds);
+                     shown(ls->test_sd, test), spread(*ls), ls->defined, ls->folds,
+                     shown(ls->pooled, test));
     if (rates) {
-      s += fmt::format(" {} | {} | {} |", percent(ls->fp_mean), percent(ls->fn_mean),
+      s += fmt::format(" {} | {} | {} |", percent(ls->fp_rate), percent(ls->fn_rate),
                        percent(ls->balanced_error));
     }
     s += fmt::format(" {} | {} | {} | {} | {} |\n", shown(ls->in_sample_best, test),
@@ -254,21 +258,12 @@ std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size
     picks += fmt::format("{}{} without {}", f == 0 ? "" : ", ", point_label(t, gi, c.point),
                          l.folds[f].held_out);
   }
-  // The best held out, by FLD and by balanced error.
-  const LearnedSummary* best_fld = nullptr;
-  const LearnedSummary* best_ber = nullptr;
-  std::size_t ber_rank = 1;
-  for (const LearnedSummary& s : l.summary) {
-    if (s.score != k || s.test != EvalTest::kClassification) continue;
-    if (s.rank == 1) best_fld = &s;
-    if (s.balanced_error &&
-        (best_ber == nullptr || *s.balanced_error < *best_ber->balanced_error)) {
-      best_ber = &s;
-    }
-    if (s.indicator != gi && s.balanced_error && gs->balanced_error &&
-        *s.balanced_error < *gs->balanced_error) {
-      ++ber_rank;
-    }
+  const LearnedSummary* best = nullptr;  // rank 1: the smallest pooled balanced error
+  std::size_t ranked_n = 0;
+  for (const LearnedSummary& x : l.summary) {
+    if (x.score != k || x.test != EvalTest::kClassification || x.rank == 0) continue;
+    ++ranked_n;
+    if (x.rank == 1) best = &x;
   }
   std::string s = fmt::format("**Gambino at 2.0, chosen honestly ({}).** ", by_phrase(l.options.by));
   if (two) {
@@ -283,44 +278,28 @@ std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size
                        percent(in->fn_rate));
     }
   }
-  s += fmt::format("Chosen on the training samples alone, the point was {}{}; held out, it "
-                   "reached FLD {} (range {}) with false positives {} and false negatives {} "
-                   "(balanced error {}): rank {} of {} by held-out FLD and {} by balanced error. ",
+  s += fmt::format("Chosen on the training samples alone, the point was {}{}; held out, with the "
+                   "score thresholds learned beside it, it had false positives {} and false "
+                   "negatives {} (balanced error {}; pooled FLD {}): rank {} of {}. ",
                    picks,
                    two ? fmt::format(" — threshold 2.0 in {} of {} folds", at_two, l.folds.size())
                        : std::string(),
-                   shown(gs->test_mean, EvalTest::kClassification), spread(*gs),
-                   percent(gs->fp_mean), percent(gs->fn_mean), percent(gs->balanced_error),
-                   gs->rank == 0 ? "—" : std::to_string(gs->rank),
-                   std::count_if(l.summary.begin(), l.summary.end(),
-                                 [&](const LearnedSummary& x) {
-                                   return x.score == k && x.test == EvalTest::kClassification &&
-                                          x.rank > 0;
-                                 }),
-                   gs->balanced_error ? std::to_string(ber_rank) : "—");
+                   percent(gs->fp_rate), percent(gs->fn_rate), percent(gs->balanced_error),
+                   shown(gs->pooled, EvalTest::kClassification),
+                   gs->rank == 0 ? "—" : std::to_string(gs->rank), ranked_n);
   const bool all_two = two && at_two == l.folds.size();
-  const bool top = gs->rank == 1 || (best_ber != nullptr && best_ber->indicator == gi);
-  if (all_two && gs->rank == 1) {
+  if (gs->rank == 1 && all_two) {
     s += "So Gambino at 2.0 is still the best when chosen honestly.";
-  } else if (top) {
-    s += fmt::format("So Gambino is still the best indicator held out{}, but {}.",
-                     gs->rank == 1 ? "" : " by balanced error",
-                     all_two ? "not by FLD" : "the point the training samples choose is not 2.0 in every fold");
+  } else if (gs->rank == 1) {
+    s += "So Gambino is still the best indicator when chosen honestly, but not at 2.0.";
   } else {
-    s += fmt::format("So Gambino at 2.0 is not the best when chosen honestly: held out, {} does "
-                     "better{}{}.",
-                     best_fld != nullptr ? t.indicators[best_fld->indicator].name : "another indicator",
-                     best_fld != nullptr
-                         ? " (FLD " + shown(best_fld->test_mean, EvalTest::kClassification) + ")"
-                         : "",
-                     best_ber != nullptr && best_ber != best_fld
-                         ? fmt::format(", and {} has the lowest balanced error ({})",
-                                       t.indicators[best_ber->indicator].name,
-                                       percent(best_ber->balanced_error))
-                         : "");
-  }
-  if (two && !all_two) {
-    s += fmt::format(" Threshold 2.0 was chosen in {} of {} folds.", at_two, l.folds.size());
+    s += fmt::format("So Gambino at 2.0 is not the best when chosen honestly: {}",
+                     best == nullptr
+                         ? std::string("no indicator has held-out rates.")
+                         : fmt::format("{} does better held out (false positives {}, false "
+                                       "negatives {}, balanced error {}).",
+                                       t.indicators[best->indicator].name, percent(best->fp_rate),
+                                       percent(best->fn_rate), percent(best->balanced_error)));
   }
   return s;
 }
@@ -333,9 +312,13 @@ std::string format_learning(const SampleTable& t, const Learning& l) {
       "Folds: {} ({} folds). In each fold, every indicator's parameter point is chosen on the "
       "training samples by the test's criterion and applied unchanged to the held-out samples; "
       "the tables give what it achieves there (mean over the folds where defined), ranked, beside "
-      "the in-sample Best over every sample (summary.csv). *Optimism* = in-sample Best − held-out "
-      "mean (for Δ²: held-out − Best): how much the in-sample figure flatters. *Same point*: the "
-      "folds that chose the most frequent point. {}\n\n",
+      "the in-sample Best over every sample (summary.csv). *Pooled*: the statistic over every "
+      "held-out sample together, each scored at the point chosen without it — the figure "
+      "comparable with the in-sample Best, which pools every sample too (a single fold's FLD "
+      "lacks the spread between environments and runs high). *Optimism* = in-sample Best − "
+      "pooled (for Δ²: pooled − Best): how much the in-sample figure flatters. Classification is "
+      "ranked by the pooled balanced error of the learned thresholds, the other tests by the mean "
+      "over folds. *Same point*: the folds that chose the most frequent point. {}\n\n",
       by_phrase(l.options.by), l.folds.size(), detail::rule_line(t, l.in_sample));
   s += fold_table(l);
   for (std::size_t kk = 0; kk < l.scores.size(); ++kk) {
@@ -376,7 +359,9 @@ std::string format_held_out_section(const SampleTable& t, const Analysis& a) {
       "The in-sample Best above picks each indicator's point on the same samples it reports on. "
       "Here the point (largest FLD) and a score threshold (smallest balanced error (fp + fn)/2, "
       "score > t means degraded) are chosen on every environment but one and applied unchanged "
-      "to the one left out ({}); figures are means over the {} folds. `dsconflict learn` "
+      "to the one left out ({}; {} folds). Ranked by the balanced error of the learned thresholds "
+      "over every held-out sample; *pooled* FLD is over every held-out sample at the point "
+      "chosen without it, comparable with the in-sample Best. `dsconflict learn` "
       "(docs/learning.md) gives the other tests and fold columns.\n\n",
       fmt::join(envs, ", "), l.folds.size());
   for (std::size_t kk = 0; kk < l.scores.size(); ++kk) {
