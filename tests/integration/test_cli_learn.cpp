@@ -16,22 +16,24 @@ namespace {
 
 std::string config_text(bool two_environments) {
   std::string s =
-      std::string("name: small\n"
-                  "sensors:\n"
-                  "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
-                  "  - {name: laser, plugin: laser_beam, params: {max_range: 8.0, max_used_range: 8.0}}\n"
-                  "indicators:\n"
-                  "  - {plugin: total, params: {threshold: [0.5, 1]}}\n"
-                  "  - {plugin: gambino, params: {threshold: [1, 2, 3]}}\n"
-                  "runs:\n"
-                  "  - {name: narrow, world: '") +
+      std::string(
+          "name: small\n"
+          "sensors:\n"
+          "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
+          "  - {name: laser, plugin: laser_beam, params: {max_range: 8.0, max_used_range: 8.0}}\n"
+          "indicators:\n"
+          "  - {plugin: total, params: {threshold: [0.5, 1]}}\n"
+          "  - {plugin: gambino, params: {threshold: [1, 2, 3]}}\n"
+          "runs:\n"
+          "  - {name: narrow, world: '") +
       DSC_SOURCE_DIR + "/configs/worlds/narrow.yaml', seeds: [1]}\n";
   if (two_environments) {
     s += std::string("  - {name: wide, world: '") + DSC_SOURCE_DIR +
          "/configs/worlds/wide.yaml', seeds: [1]}\n";
   }
-  return s + "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\n"
-             "output: {images: false, maps: false}\n";
+  return s +
+         "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\n"
+         "output: {images: false, maps: false}\n";
 }
 
 std::string slurp(const fs::path& p) {
@@ -78,7 +80,8 @@ TEST_F(CliLearn, WritesLearnedFilesAndNothingElse) {
   const std::string md = slurp(out() / "learned.md");
   EXPECT_NE(md.find("leave one environment out (2 folds)"), std::string::npos) << md;
   EXPECT_NE(md.find("**Gambino at 2.0, chosen honestly"), std::string::npos);
-  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out() / files[i]), before[i]) << files[i];
+  for (std::size_t i = 0; i < std::size(files); ++i)
+    EXPECT_EQ(slurp(out() / files[i]), before[i]) << files[i];
   for (const auto& e : fs::directory_iterator(out())) {
     EXPECT_NE(e.path().filename().string().front(), '.') << "left behind: " << e.path();
   }
@@ -91,10 +94,16 @@ TEST_F(CliLearn, WritesLearnedFilesAndNothingElse) {
 
 TEST_F(CliLearn, IdenticalForAnyThreadCount) {
   for (const char* by : {"environment", "run", "sensor"}) {
-    ASSERT_EQ(run_cli(std::string("learn --quiet --jobs 1 --by ") + by + " '" + out().string() + "'").status, 0);
+    ASSERT_EQ(
+        run_cli(std::string("learn --quiet --jobs 1 --by ") + by + " '" + out().string() + "'")
+            .status,
+        0);
     const std::string csv = slurp(out() / "learned.csv");
     const std::string md = slurp(out() / "learned.md");
-    ASSERT_EQ(run_cli(std::string("learn --quiet --jobs 2 --by ") + by + " '" + out().string() + "'").status, 0);
+    ASSERT_EQ(
+        run_cli(std::string("learn --quiet --jobs 2 --by ") + by + " '" + out().string() + "'")
+            .status,
+        0);
     EXPECT_EQ(slurp(out() / "learned.csv"), csv) << by;
     EXPECT_EQ(slurp(out() / "learned.md"), md) << by;
   }
@@ -128,7 +137,8 @@ TEST_F(CliLearn, HeldOutSectionInSummaryAndAnalyze) {
 TEST_F(CliLearn, BadInput) {
   const auto by = run_cli("learn --by planet '" + out().string() + "'");
   EXPECT_EQ(by.status, 2);
-  EXPECT_NE(by.output.find("--by: expected environment, run or sensor, got 'planet'"), std::string::npos)
+  EXPECT_NE(by.output.find("--by: expected environment, run or sensor, got 'planet'"),
+            std::string::npos)
       << by.output;
   const auto rule = run_cli("learn --rule fixed:-3 '" + out().string() + "'");
   EXPECT_EQ(rule.status, 2);
@@ -138,7 +148,8 @@ TEST_F(CliLearn, BadInput) {
   EXPECT_NE(test.output.find("--test"), std::string::npos) << test.output;
   const auto score = run_cli("learn --score mean_grid '" + out().string() + "'");
   EXPECT_EQ(score.status, 2);
-  EXPECT_NE(score.output.find("not a conflict score of this folder"), std::string::npos) << score.output;
+  EXPECT_NE(score.output.find("not a conflict score of this folder"), std::string::npos)
+      << score.output;
   const auto not_results = run_cli("learn '" + folder_->path().string() + "'");
   EXPECT_EQ(not_results.status, 2);
   EXPECT_NE(not_results.output.find("manifest.json"), std::string::npos) << not_results.output;

@@ -200,7 +200,8 @@ TEST(LearnThreshold, SmallestBalancedErrorTiesToTheSmallest) {
   EXPECT_FALSE(choose_threshold(std::vector<double>{}, std::vector<double>{1}));
   EXPECT_FALSE(choose_threshold(std::vector<double>{1}, std::vector<double>{}));
   EXPECT_FALSE(choose_threshold(std::vector<double>{nan}, std::vector<double>{nan}));
-  const eval::ErrorRates r = threshold_rates(std::vector<double>{0, 1, 2}, std::vector<double>{1, 3}, 1.0);
+  const eval::ErrorRates r =
+      threshold_rates(std::vector<double>{0, 1, 2}, std::vector<double>{1, 3}, 1.0);
   EXPECT_DOUBLE_EQ(*r.false_positive, 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(*r.false_negative, 0.5);
 }
@@ -251,7 +252,7 @@ TEST(Learn, BoundedEstimationIsOriented) {
   }
   const LearnedSummary& s = summary(l, 1, EvalTest::kEstimation);
   EXPECT_NEAR(*s.in_sample_best, 1.0, 1e-12);  // |−1|
-  EXPECT_NEAR(*s.pooled, 1.0, 1e-12);  // −score, oriented: +Error/100
+  EXPECT_NEAR(*s.pooled, 1.0, 1e-12);          // −score, oriented: +Error/100
   EXPECT_NEAR(*s.optimism, 0.0, 1e-12);
   EXPECT_EQ(s.modal_count, 3U);
   EXPECT_EQ(s.rank, 1U);  // held-out 1: the best of the three
@@ -293,11 +294,13 @@ TEST(Learn, ClassificationPointThresholdAndRatesByHand) {
   EXPECT_NEAR(*s.in_sample_best, 18.0, 1e-9);
   EXPECT_NEAR(*s.optimism, 18.0 - 100.0 / 82.0, 1e-9);
   // Ranked by balanced error: c (1/6) first; a and b (1/2 each: their
-  // scores fall with Error in C, or everywhere) tie, then FLD means tie (18),
-  // then the name.
+  // scores fall with Error in C, or everywhere) tie, broken by the pooled
+  // FLD: b's −Error/100 is 18 pooled too, a1 pooled (normal 1, 2, 1, 2, 5, 4;
+  // degraded 4, 5, 4, 5, 2, 1) much less.
   EXPECT_EQ(s.rank, 1U);
-  EXPECT_EQ(summary(l, 0, EvalTest::kClassification).rank, 2U);
-  EXPECT_EQ(summary(l, 1, EvalTest::kClassification).rank, 3U);
+  EXPECT_NEAR(*summary(l, 1, EvalTest::kClassification).pooled, 18.0, 1e-9);
+  EXPECT_EQ(summary(l, 1, EvalTest::kClassification).rank, 2U);
+  EXPECT_EQ(summary(l, 0, EvalTest::kClassification).rank, 3U);
 }
 
 TEST(Learn, IsolationChoosesTheSmallestTrainingDelta2) {
@@ -368,7 +371,8 @@ TEST(Learn, IdenticalForAnyThreadCount) {
   t.allocate();
   for (std::size_t s = 0; s < t.samples.size(); ++s) {
     for (std::size_t p = 0; p < t.point_count(); ++p) {
-      for (std::size_t k = 0; k < 2; ++k) t.score(s, p, k) = *t.samples[s].error / 100.0 + noise(rng);
+      for (std::size_t k = 0; k < 2; ++k)
+        t.score(s, p, k) = *t.samples[s].error / 100.0 + noise(rng);
       t.delta2(s, p) = 10.0 + noise(rng);
     }
   }

@@ -61,8 +61,8 @@ std::optional<double> parse_rule(const std::string& text, const nlohmann::json& 
     }
     if (!num.empty() && used == num.size() && std::isfinite(v) && v >= 0.0) return v;
   }
-  throw ConfigError("--rule: expected 'best', 'kmeans' or 'fixed:VALUE' (VALUE >= 0), got '" + text +
-                    "'");
+  throw ConfigError("--rule: expected 'best', 'kmeans' or 'fixed:VALUE' (VALUE >= 0), got '" +
+                    text + "'");
 }
 
 void learn_folder(const LearnArgs& args) {
@@ -75,7 +75,8 @@ void learn_folder(const LearnArgs& args) {
     options.tests.clear();
     for (const std::string& name : args.tests) {
       std::optional<EvalTest> test;
-      for (const EvalTest t : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
+      for (const EvalTest t :
+           {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
         if (name == to_string(t)) test = t;
       }
       if (!test) {
@@ -126,8 +127,9 @@ void add_learn_command(CLI::App& app) {
       "Choose each indicator's point on some environments and test it on another (learned.*)");
   auto args = std::make_shared<LearnArgs>();
   cmd->add_option("dir", args->dir, "A result folder written by `dsconflict run`")->required();
-  cmd->add_option("--by", args->by,
-                  "Fold column: leave one environment, run or sensor set out (default: environment)");
+  cmd->add_option(
+      "--by", args->by,
+      "Fold column: leave one environment, run or sensor set out (default: environment)");
   cmd->add_option("--test", args->tests,
                   "Test(s) to learn for: estimation, classification, isolation (default: all)");
   cmd->add_option("--rule", args->rule,

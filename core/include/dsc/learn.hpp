@@ -74,8 +74,7 @@ struct Fold {
 
 // The rates of "score > threshold means degraded" (a NaN score is never > t).
 [[nodiscard]] eval::ErrorRates threshold_rates(std::span<const double> normal,
-                                               std::span<const double> degraded,
-                                               double threshold);
+                                               std::span<const double> degraded, double threshold);
 
 // One fold × indicator × aggregation × test: the choice on the training
 // samples and what it achieves on the held-out ones.
@@ -133,10 +132,10 @@ struct LearnedSummary {
   std::optional<std::size_t> modal_point;
   std::size_t modal_count = 0;
   std::size_t distinct_points = 0;
-  // 1 = best held out among the indicators, 0: no held-out value. Estimation
-  // and isolation: by test_mean (largest r, smallest Δ²); classification:
-  // by the pooled balanced error (smallest; ties: larger test_mean). Ties
-  // after that: by indicator name.
+  // 1 = best held out among the indicators, 0: no pooled value. Estimation
+  // and isolation: by the pooled value (largest r — oriented for bounded
+  // indicators —, smallest Δ²); classification: by the pooled balanced
+  // error (smallest), ties by the larger pooled FLD. Then by name.
   std::size_t rank = 0;
 };
 

@@ -23,9 +23,7 @@ inline std::string csv_field(const std::string& s) {
 }
 
 // Shortest round-trip text of a value, empty when undefined.
-inline std::string opt(const std::optional<double>& v) {
-  return v ? fmt::format("{}", *v) : "";
-}
+inline std::string opt(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
 
 // A statistic as the paper's tables print it (format_statistic()).
 inline std::string shown(const std::optional<double>& v, EvalTest test) {

@@ -78,9 +78,9 @@ std::vector<Fold> make_folds(const SampleTable& table, FoldBy by,
                     "' has a truth map): learning needs the truth to judge the choices");
   }
   if (values.size() < 2) {
-    throw ConfigError(std::string("--by ") + std::string(to_string(by)) + ": the folder has a single " +
-                      fold_noun(by) + " with truth ('" + values.front() +
-                      "'); leave-one-out needs at least two");
+    throw ConfigError(std::string("--by ") + std::string(to_string(by)) +
+                      ": the folder has a single " + fold_noun(by) + " with truth ('" +
+                      values.front() + "'); leave-one-out needs at least two");
   }
   std::vector<Fold> folds(values.size());
   for (std::size_t f = 0; f < folds.size(); ++f) folds[f].held_out = values[f];
@@ -104,7 +104,8 @@ eval::ErrorRates threshold_rates(std::span<const double> normal, std::span<const
                                  double threshold) {
   eval::ErrorRates r;
   if (!normal.empty()) {
-    const auto fp = std::count_if(normal.begin(), normal.end(), [&](double v) { return v > threshold; });
+    const auto fp =
+        std::count_if(normal.begin(), normal.end(), [&](double v) { return v > threshold; });
     r.false_positive = static_cast<double>(fp) / static_cast<double>(normal.size());
   }
   if (!degraded.empty()) {
@@ -343,29 +344,30 @@ Learning learn(const SampleTable& table, const LearnOptions& options) {
         for (std::size_t f = 0; f < n_folds; ++f) {
           mine.push_back(&l.choices[((f * n_scores + kk) * n_ind + i) * n_tests + test]);
         }
-        l.summary.push_back(
-            summarize_folds(table, l, mine, i, l.scores[kk], options.tests[test]));
+        l.summary.push_back(summarize_folds(table, l, mine, i, l.scores[kk], options.tests[test]));
       }
       // Rank (learn.hpp: LearnedSummary::rank).
       const EvalTest which = options.tests[test];
       std::vector<LearnedSummary*> ranked;
       for (std::size_t j = first; j < l.summary.size(); ++j) {
         const LearnedSummary& x = l.summary[j];
-        if (which == EvalTest::kClassification ? x.balanced_error.has_value() : x.test_mean.has_value()) {
+        if (which == EvalTest::kClassification ? x.balanced_error.has_value()
+                                               : x.pooled.has_value()) {
           ranked.push_back(&l.summary[j]);
         }
       }
-      const auto mean_key = [&](const LearnedSummary* x) {
-        return x->test_mean ? best_key(*x->test_mean, which, false)
-                            : -std::numeric_limits<double>::infinity();
+      const auto pooled_key = [&](const LearnedSummary* x) {
+        return x->pooled ? best_key(*x->pooled, which, false)
+                         : -std::numeric_limits<double>::infinity();
       };
-      std::stable_sort(ranked.begin(), ranked.end(), [&](const LearnedSummary* a, const LearnedSummary* b) {
-        if (which == EvalTest::kClassification && *a->balanced_error != *b->balanced_error) {
-          return *a->balanced_error < *b->balanced_error;
-        }
-        if (mean_key(a) != mean_key(b)) return mean_key(a) > mean_key(b);
-        return table.indicators[a->indicator].name < table.indicators[b->indicator].name;
-      });
+      std::stable_sort(
+          ranked.begin(), ranked.end(), [&](const LearnedSummary* a, const LearnedSummary* b) {
+            if (which == EvalTest::kClassification && *a->balanced_error != *b->balanced_error) {
+              return *a->balanced_error < *b->balanced_error;
+            }
+            if (pooled_key(a) != pooled_key(b)) return pooled_key(a) > pooled_key(b);
+            return table.indicators[a->indicator].name < table.indicators[b->indicator].name;
+          });
       for (std::size_t r = 0; r < ranked.size(); ++r) ranked[r]->rank = r + 1;
     }
   }

@@ -24,11 +24,12 @@ using detail::percent;
 using detail::shown;
 
 const LearnedChoice& choice_of(const SampleTable& t, const Learning& l, std::size_t fold,
-                               std::size_t score_slot, std::size_t indicator, std::size_t test_slot) {
+                               std::size_t score_slot, std::size_t indicator,
+                               std::size_t test_slot) {
   const std::size_t n_tests = l.options.tests.size();
-  return l.choices[((fold * l.scores.size() + score_slot) * t.indicators.size() + indicator) *
-                       n_tests +
-                   test_slot];
+  return l
+      .choices[((fold * l.scores.size() + score_slot) * t.indicators.size() + indicator) * n_tests +
+               test_slot];
 }
 
 const LearnedSummary* summary_of(const Learning& l, std::size_t k, std::size_t indicator,
@@ -131,20 +132,21 @@ std::string test_section(const SampleTable& t, const Learning& l, std::size_t sc
   const char* name = statistic_name(test);
   std::string s = fmt::format("{} {} — held-out {} at {}\n\n", std::string(heading, '#'),
                               to_string(test), name, criterion(test));
-  s += fmt::format("| rank | indicator | held-out {} (mean over folds) | σ | min – max | folds | "
-                   "pooled held-out {} |",
-                   name, name);
+  s += fmt::format(
+      "| rank | indicator | held-out {} (mean over folds) | σ | min – max | folds | "
+      "pooled held-out {} |",
+      name, name);
   if (rates) s += " fp | fn | balanced error |";
-  s += fmt::format(" in-sample Best | Best point | optimism | same point | chosen without each {} |\n",
-                   to_string(l.options.by));
+  s += fmt::format(
+      " in-sample Best | Best point | optimism | same point | chosen without each {} |\n",
+      to_string(l.options.by));
   s += rates ? "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
              : "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LearnedSummary* ls : ranked(l, k, test)) {
-    s += fmt::format("| {} | {} | {} | {} | {} | {}/{} | {} |",
-                     ls->rank == 0 ? "—" : std::to_string(ls->rank),
-                     t.indicators[ls->indicator].name, shown(ls->test_mean, test),
-                     shown(ls->test_sd, test), spread(*ls), ls->defined, ls->folds,
-                     shown(ls->pooled, test));
+    s += fmt::format(
+        "| {} | {} | {} | {} | {} | {}/{} | {} |", ls->rank == 0 ? "—" : std::to_string(ls->rank),
+        t.indicators[ls->indicator].name, shown(ls->test_mean, test), shown(ls->test_sd, test),
+        spread(*ls), ls->defined, ls->folds, shown(ls->pooled, test));
     if (rates) {
       s += fmt::format(" {} | {} | {} |", percent(ls->fp_rate), percent(ls->fn_rate),
                        percent(ls->balanced_error));
@@ -156,9 +158,7 @@ std::string test_section(const SampleTable& t, const Learning& l, std::size_t sc
   return s + "\n";
 }
 
-std::string by_phrase(FoldBy by) {
-  return "leave one " + std::string(to_string(by)) + " out";
-}
+std::string by_phrase(FoldBy by) { return "leave one " + std::string(to_string(by)) + " out"; }
 
 std::string stability_table(const SampleTable& t, const Learning& l, std::size_t score_slot) {
   const std::size_t k = l.scores[score_slot];
@@ -265,28 +265,30 @@ std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size
     ++ranked_n;
     if (x.rank == 1) best = &x;
   }
-  std::string s = fmt::format("**Gambino at 2.0, chosen honestly ({}).** ", by_phrase(l.options.by));
+  std::string s =
+      fmt::format("**Gambino at 2.0, chosen honestly ({}).** ", by_phrase(l.options.by));
   if (two) {
     const PointStats* in = nullptr;
     for (const PointStats& p : l.in_sample.points) {
       if (p.score == k && p.point == t.offset(gi) + *two) in = &p;
     }
     if (in != nullptr) {
-      s += fmt::format("In-sample, threshold 2.0 has FLD {} and, with the paper's rule score > 0, "
-                       "false positives {} and false negatives {} (paper 0 % and 7 %). ",
-                       shown(in->fld, EvalTest::kClassification), percent(in->fp_rate),
-                       percent(in->fn_rate));
+      s += fmt::format(
+          "In-sample, threshold 2.0 has FLD {} and, with the paper's rule score > 0, "
+          "false positives {} and false negatives {} (paper 0 % and 7 %). ",
+          shown(in->fld, EvalTest::kClassification), percent(in->fp_rate), percent(in->fn_rate));
     }
   }
-  s += fmt::format("Chosen on the training samples alone, the point was {}{}; held out, with the "
-                   "score thresholds learned beside it, it had false positives {} and false "
-                   "negatives {} (balanced error {}; pooled FLD {}): rank {} of {}. ",
-                   picks,
-                   two ? fmt::format(" — threshold 2.0 in {} of {} folds", at_two, l.folds.size())
-                       : std::string(),
-                   percent(gs->fp_rate), percent(gs->fn_rate), percent(gs->balanced_error),
-                   shown(gs->pooled, EvalTest::kClassification),
-                   gs->rank == 0 ? "—" : std::to_string(gs->rank), ranked_n);
+  s += fmt::format(
+      "Chosen on the training samples alone, the point was {}{}; held out, with the "
+      "score thresholds learned beside it, it had false positives {} and false "
+      "negatives {} (balanced error {}; pooled FLD {}): rank {} of {}. ",
+      picks,
+      two ? fmt::format(" — threshold 2.0 in {} of {} folds", at_two, l.folds.size())
+          : std::string(),
+      percent(gs->fp_rate), percent(gs->fn_rate), percent(gs->balanced_error),
+      shown(gs->pooled, EvalTest::kClassification), gs->rank == 0 ? "—" : std::to_string(gs->rank),
+      ranked_n);
   const bool all_two = two && at_two == l.folds.size();
   if (gs->rank == 1 && all_two) {
     s += "So Gambino at 2.0 is still the best when chosen honestly.";
@@ -307,7 +309,8 @@ std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size
 }  // namespace
 
 std::string format_learning(const SampleTable& t, const Learning& l) {
-  std::string s = fmt::format("# {}: thresholds chosen on some samples, tested on others\n\n", t.name);
+  std::string s =
+      fmt::format("# {}: thresholds chosen on some samples, tested on others\n\n", t.name);
   s += fmt::format(
       "Folds: {} ({} folds). In each fold, every indicator's parameter point is chosen on the "
       "training samples by the test's criterion and applied unchanged to the held-out samples; "
@@ -316,9 +319,9 @@ std::string format_learning(const SampleTable& t, const Learning& l) {
       "held-out sample together, each scored at the point chosen without it — the figure "
       "comparable with the in-sample Best, which pools every sample too (a single fold's FLD "
       "lacks the spread between environments and runs high). *Optimism* = in-sample Best − "
-      "pooled (for Δ²: pooled − Best): how much the in-sample figure flatters. Classification is "
-      "ranked by the pooled balanced error of the learned thresholds, the other tests by the mean "
-      "over folds. *Same point*: the folds that chose the most frequent point. {}\n\n",
+      "pooled (for Δ²: pooled − Best): how much the in-sample figure flatters. Ranked by the "
+      "pooled figure; classification by the pooled balanced error of the learned thresholds "
+      "(ties: pooled FLD). *Same point*: the folds that chose the most frequent point. {}\n\n",
       by_phrase(l.options.by), l.folds.size(), detail::rule_line(t, l.in_sample));
   s += fold_table(l);
   for (std::size_t kk = 0; kk < l.scores.size(); ++kk) {
