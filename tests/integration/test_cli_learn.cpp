@@ -122,16 +122,21 @@ TEST_F(CliLearn, RulesAndTests) {
   EXPECT_NE(slurp(out() / "learned.md").find("Error ≥ 300 (fixed threshold)"), std::string::npos);
 }
 
-// The run's summary.md carries the held-out classification table; analyze
-// writes it the same way, and another rule changes it.
+// The run's summary.md and report.html carry the held-out classification;
+// analyze writes them the same way.
 TEST_F(CliLearn, HeldOutSectionInSummaryAndAnalyze) {
   const std::string summary = slurp(out() / "summary.md");
   EXPECT_NE(summary.find("## Held-out classification (leave one environment out)"),
             std::string::npos);
   EXPECT_LT(summary.find("Table 4(a)"), summary.find("## Held-out classification"));
   EXPECT_LT(summary.find("## Held-out classification"), summary.find("## Runs"));
+  const std::string report = slurp(out() / "report.html");
+  EXPECT_NE(report.find("<h2 id=held-out>Held-out classification (leave one environment out)</h2>"),
+            std::string::npos);
+  EXPECT_NE(report.find("threshold 2.0 in "), std::string::npos);  // the Gambino paragraph
   ASSERT_EQ(run_cli("analyze --quiet '" + out().string() + "'").status, 0);
   EXPECT_EQ(slurp(out() / "summary.md"), summary);
+  EXPECT_EQ(slurp(out() / "report.html"), report);
 }
 
 TEST_F(CliLearn, BadInput) {

@@ -163,6 +163,20 @@ void write_learning(const std::filesystem::path& dir, const SampleTable& table,
 // by held-out mean, and the stability table.
 [[nodiscard]] std::string format_learning(const SampleTable& table, const Learning& learning);
 
+// The held-out classification of an analysis: leave one environment out,
+// classification only, the analysis' rule and aggregations; nullopt when
+// fewer than two environments have samples with an Error. What summary.md,
+// the run's output and report.html show.
+[[nodiscard]] std::optional<Learning> held_out_classification(const SampleTable& table,
+                                                              const Analysis& analysis);
+
+// One paragraph (plain text): Gambino's in-sample figures at threshold 2.0,
+// the points chosen without each fold, its held-out rates and rank, and
+// whether Gambino at 2.0 is still best when chosen honestly. Empty without a
+// gambino indicator or a classification test in `learning`.
+[[nodiscard]] std::string gambino_held_out_text(const SampleTable& table, const Learning& learning,
+                                                std::size_t score_slot);
+
 // The held-out classification section of summary.md and of the run's output
 // (leave one environment out, the analysis' rule): empty when the table has
 // fewer than two environments with an Error. One table per analysed

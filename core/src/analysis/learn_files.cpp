@@ -10,7 +10,6 @@
 
 #include "dsc/error.hpp"
 #include "dsc/learn.hpp"
-#include "format_util.hpp"
 
 namespace fs = std::filesystem;
 
@@ -18,10 +17,28 @@ namespace dsc {
 
 namespace {
 
-using detail::csv_field;
-using detail::opt;
-using detail::percent;
-using detail::shown;
+// A CSV field, quoted when it holds a comma, quote or line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// Shortest round-trip text of a value, empty when undefined.
+std::string opt(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
+
+// A rate in whole percent, "—" when undefined.
+std::string percent(const std::optional<double>& v) {
+  return v ? fmt::format("{:.0f} %", 100.0 * *v) : "—";
+}
+
+std::string shown(const std::optional<double>& v, EvalTest test) {
+  return format_statistic(v, test);
+}
 
 const LearnedChoice& choice_of(const SampleTable& t, const Learning& l, std::size_t fold,
                                std::size_t score_slot, std::size_t indicator,
@@ -233,10 +250,11 @@ std::optional<std::size_t> point_with(const TableIndicator& ind, double v) {
   return std::nullopt;
 }
 
-// The paragraph on Gambino at threshold 2.0 under honest choice
-// (classification, aggregation slot `score_slot`); empty without a gambino.
-std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size_t score_slot,
-                              std::size_t test_slot) {
+// The text on Gambino at threshold 2.0 under honest choice (classification
+// at test slot `test_slot`, aggregation slot `score_slot`); empty without a
+// gambino.
+std::string gambino_text(const SampleTable& t, const Learning& l, std::size_t score_slot,
+                         std::size_t test_slot) {
   const std::size_t k = l.scores[score_slot];
   std::size_t gi = t.indicators.size();
   for (std::size_t i = 0; i < t.indicators.size(); ++i) {
@@ -306,7 +324,37 @@ std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size
   return s;
 }
 
+std::string gambino_paragraph(const SampleTable& t, const Learning& l, std::size_t score_slot,
+                              std::size_t test_slot) {
+  const std::string text = gambino_text(t, l, score_slot, test_slot);
+  if (text.empty()) return "";
+  return fmt::format("**Gambino at 2.0, chosen honestly ({}).** {}", by_phrase(l.options.by), text);
+}
+
 }  // namespace
+
+std::string gambino_held_out_text(const SampleTable& table, const Learning& learning,
+                                  std::size_t score_slot) {
+  const auto& tests = learning.options.tests;
+  const auto it = std::find(tests.begin(), tests.end(), EvalTest::kClassification);
+  if (it == tests.end() || score_slot >= learning.scores.size()) return "";
+  return gambino_text(table, learning, score_slot, static_cast<std::size_t>(it - tests.begin()));
+}
+
+std::optional<Learning> held_out_classification(const SampleTable& t, const Analysis& a) {
+  std::vector<std::string> envs;
+  for (const TableSample& smp : t.samples) {
+    const std::string& e = t.runs[smp.run].entry;
+    if (smp.error && std::find(envs.begin(), envs.end(), e) == envs.end()) envs.push_back(e);
+  }
+  if (envs.size() < 2) return std::nullopt;
+  LearnOptions o;
+  o.by = FoldBy::kEnvironment;
+  o.tests = {EvalTest::kClassification};
+  o.error_threshold = a.options.error_threshold;
+  o.score = a.options.score;
+  return learn(t, o);
+}
 
 std::string format_learning(const SampleTable& t, const Learning& l) {
   std::string s =
@@ -322,7 +370,7 @@ std::string format_learning(const SampleTable& t, const Learning& l) {
       "pooled (for Δ²: pooled − Best): how much the in-sample figure flatters. Ranked by the "
       "pooled figure; classification by the pooled balanced error of the learned thresholds "
       "(ties: pooled FLD). *Same point*: the folds that chose the most frequent point. {}\n\n",
-      by_phrase(l.options.by), l.folds.size(), detail::rule_line(t, l.in_sample));
+      by_phrase(l.options.by), l.folds.size(), rule_description(t, l.in_sample));
   s += fold_table(l);
   for (std::size_t kk = 0; kk < l.scores.size(); ++kk) {
     s += fmt::format("\n## Conflict score `{}`\n\n", to_string(t.scores[l.scores[kk]]));
@@ -345,18 +393,11 @@ void write_learning(const fs::path& dir, const SampleTable& t, const Learning& l
 }
 
 std::string format_held_out_section(const SampleTable& t, const Analysis& a) {
+  const std::optional<Learning> held = held_out_classification(t, a);
+  if (!held) return "";
+  const Learning& l = *held;
   std::vector<std::string> envs;
-  for (const TableSample& smp : t.samples) {
-    const std::string& e = t.runs[smp.run].entry;
-    if (smp.error && std::find(envs.begin(), envs.end(), e) == envs.end()) envs.push_back(e);
-  }
-  if (envs.size() < 2) return "";
-  LearnOptions o;
-  o.by = FoldBy::kEnvironment;
-  o.tests = {EvalTest::kClassification};
-  o.error_threshold = a.options.error_threshold;
-  o.score = a.options.score;
-  const Learning l = learn(t, o);
+  for (const Fold& f : l.folds) envs.push_back(f.held_out);
   std::string s = fmt::format(
       "## Held-out classification (leave one environment out)\n\n"
       "The in-sample Best above picks each indicator's point on the same samples it reports on. "

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include "dsc/error.hpp"
+#include "dsc/learn.hpp"
 #include "dsc/paper_values.hpp"
 #include "dsc/report/charts.hpp"
 #include "dsc/report/report.hpp"
@@ -81,6 +83,64 @@ std::string test_table_html(const SampleTable& t, const Analysis& a, std::size_t
     }
   }
   return s + "</table>\n";
+}
+
+std::string rate(const std::optional<double>& v) {
+  return v ? fmt::format("{:.0f} %", 100.0 * *v) : "—";
+}
+
+// The held-out classification (learn.hpp, docs/learning.md): per aggregation
+// the indicators ranked by the balanced error of the point and threshold
+// chosen without each environment, and the Gambino paragraph.
+std::string held_out_html(const SampleTable& t, const Learning& l) {
+  std::string envs;
+  for (const Fold& f : l.folds) envs += (envs.empty() ? "" : ", ") + f.held_out;
+  std::string s = fmt::format(
+      "<p>The Best above picks each indicator's point on the samples it reports on. Here the "
+      "point (largest FLD) and a score threshold (smallest training balanced error, score &gt; t "
+      "means degraded) are chosen on every environment but one and applied to the one left out "
+      "({}). fp, fn: over every held-out sample; pooled FLD: every held-out sample at the point "
+      "chosen without it, comparable with the in-sample Best. <code>dsconflict learn</code> "
+      "(docs/learning.md) has the other tests.</p>\n",
+      html_escape(envs));
+  for (std::size_t kk = 0; kk < l.scores.size(); ++kk) {
+    const std::size_t k = l.scores[kk];
+    s += fmt::format("<h3>Conflict score <code>{}</code></h3>\n", to_string(t.scores[k]));
+    s += "<table><tr><th>rank</th><th>indicator</th><th>fp</th><th>fn</th><th>balanced "
+         "error</th><th>pooled held-out FLD</th><th>in-sample Best FLD</th><th>same point</th>"
+         "<th>chosen without each environment</th></tr>\n";
+    std::vector<const LearnedSummary*> rows;
+    for (const LearnedSummary& x : l.summary) {
+      if (x.score == k && x.test == EvalTest::kClassification) rows.push_back(&x);
+    }
+    std::stable_sort(
+        rows.begin(), rows.end(), [](const LearnedSummary* a, const LearnedSummary* b) {
+          return (a->rank == 0 ? SIZE_MAX : a->rank) < (b->rank == 0 ? SIZE_MAX : b->rank);
+        });
+    for (const LearnedSummary* x : rows) {
+      std::string chosen;
+      for (const LearnedChoice& c : l.choices) {
+        if (c.score != k || c.indicator != x->indicator || c.test != EvalTest::kClassification) {
+          continue;
+        }
+        chosen += fmt::format("{}{}: {}", chosen.empty() ? "" : "; ", l.folds[c.fold].held_out,
+                              c.point ? t.indicators[x->indicator].point_label(*c.point) : "—");
+        if (c.threshold) chosen += fmt::format(" (&gt; {:.4g})", *c.threshold);
+      }
+      s += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+          "<td>{}/{}</td><td>{}</td></tr>\n",
+          x->rank == 0 ? "—" : std::to_string(x->rank),
+          html_escape(t.indicators[x->indicator].name), rate(x->fp_rate), rate(x->fn_rate),
+          rate(x->balanced_error), format_statistic(x->pooled, EvalTest::kClassification),
+          format_statistic(x->in_sample_best, EvalTest::kClassification), x->modal_count, x->folds,
+          chosen);
+    }
+    s += "</table>\n";
+    const std::string g = gambino_held_out_text(t, l, kk);
+    if (!g.empty()) s += "<p class=findings>" + html_escape(g) + "</p>\n";
+  }
+  return s;
 }
 
 std::string groups_html(const Analysis& a) {
@@ -289,8 +349,11 @@ std::string report_html(const fs::path& dir, const SampleTable& t, const Analysi
     const std::string name(to_string(t.scores[k]));
     body += fmt::format(" · <a href=\"#tests-{0}\">Tests ({0})</a>", name);
   }
-  body += " · <a href=\"#estimation\">Estimation detail</a> · <a href=\"#runs\">Runs</a> · "
-          "<a href=\"#manifest\">Manifest</a></nav>\n";
+  const std::optional<Learning> held = held_out_classification(t, a);
+  if (held) body += " · <a href=\"#held-out\">Held out</a>";
+  body +=
+      " · <a href=\"#estimation\">Estimation detail</a> · <a href=\"#runs\">Runs</a> · "
+      "<a href=\"#manifest\">Manifest</a></nav>\n";
   body += "<h2 id=groups>Samples by environment and sensor</h2>\n" + groups_html(a);
   for (const std::size_t k : a.scores) {
     const std::string name(to_string(t.scores[k]));
@@ -301,6 +364,10 @@ std::string report_html(const fs::path& dir, const SampleTable& t, const Analysi
       body += "<figure class=test>" + test_figure(make_figure(t, a, k, test)) + "</figure>\n";
       body += test_table_html(t, a, k, test);
     }
+  }
+  if (held) {
+    body += "<h2 id=held-out>Held-out classification (leave one environment out)</h2>\n" +
+            held_out_html(t, *held);
   }
   const std::size_t k0 = a.scores.empty() ? 0 : a.scores.front();
   if (!a.scores.empty()) {
