@@ -400,8 +400,25 @@ TEST(Learn, HeldOutSectionNeedsTwoEnvironments) {
   const std::string md = format_held_out_section(t, a);
   EXPECT_NE(md.find("## Held-out classification (leave one environment out)"), std::string::npos);
   EXPECT_NE(md.find("| 1 | c | 1.27E1 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("chosen honestly"), std::string::npos);  // no gambino
+  // c as a gambino (its points are thresholds 1 and 2): the paragraph, once.
+  // Without C the point was threshold 2 (c1), else threshold 1 (c0).
+  t.indicators[2].plugin = "gambino";
+  const std::string g = format_held_out_section(t, a);
+  const std::string title = "**Gambino at 2.0, chosen honestly (leave one environment out).** ";
+  const auto at = g.find(title);
+  ASSERT_NE(at, std::string::npos) << g;
+  EXPECT_EQ(g.find("Gambino at 2.0, chosen honestly (", at + title.size()), std::string::npos) << g;
+  EXPECT_NE(g.find("threshold 2.0 in 1 of 3 folds"), std::string::npos) << g;
+  EXPECT_NE(g.find("So Gambino is still the best indicator when chosen honestly, but not at 2.0."),
+            std::string::npos)
+      << g;
+  const std::optional<Learning> held = held_out_classification(t, a);
+  ASSERT_TRUE(held);
+  EXPECT_EQ(gambino_held_out_text(t, *held, 0).rfind("In-sample, threshold 2.0 has FLD", 0), 0U);
   for (std::size_t s = 4; s < t.samples.size(); ++s) t.samples[s].error.reset();
   EXPECT_EQ(format_held_out_section(t, analyze(t, AnalysisOptions{})), "");
+  EXPECT_FALSE(held_out_classification(t, analyze(t, AnalysisOptions{})));
 }
 
 }  // namespace

@@ -283,8 +283,7 @@ std::string gambino_text(const SampleTable& t, const Learning& l, std::size_t sc
     ++ranked_n;
     if (x.rank == 1) best = &x;
   }
-  std::string s =
-      fmt::format("**Gambino at 2.0, chosen honestly ({}).** ", by_phrase(l.options.by));
+  std::string s;
   if (two) {
     const PointStats* in = nullptr;
     for (const PointStats& p : l.in_sample.points) {
