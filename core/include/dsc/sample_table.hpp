@@ -129,6 +129,12 @@ class SampleTable {
 [[nodiscard]] SampleTable select_samples(const SampleTable& table,
                                          const std::vector<std::size_t>& keep);
 
+// CSV text shared by every file of a result folder: a field quoted (RFC
+// 4180) when it holds a comma, quote or line break; a value as the shortest
+// text that reads back to the same double, empty when undefined.
+[[nodiscard]] std::string csv_field(const std::string& s);
+[[nodiscard]] std::string csv_value(const std::optional<double>& v);
+
 // samples.csv: one row per run × sample × indicator × point × aggregation,
 // in table order, with the `degraded` flag of each sample (1/0, empty without
 // Error). Doubles are written as the shortest text that reads back to the same

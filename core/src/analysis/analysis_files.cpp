@@ -16,23 +16,6 @@ namespace fs = std::filesystem;
 
 namespace dsc {
 
-namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-// Shortest round-trip text of a value, empty when undefined.
-std::string opt(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
-
-}  // namespace
-
 std::string format_statistic(const std::optional<double>& v, EvalTest test) {
   if (!v) return "—";
   switch (test) {
@@ -314,9 +297,9 @@ void write_analysis(const fs::path& dir, const SampleTable& t, const Analysis& a
       const TableIndicator& ind = t.indicators[i];
       out.print("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(ind.name),
                 csv_field(ind.point_label(p.point - t.offset(i))), to_string(t.scores[p.score]),
-                p.n, opt(p.r), opt(p.p), p.n_eff, p.significant ? 1 : 0,
-                p.significant_bonferroni ? 1 : 0, opt(p.fld), opt(p.fp_rate), opt(p.fn_rate),
-                opt(p.delta2_mean));
+                p.n, csv_value(p.r), csv_value(p.p), p.n_eff, p.significant ? 1 : 0,
+                p.significant_bonferroni ? 1 : 0, csv_value(p.fld), csv_value(p.fp_rate), csv_value(p.fn_rate),
+                csv_value(p.delta2_mean));
     }
   });
   write_file(dir / "summary.csv", [&](fmt::ostream& out) {
@@ -324,7 +307,7 @@ void write_analysis(const fs::path& dir, const SampleTable& t, const Analysis& a
     for (const TestSummary& s : a.summary) {
       const TableIndicator& ind = t.indicators[s.indicator];
       out.print("{},{},{},{},{},{},{},{},{}\n", csv_field(ind.name), to_string(t.scores[s.score]),
-                to_string(s.test), opt(s.mean), opt(s.variance), opt(s.best),
+                to_string(s.test), csv_value(s.mean), csv_value(s.variance), csv_value(s.best),
                 s.best_point ? csv_field(ind.point_label(*s.best_point)) : "", s.n, s.n_points);
     }
   });

@@ -17,20 +17,6 @@ namespace dsc {
 
 namespace {
 
-// A CSV field, quoted when it holds a comma, quote or line break.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-// Shortest round-trip text of a value, empty when undefined.
-std::string opt(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
-
 // A rate in whole percent, "—" when undefined.
 std::string percent(const std::optional<double>& v) {
   return v ? fmt::format("{:.0f} %", 100.0 * *v) : "—";
@@ -234,8 +220,8 @@ std::string learned_csv(const SampleTable& t, const Learning& l) {
                      csv_field(f.held_out), csv_field(t.indicators[c.indicator].name),
                      to_string(t.scores[c.score]), to_string(c.test),
                      c.point ? csv_field(t.indicators[c.indicator].point_label(*c.point)) : "",
-                     opt(c.threshold), opt(c.train_value), opt(c.test_value), opt(c.test_r),
-                     opt(c.test_fld), opt(c.test_delta2), opt(c.test_fp_rate), opt(c.test_fn_rate),
+                     csv_value(c.threshold), csv_value(c.train_value), csv_value(c.test_value), csv_value(c.test_r),
+                     csv_value(c.test_fld), csv_value(c.test_delta2), csv_value(c.test_fp_rate), csv_value(c.test_fn_rate),
                      f.train.size(), f.train_degraded, f.test.size(), f.test_degraded);
   }
   return s;

@@ -70,6 +70,18 @@ std::vector<std::size_t> SampleTable::run_starts() const {
   return starts;
 }
 
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string csv_value(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
+
 SampleTable select_samples(const SampleTable& t, const std::vector<std::size_t>& keep) {
   SampleTable out;
   out.name = t.name;
@@ -102,16 +114,6 @@ namespace {
 constexpr std::string_view kHeader =
     "run,entry,sensors,seed,sample,distance_m,scans,readings,cell_updates,observed_cells,"
     "truth_cells,error,indicator,point,score,conflict_score,suspect_cells,delta2,degraded";
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 // Splits one CSV line into fields (RFC 4180 quotes, no embedded newlines).
 // Returns false on an unterminated quote.
