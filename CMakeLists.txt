@@ -47,3 +47,9 @@ if(DSC_BUILD_TESTS)
 endif()
 
 include(cmake/dsc_package.cmake)
+
+# The example configs, worlds and rigs, so that the install tree alone runs
+# the main job and the tutorial:
+#   dsconflict run <prefix>/share/dsconflict/configs/examples/hallways.yaml
+# (relative paths inside the configs keep working: the layout is the same).
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dsconflict/configs)

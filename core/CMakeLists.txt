@@ -16,6 +16,7 @@ target_include_directories(dsconflict_core PUBLIC
 target_compile_features(dsconflict_core PUBLIC cxx_std_20)
 target_compile_definitions(dsconflict_core PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE DSC_BUILD_PLUGIN_DIR="${DSC_PLUGIN_BUILD_DIR}"
+          DSC_BUILD_TREE_DIR="${PROJECT_BINARY_DIR}"
           DSC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${DSC_PLUGIN_INSTALL_DIR}"
           DSC_INSTALL_PLUGIN_SUBDIR="${DSC_PLUGIN_INSTALL_DIR}"
           DSC_VERSION="${PROJECT_VERSION}")

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
+#include <elf.h>
+
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -11,6 +15,9 @@
 
 #ifndef DSC_BUILD_PLUGIN_DIR
 #define DSC_BUILD_PLUGIN_DIR ""
+#endif
+#ifndef DSC_BUILD_TREE_DIR
+#define DSC_BUILD_TREE_DIR ""
 #endif
 #ifndef DSC_INSTALL_PLUGIN_DIR
 #define DSC_INSTALL_PLUGIN_DIR ""
@@ -46,6 +53,45 @@ std::string canonical_string(const fs::path& p) {
   return ec ? p.string() : c.string();
 }
 
+// Refuses a file that dlopen would map past its end (a truncated or
+// corrupt library: touching such a mapping is SIGBUS, not an error): the ELF
+// header, every program header and each loadable segment's file bytes must
+// lie inside the file.
+void check_elf_file(const fs::path& path) {
+  const Location where{path.string()};
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw PluginError(where, "not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw PluginError(where, "cannot read plugin file: " + ec.message());
+  std::ifstream in(path, std::ios::binary);
+  Elf64_Ehdr eh{};
+  if (!in.read(reinterpret_cast<char*>(&eh), sizeof eh) ||
+      std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) {
+    throw PluginError(where, "not a shared library (no ELF header)");
+  }
+  if (eh.e_ident[EI_CLASS] != ELFCLASS64 || eh.e_phentsize != sizeof(Elf64_Phdr)) {
+    throw PluginError(where, "not a 64-bit ELF shared library");
+  }
+  const auto truncated = [&](const std::string& what) {
+    throw PluginError(where, "truncated or corrupt library (" + what + " past the end of the " +
+                                 std::to_string(size) + "-byte file)");
+  };
+  if (eh.e_phoff > size || eh.e_phnum * sizeof(Elf64_Phdr) > size - eh.e_phoff) {
+    truncated("program headers");
+  }
+  if (eh.e_shnum != 0 && (eh.e_shoff > size || eh.e_shnum * std::uintmax_t{eh.e_shentsize} >
+                                                   size - eh.e_shoff)) {
+    truncated("section headers");
+  }
+  in.seekg(static_cast<std::streamoff>(eh.e_phoff));
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph)) truncated("program header");
+    if (ph.p_type != PT_LOAD && ph.p_type != PT_DYNAMIC) continue;
+    if (ph.p_offset > size || ph.p_filesz > size - ph.p_offset) truncated("a loadable segment");
+  }
+}
+
 bool is_plugin_file_name(const fs::path& p) {
   const std::string name = p.filename().string();
   return name.rfind("dsc_", 0) == 0 && p.extension() == ".so";
@@ -58,6 +104,7 @@ const LoadedPlugin& PluginRegistry::load_file(const fs::path& path) {
   if (auto it = impl_->by_path.find(key); it != impl_->by_path.end()) return it->second;
 
   if (!fs::exists(path)) throw PluginError(Location{path.string()}, "plugin file does not exist");
+  check_elf_file(path);
   boost::dll::shared_library lib;
   std::error_code ec;
   lib.load(fs::path(key), ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
@@ -108,7 +155,11 @@ void PluginRegistry::scan(const std::vector<fs::path>& folders) {
     if (seen) continue;
     searched_.emplace_back(key);
     std::error_code ec;
-    if (!fs::is_directory(folder, ec)) continue;
+    if (!fs::is_directory(folder, ec)) {
+      problems_.push_back({folder, fs::exists(folder, ec) ? "not a folder, skipped"
+                                                          : "folder does not exist, skipped"});
+      continue;
+    }
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(folder, ec)) {
       if (entry.is_regular_file(ec) && is_plugin_file_name(entry.path())) {
@@ -213,11 +264,20 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
       start = end + 1;
     }
   }
-  if (std::string(DSC_BUILD_PLUGIN_DIR).size() > 0) out.emplace_back(DSC_BUILD_PLUGIN_DIR);
+  // Then exactly one tree: the build tree's plugins for a program run from
+  // the build tree, else the install tree the program belongs to
+  // (<exe>/../lib/dsconflict/plugins). Never both: an installed program
+  // would otherwise find every plugin twice.
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) out.push_back(exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR);
-  if (std::string(DSC_INSTALL_PLUGIN_DIR).size() > 0) out.emplace_back(DSC_INSTALL_PLUGIN_DIR);
+  const std::string build_tree = DSC_BUILD_TREE_DIR;
+  if (!build_tree.empty() && !ec && exe.string().rfind(build_tree + "/", 0) == 0) {
+    if (std::string(DSC_BUILD_PLUGIN_DIR).size() > 0) out.emplace_back(DSC_BUILD_PLUGIN_DIR);
+  } else if (!ec) {
+    out.push_back(exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR);
+  } else if (std::string(DSC_INSTALL_PLUGIN_DIR).size() > 0) {
+    out.emplace_back(DSC_INSTALL_PLUGIN_DIR);
+  }
   return out;
 }
 

@@ -5,10 +5,12 @@ foreach(src ${DSC_INTEGRATION_TESTS})
   get_filename_component(name ${src} NAME_WE)
   set(target integration_${name})
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE dsconflict_core GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE dsconflict_core GTest::gtest_main ZLIB::ZLIB)
   target_compile_definitions(${target} PRIVATE
     DSC_CLI="$<TARGET_FILE:dsconflict>"
     DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DSC_PLUGIN_BUILD_DIR="${DSC_PLUGIN_BUILD_DIR}"
+    DSC_CXX="${CMAKE_CXX_COMPILER}"
     DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   dsc_target_flags(${target})
   get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)

@@ -24,6 +24,31 @@ dsconflict=$prefix/bin/dsconflict
 [ -x "$dsconflict" ] || fail "no installed $dsconflict"
 [ -f "$prefix/lib/cmake/dsconflict/dsconflictConfig.cmake" ] || fail "no installed package config"
 
+step "the installed dsconflict searches only its own tree (issue 14)"
+# Run from an unrelated folder: every plugin once, no "shadowed" warning, no
+# build-tree folder searched; the installed examples validate.
+mkdir -p "$work/elsewhere"
+(cd "$work/elsewhere" && env -u DSC_PLUGIN_PATH "$dsconflict" plugins) > "$work/plugins0.txt" 2>&1 ||
+  { cat "$work/plugins0.txt"; fail "installed dsconflict plugins"; }
+if grep -q "shadowed" "$work/plugins0.txt"; then cat "$work/plugins0.txt"; fail "plugins found twice"; fi
+if grep -q "$build" "$work/plugins0.txt"; then cat "$work/plugins0.txt"; fail "searched the build tree"; fi
+grep -q "^13 plugins found in: $prefix/lib/dsconflict/plugins\$" "$work/plugins0.txt" ||
+  { cat "$work/plugins0.txt"; fail "expected exactly the 13 installed plugins"; }
+share=$prefix/share/dsconflict/configs
+[ -f "$share/examples/hallways.yaml" ] || fail "examples not installed to $share"
+[ -f "$share/worlds/narrow.yaml" ] || fail "worlds not installed to $share"
+[ -f "$share/rigs/sick_lms.yaml" ] || fail "rigs not installed to $share"
+(cd "$work/elsewhere" && env -u DSC_PLUGIN_PATH "$dsconflict" validate "$share/examples/hallways.yaml") ||
+  fail "installed hallways.yaml does not validate"
+cat > "$work/all.yaml" <<EOF2
+sensors: [{name: laser, plugin: laser_beam}]
+indicators: all
+runs: [{world: $share/worlds/narrow.yaml}]
+EOF2
+(cd "$work/elsewhere" && env -u DSC_PLUGIN_PATH "$dsconflict" validate "$work/all.yaml") > "$work/all.txt" 2>&1 ||
+  { cat "$work/all.txt"; fail "validate indicators: all"; }
+grep -q ", 11 indicators " "$work/all.txt" || { cat "$work/all.txt"; fail "indicators: all is not the 11 indicators"; }
+
 step "scaffold with the installed dsconflict new-indicator"
 "$dsconflict" new-indicator "$plugin" --dir "$work/$plugin"
 [ -f "$work/$plugin/$plugin.cpp" ] || fail "new-indicator wrote no $plugin.cpp"

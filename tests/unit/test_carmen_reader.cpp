@@ -177,6 +177,56 @@ TEST_F(CarmenTest, RobotLaserPreferredRawLaserPosedByOdometry) {
   EXPECT_EQ(r.skipped_messages(), 2);  // RAWLASER1 (ROBOTLASER1 preferred), early RAWLASER3
 }
 
+// Issue 14 row 3: a log longer than the look-ahead is streamed — memory does
+// not grow with the log, and a run that stops early stops reading. Proof
+// that the reader does not read ahead: a malformed last line is not seen by
+// a reader that stops after 10 scans, and is reported (file:line) by one
+// that reads on.
+TEST_F(CarmenTest, LongLogsAreStreamed) {
+  std::string line = "FLASER 181";
+  for (int i = 0; i < 181; ++i) line += " 2.5";
+  std::string text;
+  const std::size_t n = dsc::kCarmenLookaheadScans + 1000;
+  for (std::size_t i = 0; i < n; ++i) {
+    text += line + " " + std::to_string(0.01 * static_cast<double>(i)) + " 0 0 0 0 0 1 h 1\n";
+  }
+  text += "FLASER 181 1 2 3\n";  // truncated: line n + 1
+  const fs::path p = write("long.log", text);
+  {
+    dsc::CarmenReader r(p);
+    EXPECT_TRUE(r.streamed());
+    ASSERT_EQ(r.devices().size(), 1U);
+    dsc::Scan s;
+    for (int i = 0; i < 10; ++i) {
+      ASSERT_TRUE(r.next(s));
+      EXPECT_EQ(s.source_line, i + 1);
+      EXPECT_NEAR(s.robot.x, 0.01 * i, 1e-12);
+    }
+  }  // stopping early: no error, the rest is never read
+  dsc::CarmenReader r(p);
+  dsc::Scan s;
+  std::size_t got = 0;
+  try {
+    while (r.next(s)) ++got;
+    FAIL() << "the truncated last line was not reported";
+  } catch (const dsc::DataError& e) {
+    EXPECT_EQ(e.where().line, static_cast<int>(n + 1)) << e.what();
+  }
+  EXPECT_EQ(got, n);
+  // A short log is still read whole when opened (errors at open).
+  dsc::CarmenReader small(write("short.log", kTwoFlaser));
+  EXPECT_FALSE(small.streamed());
+}
+
+TEST_F(CarmenTest, AbsurdPosesAndRangesAreErrors) {
+  // Issue 14 row 15: a pose of 1e300 m made the travel infinite.
+  expect_error(write("far.log", "FLASER 3 1.0 2.0 3.0 1e300 0 0 0 0 0 1 h 1\n"), 1, "1e7");
+  expect_error(write("maxr.log",
+                     "ROBOTLASER1 0 -1.0 2.0 1.0 -5 0.01 0 3 1.0 2.0 3.0 0 "
+                     "5 6 0.1 4.9 6 0.1 0 0 0 0 0 7 h 7\n"),
+               1, "maximum_range");
+}
+
 TEST_F(CarmenTest, MalformedInputNamesFileAndLine) {
   const std::string ok = "FLASER 3 1.0 2.0 3.0 0 0 0 0 0 0 1 h 1\n";
   expect_error(write("trunc.log", ok + "FLASER 3 1.0 2.0\n"), 2, "truncated");

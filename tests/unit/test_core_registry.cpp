@@ -279,20 +279,16 @@ TEST(PluginSearchPath, HonoursDscPluginPathInOrder) {
     unsetenv("DSC_PLUGIN_PATH");
   }
   // Order: the extra (config) folders, then $DSC_PLUGIN_PATH (empty parts
-  // skipped), then the build tree's plugins folder, then install folders.
-  ASSERT_GE(p.size(), 6U);
+  // skipped), then the build tree's plugins folder — and nothing else: a
+  // program run from the build tree does not search an install tree (and an
+  // installed one not the build tree), so no plugin is found twice.
+  ASSERT_EQ(p.size(), 6U);
   EXPECT_EQ(p[0], fs::path("/cfg/one"));
   EXPECT_EQ(p[1], fs::path("/cfg/two"));
   EXPECT_EQ(p[2], fs::path("/opt/a"));
   EXPECT_EQ(p[3], fs::path("/opt/b"));
   EXPECT_EQ(p[4], fs::path("/opt/c"));
   EXPECT_EQ(p[5], kPlugins);
-  // The install tree relative to the running executable comes after.
-  bool install = false;
-  for (std::size_t i = 6; i < p.size(); ++i) {
-    install = install || contains(p[i].string(), "dsconflict/plugins");
-  }
-  EXPECT_TRUE(install);
 }
 
 TEST(PluginSearchPath, WithoutTheVariableStartsWithExtraThenTheBuildTree) {

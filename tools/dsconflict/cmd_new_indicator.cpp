@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -22,9 +23,36 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Plugin names become file names (dsc_NAME.so) and C++ identifiers.
+// C++ keywords (and alternative tokens): a name must not be one, so that it
+// is safe as an identifier wherever the scaffold or a user's code uses it.
+constexpr std::array<const char*, 97> kKeywords = {
+    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
+    "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
+    "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
+    "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
+    "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
+    "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+    "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
+    "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+    "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
+    "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
+    "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq", "final", "override",
+    "import", "module", "main"};
+
+std::string pascal_case(const std::string& name);
+
+// Plugin names become file names (dsc_NAME.so) and C++ identifiers: the
+// class is pascal_case(NAME), which must not collide with the scaffold's own
+// names (CellSums) nor be a keyword.
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
+  for (const char* k : kKeywords) {
+    if (name == k) return false;
+  }
+  if (pascal_case(name) == "CellSums" || name.find("__") != std::string::npos ||
+      name.back() == '_') {
+    return false;
+  }
   if (std::islower(static_cast<unsigned char>(name[0])) == 0) return false;
   for (char c : name) {
     const auto u = static_cast<unsigned char>(c);
@@ -99,11 +127,11 @@ class @CLASS@ final : public dsc::Indicator {
   }
 
   void reset(const dsc::IndicatorContext& context) override {
-    cells_.assign(context.geometry.cell_count(), Cell{});
+    cells_.assign(context.geometry.cell_count(), CellSums{});
   }
 
   void observe(std::span<const dsc::CellUpdate> updates) override {
-    Cell* cells = cells_.data();
+    CellSums* cells = cells_.data();
     for (const dsc::CellUpdate& u : updates) {
       if (u.con > min_con_) {
         cells[u.cell].sum += u.con;
@@ -117,19 +145,19 @@ class @CLASS@ final : public dsc::Indicator {
     dsc::threshold_map(
         cells_.size(), point[0],
         [this](std::size_t i) {
-          const Cell& c = cells_[i];
+          const CellSums& c = cells_[i];
           return c.count == 0 ? 0.0 : c.sum / static_cast<double>(c.count);
         },
         out);
   }
 
  private:
-  struct Cell {
+  struct CellSums {
     double sum = 0.0;
     std::uint32_t count = 0;
   };
   double min_con_;
-  std::vector<Cell> cells_;
+  std::vector<CellSums> cells_;
 };
 
 }  // namespace my_plugins
@@ -172,8 +200,9 @@ std::string own_prefix() {
 void run_new_indicator(const std::string& name, const std::string& dir_option, bool force) {
   if (!valid_name(name)) {
     throw Error("invalid plugin name '" + name +
-                "': use lower-case letters, digits and '_', starting with a letter "
-                "(it becomes dsc_<name>.so and the name configs use)");
+                "': use lower-case letters, digits and single '_' (not at the end), starting "
+                "with a letter, not a C++ keyword nor 'cell_sums' (it becomes dsc_<name>.so, "
+                "the class name and the name configs use)");
   }
   const fs::path dir = dir_option.empty() ? fs::path(name) : fs::path(dir_option);
   const fs::path source = dir / (name + ".cpp");

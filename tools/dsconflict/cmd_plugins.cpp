@@ -95,6 +95,12 @@ void print_text(const LoadedPlugin& lp) {
 
 }  // namespace
 
+void print_plugin_warnings() {
+  for (const auto& pr : PluginRegistry::instance().problems()) {
+    fmt::print(stderr, "warning: {}: {}\n", pr.path.string(), pr.reason);
+  }
+}
+
 void add_plugins_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("plugins", "List the plugins found, with their parameters");
   auto json = std::make_shared<bool>(false);
@@ -122,9 +128,7 @@ void add_plugins_command(CLI::App& app) {
     fmt::print("{} plugin{} found in:", plugins.size(), plugins.size() == 1 ? "" : "s");
     for (const auto& s : reg.searched()) fmt::print(" {}", s.string());
     fmt::print("\n");
-    for (const auto& pr : reg.problems()) {
-      fmt::print(stderr, "warning: {}: {}\n", pr.path.string(), pr.reason);
-    }
+    print_plugin_warnings();
   });
 }
 

@@ -4,7 +4,13 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <charconv>
+#include <fstream>
 #include <csignal>
 
 #include <chrono>
@@ -44,12 +50,57 @@ class TempDir {
   fs::path path_;
 };
 
-// Set by SIGINT/SIGTERM; runs poll it and stop, so the temporary result
-// folder is removed before the program exits.
+// Set by SIGINT, SIGTERM, SIGHUP or SIGQUIT; runs poll it and stop, so the
+// temporary result folder is removed before the program exits.
 std::atomic<bool> g_cancel{false};
 extern "C" void on_signal(int /*sig*/) { g_cancel.store(true); }
 
+// What a run (and `analyze`, `learn`) writes into a result folder: nothing
+// else may be in a folder that is replaced.
+constexpr std::array<const char*, 10> kResultEntries = {
+    "config.yaml", "manifest.json", "samples.csv", "points.csv", "summary.csv",
+    "summary.md",  "report.html",   "runs",        "learned.csv", "learned.md"};
+
+// Why `dir` (an existing path) must not be replaced, or "" if it is an
+// earlier dsconflict result folder: a folder holding a manifest.json that is
+// a JSON object with "dsconflict_version", and nothing but kResultEntries.
+std::string not_a_result_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "exists and is not a folder";
+  if (fs::is_empty(dir, ec)) return "";
+  const fs::path manifest = dir / "manifest.json";
+  if (!fs::is_regular_file(manifest, ec)) return "holds no manifest.json file";
+  try {
+    std::ifstream in(manifest);
+    const nlohmann::json m = nlohmann::json::parse(in);
+    if (!m.is_object() || !m.contains("dsconflict_version")) {
+      return "its manifest.json is not a dsconflict manifest (no dsconflict_version)";
+    }
+  } catch (const std::exception&) {
+    return "its manifest.json is not valid JSON";
+  }
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (std::find(kResultEntries.begin(), kResultEntries.end(), name) == kResultEntries.end()) {
+      return "holds '" + name + "', which a run does not write";
+    }
+  }
+  if (ec) return "cannot be listed: " + ec.message();
+  return "";
+}
+
 }  // namespace
+
+std::string jobs_error(const std::string& s) {
+  long long v = -1;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || v < 0 || v > kMaxJobs) {
+    return "expected a number of worker threads from 0 (all cores) to " +
+           std::to_string(kMaxJobs) + ", got '" + (s.size() > 40 ? s.substr(0, 40) + "…" : s) +
+           "'";
+  }
+  return "";
+}
 
 void run_experiment(const RunArgs& args) {
   LoadOptions opts;
@@ -57,6 +108,7 @@ void run_experiment(const RunArgs& args) {
   Config config = load_config(args.config, opts);
   if (!args.out.empty()) config.output.dir = args.out;
   const ResolvedPlugins plugins = resolve_plugins(config, PluginRegistry::instance());
+  print_plugin_warnings();
   const RunInputs inputs = make_run_inputs(config);
   const std::vector<RunJob> jobs = plan_runs(config, inputs);
 
@@ -66,12 +118,14 @@ void run_experiment(const RunArgs& args) {
   if (final_dir.filename().empty()) final_dir = final_dir.parent_path();  // "dir/"
   const Location out_where{final_dir.string()};
   std::error_code ec;
-  const bool exists = fs::exists(final_dir, ec);
-  const bool is_dir = exists && fs::is_directory(final_dir, ec);
-  if (exists && (!is_dir || (!fs::exists(final_dir / "manifest.json", ec) &&
-                             !fs::is_empty(final_dir, ec)))) {
-    throw DataError(out_where, "exists and is not a dsconflict result folder (no manifest.json); "
-                               "refusing to replace it — choose another output folder");
+  if (final_dir == final_dir.root_path()) {
+    throw DataError(out_where, "the output folder cannot be the root folder");
+  }
+  if (fs::exists(fs::symlink_status(final_dir, ec))) {
+    if (const std::string why = not_a_result_folder(final_dir); !why.empty()) {
+      throw DataError(out_where, "is not a dsconflict result folder (" + why +
+                                     "); refusing to replace it — choose another output folder");
+    }
   }
   const fs::path parent = final_dir.parent_path();
   const std::string stem = final_dir.filename().string();
@@ -133,8 +187,7 @@ void run_experiment(const RunArgs& args) {
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  ::sigaction(SIGINT, &sa, nullptr);
-  ::sigaction(SIGTERM, &sa, nullptr);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::sigaction(sig, &sa, nullptr);
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
   if (terminal) fmt::print("\r\x1b[K");
   const WrittenResults written = write_results(tmp, config, plugins, results);
@@ -172,8 +225,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("config", args->config, "Experiment config (YAML)")->required();
   cmd->add_option("--data-dir", args->data_dir, "Folder that ${data_dir} stands for");
   cmd->add_option("--out", args->out, "Result folder (default: output.dir of the config)");
-  cmd->add_option("-j,--jobs", args->jobs, "Worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("-j,--jobs", args->jobs, "Worker threads, 1..65536 (default 0: all cores)")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            return jobs_error(s);
+          },
+          "0..65536", "JOBS"));
   cmd->add_flag("-q,--quiet", args->quiet, "No progress or summary output");
   cmd->callback([args]() { run_experiment(*args); });
 }

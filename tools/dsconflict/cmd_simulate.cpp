@@ -5,6 +5,10 @@
 // written under temporary names and renamed at the end.
 #include <fmt/core.h>
 
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -25,7 +29,7 @@ namespace fs = std::filesystem;
 
 struct SimulateArgs {
   std::string world;
-  std::uint64_t seed = 1;
+  long long seed = 1;  // 0..2^62, as the config's seeds
   std::string out = ".";
   double grid_size = 28.0;
   double resolution = 0.1016;
@@ -37,6 +41,29 @@ struct SimulateArgs {
   double laser_max_range = 80.0;
   bool quiet = false;
 };
+
+// The temporary files being written, for the signal handler: on SIGINT,
+// SIGTERM, SIGHUP or SIGQUIT it removes them (unlink/rmdir are
+// async-signal-safe) and exits with 128 + signal, so nothing is left.
+char g_log_tmp[4096] = {};
+char g_truth_dir[4096] = {};
+char g_truth_files[3][4096] = {};
+
+extern "C" void on_simulate_signal(int sig) {
+  if (g_log_tmp[0] != '\0') ::unlink(g_log_tmp);
+  for (const char* f : g_truth_files) {
+    if (f[0] != '\0') ::unlink(f);
+  }
+  if (g_truth_dir[0] != '\0') ::rmdir(g_truth_dir);
+  static const char msg[] = "dsconflict: interrupted; no files were written\n";
+  (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+  ::_exit(128 + sig);
+}
+
+void remember(char (&slot)[4096], const fs::path& p) {
+  const std::string s = p.string();
+  if (s.size() < sizeof slot) std::memcpy(slot, s.c_str(), s.size() + 1);
+}
 
 void commit(const fs::path& tmp, const fs::path& final_path) {
   std::error_code ec;
@@ -69,11 +96,23 @@ void run_simulate(const SimulateArgs& a) {
   const fs::path tdir = dir / (".truth-" + stem + ".tmp");
   std::size_t scans = 0;
   LabelMap truth;
+  remember(g_log_tmp, log_tmp);
+  remember(g_truth_dir, tdir);
+  {
+    int i = 0;
+    for (const char* ext : {".yaml", ".pgm", ".png"}) {
+      remember(g_truth_files[i++], tdir / (world.name + "-truth" + ext));
+    }
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_simulate_signal;
+  sigemptyset(&sa.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::sigaction(sig, &sa, nullptr);
   try {
     {
       std::ofstream out(log_tmp, std::ios::binary);
       if (!out) throw DataError(Location{log_tmp.string()}, "cannot create file");
-      scans = sim::write_log(world, opt, a.seed, out);
+      scans = sim::write_log(world, opt, static_cast<std::uint64_t>(a.seed), out);
       out.flush();
       if (!out) throw DataError(Location{log_tmp.string()}, "cannot write file");
     }
@@ -107,7 +146,9 @@ void add_simulate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Simulate a run in a world file: dsclog + truth map");
   cmd->add_option("world", args->world, "World file (YAML), e.g. configs/worlds/narrow.yaml")
       ->required();
-  cmd->add_option("--seed", args->seed, "Random seed of the run")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed of the run (0..2^62)")
+      ->capture_default_str()
+      ->check(CLI::Range(0LL, 1LL << 62));
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--grid-size", args->grid_size, "Truth map side (m)")
       ->capture_default_str()
@@ -117,10 +158,12 @@ void add_simulate_command(CLI::App& app) {
       ->check(CLI::Range(0.001, 100.0));
   cmd->add_option("--odometry-translation", args->odom_trans,
                   "Odometry noise: σ of distance as a fraction of distance")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));  // the world's sim.odometry.translation range
   cmd->add_option("--odometry-rotation", args->odom_rot,
                   "Odometry noise: σ of heading change per metre (rad/m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));  // sim.odometry.rotation
   cmd->add_option("--laser-resolution", args->laser_resolution_deg, "Laser beam spacing (deg)")
       ->check(CLI::IsMember({0.25, 0.5, 1.0}))
       ->capture_default_str();

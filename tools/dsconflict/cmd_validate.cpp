@@ -32,6 +32,7 @@ void add_validate_command(CLI::App& app) {
     if (!data_dir->empty()) opts.data_dir = *data_dir;
     const Config config = load_config(*file, opts);
     const ResolvedPlugins plugins = resolve_plugins(config, PluginRegistry::instance());
+    print_plugin_warnings();
     for (const RunConfig& r : config.runs) {
       check_exists(r.path, r.where, r.kind == RunConfig::Kind::kLog ? "log" : "world");
       if (r.truth) check_exists(*r.truth, r.where, "truth map");

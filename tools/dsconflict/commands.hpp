@@ -28,6 +28,15 @@ struct RunArgs {
 };
 void run_experiment(const RunArgs& args);
 
+// The largest --jobs (TBB refuses more threads than this).
+inline constexpr int kMaxJobs = 65536;
+// "" if `s` is a valid --jobs value, else why not.
+std::string jobs_error(const std::string& s);
+
+// Prints the registry's problems (libraries refused, shadowed, missing
+// DSC_PLUGIN_PATH folders) as "warning: PATH: REASON" lines on stderr.
+void print_plugin_warnings();
+
 // Exit status for bad input (config, data, plugin): DESIGN §8.
 inline constexpr int kExitBadInput = 2;
 

@@ -3,6 +3,7 @@
 #include <exception>
 #include <filesystem>
 #include <new>
+#include <string>
 
 #include "commands.hpp"
 #include "dsc/error.hpp"
@@ -20,6 +21,22 @@ int main(int argc, char** argv) {
   dsc::cli::add_analyze_command(app);
   dsc::cli::add_compare_command(app);
   dsc::cli::add_learn_command(app);
+  // An unknown first word is a mistyped command, not "a subcommand is required".
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    const CLI::App& all = app;
+    for (const CLI::App* sub : all.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == word;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "dsconflict: error: unknown command '%s' (commands: %s; see --help)\n",
+                   word.c_str(), names.c_str());
+      return dsc::cli::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,7 +46,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, like every other error.
+    std::fprintf(stderr, "dsconflict: error: %s (see --help)\n", e.what());
     return dsc::cli::kExitBadInput;
   } catch (const dsc::Interrupted&) {
     std::fprintf(stderr, "dsconflict: interrupted; no results were written\n");

@@ -64,10 +64,28 @@ class RiggedSource final : public ScanSource {
   std::vector<Device> devices_;
 };
 
-std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
-  if (!fs::exists(entry.path)) {
-    throw DataError(Location{entry.path.string()}, "log does not exist");
+// Refuses what a log reader must not open: a missing path (reported at the
+// run entry of the config), a FIFO, device or socket (reading would block or
+// never end), and a folder unless it is a udacity log folder.
+void check_log_path(const RunConfig& entry) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(entry.path, ec);
+  if (ec || !fs::exists(st)) {
+    throw DataError(entry.where, "log '" + entry.path.string() + "' does not exist");
   }
+  if (fs::is_directory(st)) {
+    if (fs::exists(entry.path / "measurement.txt", ec)) return;
+    throw DataError(Location{entry.path.string()},
+                    "is a folder, not a log file (a udacity log folder holds measurement.txt)");
+  }
+  if (!fs::is_regular_file(st)) {
+    throw DataError(Location{entry.path.string()},
+                    "is not a regular file (device, FIFO or socket); logs must be files");
+  }
+}
+
+std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
+  check_log_path(entry);
   const std::string format = log_format(entry);
   std::unique_ptr<ScanSource> source;
   if (format == "dsclog") {

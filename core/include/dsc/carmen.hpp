@@ -29,10 +29,19 @@
 // 0.25° (400/401) steps, else 180°/(n − 1). ROBOTLASER/RAWLASER carry start
 // angle and resolution.
 //
-// The whole file is parsed by the constructor (devices() is then complete);
-// malformed input throws dsc::DataError naming file:line:col.
+// Reading is streamed: the constructor reads a look-ahead of at most
+// kCarmenLookaheadScans laser messages or kCarmenLookaheadBytes of text,
+// which defines the devices (and the message family of each laser). A log
+// that fits in the look-ahead is held in memory; a longer one is read line by
+// line as next() is called, so memory does not grow with the log and a run
+// that stops early (max_scans, max_distance_m) stops reading. In a streamed
+// log, a laser first seen after the look-ahead is skipped, and an error
+// after the look-ahead is thrown by next(). Malformed input throws
+// dsc::DataError naming file:line:col; poses beyond ±1e7 m, ROBOTLASER /
+// RAWLASER maximum ranges outside 0..10000 m are malformed.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -62,6 +71,10 @@ struct CarmenOptions {
 // up to ≈38 m). 32 m makes every sentinel a no-echo reading.
 inline constexpr double kCarmenFlaserMaxRange = 32.0;
 
+// The look-ahead of CarmenReader (docs/data.md, Limits).
+inline constexpr std::size_t kCarmenLookaheadScans = 2000;
+inline constexpr std::size_t kCarmenLookaheadBytes = 16u << 20;
+
 class CarmenReader final : public ScanSource {
  public:
   explicit CarmenReader(const std::filesystem::path& path, const CarmenOptions& options = {});
@@ -71,25 +84,41 @@ class CarmenReader final : public ScanSource {
   bool next(Scan& out) override;
   [[nodiscard]] std::string description() const override { return path_.string(); }
 
-  // All scans, in file order (what next() walks through).
-  [[nodiscard]] const std::vector<Scan>& scans() const noexcept { return scans_; }
+  // All scans, in file order (what next() walks through). For a streamed log
+  // this reads the whole log into memory (CarmenPairedSource needs it).
+  [[nodiscard]] const std::vector<Scan>& scans();
   // Back to the first scan.
-  void rewind() noexcept { cursor_ = 0; }
+  void rewind();
+  // True if the log is longer than the look-ahead and is read as it goes.
+  [[nodiscard]] bool streamed() const noexcept { return streaming_; }
   // PARAM lines: name → value (the last one wins).
   [[nodiscard]] const std::map<std::string, std::string>& params() const noexcept {
     return params_;
   }
   // Messages that were read but not used (other lasers' duplicates, RAWLASER
-  // scans before the first ODOM, unknown message types).
+  // scans before the first ODOM, unknown message types); for a streamed log,
+  // those read so far.
   [[nodiscard]] std::int64_t skipped_messages() const noexcept { return skipped_; }
 
+  struct PendingScan;  // internal: one parsed laser message
+
  private:
+  struct Stream;
+  bool accept(PendingScan& p, Scan* out);
+  bool read_next(Stream& st, Scan& out);
+
   std::filesystem::path path_;
+  CarmenOptions options_;
   std::vector<Device> devices_;
-  std::vector<Scan> scans_;
+  std::vector<Scan> scans_;  // the whole log if it fits the look-ahead
   std::map<std::string, std::string> params_;
   std::int64_t skipped_ = 0;
   std::size_t cursor_ = 0;
+  bool streaming_ = false;
+  std::unique_ptr<Stream> stream_;
+  std::array<int, 5> chosen_{};     // message family per laser 1..4 (-1: none)
+  std::array<int, 5> device_of_{};  // device index per laser (-1: none yet)
+  std::array<std::array<double, 3>, 5> configs_{};  // beams, start, increment
 };
 
 // A raw-odometry log paired with a SLAM-corrected log of the same run (e.g.

@@ -19,12 +19,24 @@
 
 namespace dsc {
 
+// Limits of a config (docs/config.md, Limits); each is enforced by
+// load_config with a ConfigError at the offending key.
+inline constexpr long long kMaxRuns = 10000;       // runs after expanding seeds × sensors
+inline constexpr long long kMaxSensors = 64;
+inline constexpr long long kMaxIndicators = 256;
+inline constexpr int kMaxNameLength = 100;
+// Names of the experiment, runs, sensors and indicators are single path
+// components: a letter or digit, then letters, digits, '_', '-', '.'.
+inline constexpr const char* kNamePattern = "[A-Za-z0-9][A-Za-z0-9_.-]*";
+
 // A plugin as a config names it, with its params still as YAML (checked by
 // resolve_plugins against the plugin's schema).
 struct PluginUse {
   std::string name;    // label in outputs (defaults to the plugin name)
   std::string plugin;  // plugin name in the registry
   Location where;
+  Location name_where;    // where the name was given (the entry if defaulted)
+  std::string name_path;  // its key path, e.g. "sensors[1].name"
   std::vector<std::pair<std::string, yaml::Value>> params;
 };
 

@@ -46,6 +46,11 @@ void write_png(const std::filesystem::path& path, const RgbImage& image);
 // Reads any PNG (palette, gray, alpha and 16-bit are converted) as 8-bit RGB;
 // `alpha`, if given, receives one alpha byte per pixel (255 if the file has
 // none). Throws dsc::DataError if it cannot be read or is not a PNG.
+// The most pixels an image read from a file may have (PNG, PGM): the
+// declared size is checked before anything is allocated (docs/data.md,
+// Limits). Equal to the grid's cell limit.
+inline constexpr std::uint64_t kMaxMapPixels = 100'000'000;
+
 [[nodiscard]] RgbImage read_png(const std::filesystem::path& path,
                                 std::vector<std::uint8_t>* alpha = nullptr);
 

@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -19,11 +20,22 @@
 
 namespace dsc::yaml {
 
+// Limits of every YAML file (config, world, rig): docs/config.md, Limits.
+inline constexpr std::uintmax_t kMaxYamlFileBytes = 4u << 20;  // 4 MiB
+inline constexpr int kMaxYamlDepth = 64;                       // nested maps/lists
+
 // Parses a YAML file; a syntax error or a missing file is a ConfigError at
-// the place yaml-cpp reports.
+// the place yaml-cpp reports. Only regular files of at most
+// kMaxYamlFileBytes are read (a folder, FIFO or device is refused by name).
 [[nodiscard]] YAML::Node load_file(const std::filesystem::path& path);
-// Parses YAML text; `name` stands for the file in messages.
+// Parses YAML text; `name` stands for the file in messages. Rejects invalid
+// UTF-8 (file:line:col of the first bad byte) and a key given twice in one
+// map (both places named).
 [[nodiscard]] YAML::Node load_string(const std::string& text, const std::string& name);
+// The contents of a regular file of at most `max_bytes`; `what` names the
+// kind of file in the ConfigError thrown otherwise.
+[[nodiscard]] std::string read_regular_file(const std::filesystem::path& path,
+                                            std::uintmax_t max_bytes, const char* what);
 
 // Location of a node (1-based line and column), or just the file if unknown.
 [[nodiscard]] Location location_of(const YAML::Node& node, const std::string& file);

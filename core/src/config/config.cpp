@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -13,6 +14,30 @@ namespace dsc {
 namespace {
 
 constexpr long long kMaxSamples = 100000;
+
+// A name (experiment, run, sensor, indicator) becomes one path component of
+// the result folder: it must match kNamePattern (docs/config.md, Names).
+bool is_valid_name(const std::string& n) {
+  if (n.empty() || n.size() > static_cast<std::size_t>(kMaxNameLength)) return false;
+  const auto ok_first = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  };
+  if (!ok_first(n.front())) return false;
+  for (char c : n) {
+    if (!ok_first(c) && c != '_' && c != '-' && c != '.') return false;
+  }
+  return true;
+}
+
+std::string check_name(const std::string& n, const yaml::Value* given, const yaml::MapReader& m,
+                       const std::string& what) {
+  if (is_valid_name(n)) return n;
+  const std::string msg = "invalid " + what + " name '" + n + "': a name is one path component " +
+                          "matching " + kNamePattern + " (at most " +
+                          std::to_string(kMaxNameLength) + " characters)";
+  if (given != nullptr) given->fail(msg);
+  m.fail(msg + "; set 'name'");
+}
 
 // Expands ${data_dir} and ${config_dir}, then makes the path absolute relative
 // to the config's folder.
@@ -39,11 +64,16 @@ fs::path resolve_path(const yaml::Value& v, const fs::path& config_dir,
   return p.lexically_normal();
 }
 
-PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_key) {
+PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_key,
+                           const std::string& kind) {
   PluginUse use;
   use.where = m.where();
   use.plugin = m.required("plugin").as_string();
-  use.name = m.get_string(default_name_key, use.plugin);
+  const std::optional<yaml::Value> given = m.optional(default_name_key);
+  use.name = check_name(given ? given->as_string() : use.plugin, given ? &*given : nullptr, m,
+                        kind);
+  use.name_where = given ? given->where() : use.where;
+  use.name_path = given ? given->path : m.value().path;
   if (auto params = m.optional("params")) {
     if (!params->is_null()) {
       yaml::MapReader pm(*params);
@@ -55,11 +85,22 @@ PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_k
   return use;
 }
 
-void check_unique(const std::vector<std::string>& names, const yaml::MapReader& where,
-                  const std::string& what) {
-  std::set<std::string> seen;
-  for (const auto& n : names) {
-    if (!seen.insert(n).second) where.fail("two " + what + " are named '" + n + "'");
+// Names must be unique: the second use is reported at its own place.
+struct NameUse {
+  std::string name;
+  Location where;
+  std::string path;  // key path, e.g. "runs[3].name" or "runs[3]"
+};
+
+void check_unique(const std::vector<NameUse>& names, const std::string& what) {
+  std::map<std::string, const NameUse*> seen;
+  for (const NameUse& n : names) {
+    const auto [it, fresh] = seen.emplace(n.name, &n);
+    if (!fresh) {
+      throw ConfigError(n.where, n.path + ": two " + what + " are named '" + n.name +
+                                     "' (the first is " + it->second->path + " at line " +
+                                     std::to_string(it->second->where.line) + ")");
+    }
   }
 }
 
@@ -75,7 +116,11 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
   yaml::MapReader top(root, fname);
 
   (void)top.get_int("version", 1, 1, 1);
-  c.name = top.get_string("name", c.file.stem().string());
+  {
+    const std::optional<yaml::Value> given = top.optional("name");
+    c.name = check_name(given ? given->as_string() : c.file.stem().string(),
+                        given ? &*given : nullptr, top, "experiment");
+  }
   c.seed = static_cast<std::uint64_t>(top.get_int("seed", 0, 0, (1LL << 62)));
 
   // data_dir: CLI > config > DSC_DATA_DIR.
@@ -90,7 +135,11 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
 
   if (auto pp = top.optional("plugin_paths")) {
     for (const yaml::Value& v : pp->as_sequence()) {
-      c.plugin_paths.push_back(resolve_path(v, dir, c.data_dir));
+      const fs::path p = resolve_path(v, dir, c.data_dir);
+      std::error_code ec;
+      if (!fs::exists(p, ec)) v.fail("plugin folder '" + p.string() + "' does not exist");
+      if (!fs::is_directory(p, ec)) v.fail("'" + p.string() + "' is not a folder (plugin_paths lists folders)");
+      c.plugin_paths.push_back(p);
     }
   }
 
@@ -114,19 +163,22 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
 
   {
     yaml::Value sv = top.required("sensors");
-    std::vector<std::string> names;
+    std::vector<NameUse> names;
     for (const yaml::Value& v : sv.as_sequence()) {
       yaml::MapReader sm(v);
       SensorConfig s;
-      s.model = parse_plugin_use(sm, "name");
+      s.model = parse_plugin_use(sm, "name", "sensor");
       s.device = sm.get_string("device", s.model.name);
       if (auto r = sm.optional("update_rate_hz")) s.update_rate_hz = r->as_double_in(1e-6, 1e6);
       sm.finish();
-      names.push_back(s.model.name);
+      names.push_back({s.model.name, s.model.name_where, s.model.name_path});
       c.sensors.push_back(std::move(s));
     }
     if (c.sensors.empty()) sv.fail("at least one sensor is required");
-    check_unique(names, top, "sensors");
+    if (c.sensors.size() > static_cast<std::size_t>(kMaxSensors)) {
+      sv.fail("more than " + std::to_string(kMaxSensors) + " sensors (docs/config.md, Limits)");
+    }
+    check_unique(names, "sensors");
   }
 
   if (auto iv = top.optional("indicators")) {
@@ -134,21 +186,31 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
       (void)iv->as_choice({"all"});
       c.all_indicators = true;
     } else {
-      std::vector<std::string> names;
+      std::vector<NameUse> names;
       for (const yaml::Value& v : iv->as_sequence()) {
         yaml::MapReader im(v);
-        c.indicators.push_back(parse_plugin_use(im, "name"));
+        c.indicators.push_back(parse_plugin_use(im, "name", "indicator"));
         im.finish();
-        names.push_back(c.indicators.back().name);
+        const PluginUse& u = c.indicators.back();
+        names.push_back({u.name, u.name_where, u.name_path});
       }
-      check_unique(names, top, "indicators");
+      if (c.indicators.size() > static_cast<std::size_t>(kMaxIndicators)) {
+        iv->fail("more than " + std::to_string(kMaxIndicators) +
+                 " indicators (docs/config.md, Limits)");
+      }
+      check_unique(names, "indicators");
     }
   }
 
   {
     yaml::Value rv = top.required("runs");
-    std::vector<std::string> names;
-    for (const yaml::Value& v : rv.as_sequence()) {
+    std::vector<NameUse> names;
+    std::size_t jobs = 0;
+    const std::vector<yaml::Value> run_items = rv.as_sequence();
+    if (run_items.size() > static_cast<std::size_t>(kMaxRuns)) {
+      rv.fail("more than " + std::to_string(kMaxRuns) + " runs (docs/config.md, Limits)");
+    }
+    for (const yaml::Value& v : run_items) {
       yaml::MapReader rm(v);
       RunConfig r;
       r.where = rm.where();
@@ -164,6 +226,10 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
         r.kind = RunConfig::Kind::kWorld;
         r.path = resolve_path(rm.required("world"), dir, c.data_dir);
         if (auto seeds = rm.optional("seeds")) {
+          if (seeds->is_sequence() && seeds->node.size() > static_cast<std::size_t>(kMaxRuns)) {
+            seeds->fail("more than " + std::to_string(kMaxRuns) +
+                        " seeds (docs/config.md, Limits)");
+          }
           for (const yaml::Value& s : seeds->as_sequence()) {
             r.seeds.push_back(static_cast<std::uint64_t>(s.as_int_in(0, (1LL << 62))));
           }
@@ -173,7 +239,12 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
         }
         r.sim = rm.optional("sim");
       }
-      r.name = rm.get_string("name", r.path.stem().string());
+      {
+        const std::optional<yaml::Value> given = rm.optional("name");
+        r.name = check_name(given ? given->as_string() : r.path.stem().string(),
+                            given ? &*given : nullptr, rm, "run");
+        names.push_back({r.name, given ? given->where() : r.where, given ? given->path : rv.path + "[" + std::to_string(c.runs.size()) + "]"});
+      }
       if (auto t = rm.optional("truth")) r.truth = resolve_path(*t, dir, c.data_dir);
       if (auto s = rm.optional("sensors")) {
         for (const yaml::Value& n : s->as_sequence()) {
@@ -188,11 +259,17 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
       if (auto d = rm.optional("max_distance_m")) r.max_distance_m = d->as_double_in(0.0, 1e7);
       if (auto n = rm.optional("max_scans")) r.max_scans = n->as_int_in(1, (1LL << 62));
       rm.finish();
-      names.push_back(r.name);
+      const std::size_t per_seed =
+          r.fuse ? std::size_t{1} : (r.sensors.empty() ? c.sensors.size() : r.sensors.size());
+      jobs += (r.kind == RunConfig::Kind::kWorld ? r.seeds.size() : 1) * per_seed;
+      if (jobs > static_cast<std::size_t>(kMaxRuns)) {
+        v.fail("the config expands to more than " + std::to_string(kMaxRuns) +
+               " runs (entries x seeds x sensors; docs/config.md, Limits)");
+      }
       c.runs.push_back(std::move(r));
     }
     if (c.runs.empty()) rv.fail("at least one run is required");
-    check_unique(names, top, "runs");
+    check_unique(names, "runs");
   }
 
   if (auto s = top.optional("sampling")) {
@@ -393,6 +470,9 @@ ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) 
   if (config.all_indicators) {
     for (const LoadedPlugin* p : registry.plugins()) {
       if (p->info->kind != PluginKind::kIndicator) continue;
+      // `all` is every indicator name once: a shadowed copy found later on
+      // the search path is not another indicator.
+      if (registry.try_find(PluginKind::kIndicator, p->info->name) != p) continue;
       PluginUse use;
       use.name = use.plugin = p->info->name;
       out.indicators.push_back(resolve_plugin_use(use, *p));

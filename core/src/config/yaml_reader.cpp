@@ -1,6 +1,9 @@
 #include "dsc/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <map>
+#include <string_view>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -31,22 +34,120 @@ Location mark_location(const YAML::Mark& m, const std::string& file) {
   return Location{file, m.line + 1, m.column + 1};
 }
 
-}  // namespace
+// The first byte of `text` that is not part of valid UTF-8 (overlong forms,
+// surrogates and code points above U+10FFFF are invalid), or npos.
+std::size_t first_invalid_utf8(std::string_view text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned lo = 0x80;
+    unsigned hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + len > n) return i;
+    if (s[i + 1] < lo || s[i + 1] > hi) return i;
+    for (std::size_t k = 2; k < len; ++k) {
+      if (s[i + k] < 0x80 || s[i + k] > 0xBF) return i;
+    }
+    i += len;
+  }
+  return std::string_view::npos;
+}
 
-YAML::Node load_string(const std::string& text, const std::string& name) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(mark_location(e.mark, name), "invalid YAML: " + e.msg);
+// Rejects a map that has the same key twice (yaml-cpp keeps the first), with
+// both places in the message; recurses into every map and list.
+void check_duplicate_keys(const YAML::Node& node, const std::string& name, int depth) {
+  if (depth > kMaxYamlDepth) {
+    throw ConfigError(location_of(node, name),
+                      "YAML nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  }
+  if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (it->first.IsScalar()) {
+        const auto [at, fresh] = seen.emplace(it->first.Scalar(), it->first.Mark());
+        if (!fresh) {
+          const Location first = mark_location(at->second, name);
+          throw ConfigError(location_of(it->first, name),
+                            "duplicate key '" + it->first.Scalar() + "' (first given at line " +
+                                std::to_string(first.line) + ":" + std::to_string(first.column) +
+                                ")");
+        }
+      }
+      check_duplicate_keys(it->second, name, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (auto it = node.begin(); it != node.end(); ++it) check_duplicate_keys(*it, name, depth + 1);
   }
 }
 
+}  // namespace
+
+YAML::Node load_string(const std::string& text, const std::string& name) {
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
+    const std::string_view before(text.data(), bad);
+    const int line = static_cast<int>(std::count(before.begin(), before.end(), '\n')) + 1;
+    const std::size_t nl = before.rfind('\n');
+    const int col = static_cast<int>(nl == std::string_view::npos ? bad + 1 : bad - nl);
+    throw ConfigError(Location{name, line, col}, "invalid UTF-8 (YAML files must be UTF-8 text)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(mark_location(e.mark, name), "invalid YAML: " + e.msg);
+  }
+  check_duplicate_keys(root, name, 0);
+  return root;
+}
+
+std::string read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                              const char* what) {
+  namespace fs = std::filesystem;
+  const Location where{path.string()};
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw ConfigError(where, "cannot open file: no such file");
+  if (fs::is_directory(st)) throw ConfigError(where, std::string("is a folder, expected a ") + what + " file");
+  if (!fs::is_regular_file(st)) {
+    throw ConfigError(where, std::string("is not a regular file (device, FIFO or socket); expected a ") +
+                                 what + " file");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw ConfigError(where, "cannot open file: " + ec.message());
+  if (size > max_bytes) {
+    throw ConfigError(where, std::string(what) + " file is " + std::to_string(size) +
+                                 " bytes, more than the limit of " + std::to_string(max_bytes) +
+                                 " bytes (docs/config.md, Limits)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(where, "cannot open file");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
 YAML::Node load_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(Location{path.string()}, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_string(buffer.str(), path.string());
+  return load_string(read_regular_file(path, kMaxYamlFileBytes, "YAML"), path.string());
 }
 
 Location location_of(const YAML::Node& node, const std::string& file) {

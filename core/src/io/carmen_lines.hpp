@@ -23,8 +23,16 @@ class LineReader {
  public:
   explicit LineReader(const std::filesystem::path& path) : path_(path.string()) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(st)) {
       throw DataError(Location{path_, 0, 0}, "cannot open: no such file");
+    }
+    if (std::filesystem::is_directory(st)) {
+      throw DataError(Location{path_, 0, 0}, "is a folder, not a log file");
+    }
+    if (!std::filesystem::is_regular_file(st)) {
+      throw DataError(Location{path_, 0, 0},
+                      "is not a regular file (device, FIFO or socket); logs must be files");
     }
     file_ = gzopen(path_.c_str(), "rb");
     if (file_ == nullptr) throw DataError(Location{path_, 0, 0}, "cannot open for reading");

@@ -15,6 +15,7 @@
 
 #include "dsc/error.hpp"
 #include "dsc/image.hpp"
+#include "dsc/yaml_reader.hpp"
 
 namespace dsc {
 
@@ -126,7 +127,31 @@ void write_yaml(const fs::path& yaml_path, const fs::path& image_name, const Gri
 
 }  // namespace
 
+std::uintmax_t regular_file_size(const fs::path& path, const char* what) {
+  const Location where{path.string()};
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw DataError(where, std::string("cannot open ") + what + ": no such file");
+  if (fs::is_directory(st)) throw DataError(where, std::string("is a folder, expected a ") + what);
+  if (!fs::is_regular_file(st)) {
+    throw DataError(where, std::string("is not a regular file (device, FIFO or socket); expected a ") + what);
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw DataError(where, std::string("cannot open ") + what + ": " + ec.message());
+  return size;
+}
+
+void check_map_pixels(const fs::path& path, std::uint64_t width, std::uint64_t height) {
+  if (width * height > kMaxMapPixels) {
+    throw DataError(Location{path.string()},
+                    "image declares " + std::to_string(width) + " x " + std::to_string(height) +
+                        " pixels, more than the limit of " + std::to_string(kMaxMapPixels) +
+                        " (docs/data.md, Limits)");
+  }
+}
+
 GrayImage read_pgm(const fs::path& path) {
+  const std::uintmax_t file_size = regular_file_size(path, "PGM file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(Location{path.string()}, "cannot open PGM file");
   std::string magic;
@@ -138,6 +163,21 @@ GrayImage read_pgm(const fs::path& path) {
   img.height = static_cast<int>(pgm_int(in, path, "height", 1, 1L << 20));
   const long maxval = pgm_int(in, path, "maxval", 1, 65535);
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  // The declared size is checked before anything is allocated: against the
+  // limit, and against the bytes the file has (P5: n or 2n raster bytes;
+  // P2: at least two characters per value).
+  check_map_pixels(path, static_cast<std::uint64_t>(img.width), static_cast<std::uint64_t>(img.height));
+  {
+    const auto pos = static_cast<std::uintmax_t>(std::max<std::streamoff>(in.tellg(), 0));
+    const std::uintmax_t left = file_size > pos ? file_size - pos : 0;
+    const std::uintmax_t need = magic == "P5" ? n * (maxval > 255 ? 2U : 1U) : 2 * n - 1;
+    if (need > left) {
+      throw DataError(Location{path.string()},
+                      "truncated PGM: the header declares " + std::to_string(img.width) + " x " +
+                          std::to_string(img.height) + " pixels (at least " + std::to_string(need) +
+                          " bytes) but only " + std::to_string(left) + " bytes follow it");
+    }
+  }
   img.pixels.resize(n);
   if (magic == "P5") {
     // Exactly one whitespace byte separates maxval from the raster; pgm_token
@@ -176,14 +216,13 @@ void write_pgm(const fs::path& path, const GrayImage& image) {
 }
 
 MapServerMap read_map_server(const fs::path& yaml_path) {
-  YAML::Node root;
-  try {
-    std::ifstream in(yaml_path);
-    if (!in) throw DataError(Location{yaml_path.string()}, "cannot open map YAML file");
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw DataError(Location{yaml_path.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  if (regular_file_size(yaml_path, "map YAML file") > yaml::kMaxYamlFileBytes) {
+    throw DataError(Location{yaml_path.string()}, "map YAML file larger than " +
+                                                       std::to_string(yaml::kMaxYamlFileBytes) +
+                                                       " bytes (docs/data.md, Limits)");
   }
+  // Regular file, UTF-8, no duplicate keys (yaml::load_string's checks).
+  const YAML::Node root = yaml::load_file(yaml_path);
   if (!root.IsMap()) throw DataError(at(yaml_path, root), "map YAML must be a mapping");
   static const std::set<std::string> known = {"image",           "resolution",  "origin", "negate",
                                               "occupied_thresh", "free_thresh", "mode"};
@@ -247,6 +286,7 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
   std::vector<std::uint8_t> alpha;
   const std::string ext = img_path.extension().string();
   if (ext == ".png" || ext == ".PNG") {
+    (void)regular_file_size(img_path, "PNG file");
     const RgbImage rgb = read_png(img_path, &alpha);
     gray.width = rgb.width;
     gray.height = rgb.height;

@@ -169,7 +169,30 @@ void OwnLogWriter::write(const Scan& s) {
 
 // ---- reader ----------------------------------------------------------------
 
-OwnLogReader::OwnLogReader(const std::filesystem::path& path) : path_(path), in_(path) {
+namespace {
+
+// `path` if it is a regular file; a folder, FIFO or device is refused before
+// it is opened (opening a FIFO would block).
+const std::filesystem::path& require_regular_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) {
+    throw DataError(Location{path.string()}, "cannot open log file: no such file");
+  }
+  if (std::filesystem::is_directory(st)) {
+    throw DataError(Location{path.string()}, "is a folder, not a log file");
+  }
+  if (!std::filesystem::is_regular_file(st)) {
+    throw DataError(Location{path.string()},
+                    "is not a regular file (device, FIFO or socket); logs must be files");
+  }
+  return path;
+}
+
+}  // namespace
+
+OwnLogReader::OwnLogReader(const std::filesystem::path& path)
+    : path_(path), in_(require_regular_file(path)) {
   if (!in_) throw DataError(Location{path.string()}, "cannot open log file");
   std::vector<Token> toks;
   std::vector<std::size_t> beams_declared;  // per device

@@ -130,6 +130,14 @@ RgbImage read_png(const std::filesystem::path& path, std::vector<std::uint8_t>* 
   png_init_io(png, f.get());
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
+  if (const std::uint64_t w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+      w * h > kMaxMapPixels) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw DataError(Location{path.string()},
+                    "PNG declares " + std::to_string(w) + " x " + std::to_string(h) +
+                        " pixels, more than the limit of " + std::to_string(kMaxMapPixels) +
+                        " (docs/data.md, Limits)");
+  }
   // Normalize every colour type to 8-bit RGBA.
   png_set_expand(png);
   png_set_strip_16(png);

@@ -2,6 +2,7 @@
 // dsc::sim::SimOptions (schemas in docs/simulator.md).
 #include "dsc/sim/world.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,9 @@ namespace dsc::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// The most wall segments a world may have (each ray is tested against every
+// wall): docs/simulator.md, Limits.
+constexpr std::size_t kMaxWalls = 10000;
 // Default critical incidence angles (docs/simulator.md §Sonar).
 constexpr double kSmoothCriticalDeg = 3.0;
 constexpr double kRoughCriticalDeg = 80.0;
@@ -57,7 +61,19 @@ World read_world(const YAML::Node& root, const std::string& file) {
   const long long version = r.required("world").as_int();
   if (version != 1)
     r.fail("unsupported world format version " + std::to_string(version) + " (expected 1)");
-  w.name = r.required("name").as_string();
+  {
+    const yaml::Value nv = r.required("name");
+    w.name = nv.as_string();
+    bool ok = !w.name.empty() && w.name.size() <= 100 && std::isalnum(static_cast<unsigned char>(w.name[0])) != 0;
+    for (const char c : w.name) {
+      ok = ok && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.');
+    }
+    if (!ok) {
+      nv.fail("invalid world name '" + w.name +
+              "': it names output files, so it must match [A-Za-z0-9][A-Za-z0-9_.-]* (at most 100 "
+              "characters)");
+    }
+  }
   w.description = r.get_string("description", "");
 
   yaml::MapReader mats = r.map("materials");
@@ -77,7 +93,11 @@ World read_world(const YAML::Node& root, const std::string& file) {
     v.fail("unknown material '" + name + "' (defined: " + known + ")");
   };
 
-  for (const yaml::Value& item : r.required("walls").as_sequence()) {
+  const yaml::Value walls = r.required("walls");
+  if (walls.is_sequence() && walls.node.size() > kMaxWalls) {
+    walls.fail("more than " + std::to_string(kMaxWalls) + " walls (docs/simulator.md, Limits)");
+  }
+  for (const yaml::Value& item : walls.as_sequence()) {
     yaml::MapReader wr(item);
     const std::uint32_t mat = material_of(wr.required("material"));
     std::vector<Point2> pts;
@@ -95,6 +115,10 @@ World read_world(const YAML::Node& root, const std::string& file) {
       }
       w.walls.push_back(Wall{pts[i], pts[i + 1], mat});
     }
+    if (w.walls.size() > kMaxWalls) {
+      wr.fail("more than " + std::to_string(kMaxWalls) +
+              " wall segments (docs/simulator.md, Limits)");
+    }
     wr.finish();
   }
 
@@ -103,6 +127,7 @@ World read_world(const YAML::Node& root, const std::string& file) {
       std::vector<Point2> pts;
       for (const yaml::Value& p : poly.as_sequence()) pts.push_back(point_of(p));
       if (pts.size() < 3) poly.fail("a free region is a polygon of at least three points");
+      if (pts.size() > kMaxWalls) poly.fail("a free region of more than " + std::to_string(kMaxWalls) + " points");
       w.free_regions.push_back(std::move(pts));
     }
   }
