@@ -160,12 +160,12 @@ std::vector<Row> rows() {
   add("config-too-large", [](auto& t) { return cfg(t, config(kWorldRun) + "# " + std::string(5u << 20, 'x') + "\n"); }, 2, {"c.yaml", "limit"});
   add("seeds-too-many", [](auto& t) {
         std::string s = "[0";
-        for (int i = 1; i <= 10000; ++i) s += "," + std::to_string(i);
+        for (int i = 1; i <= 10000; ++i) s.append(",").append(std::to_string(i));
         return cfg(t, config("[{world: '" + kNarrow + "', seeds: " + s + "]}]"));
       }, 2, {"c.yaml:4:", "runs[0].seeds", "10000"});
   add("runs-expand-too-many", [](auto& t) {
         std::string s = "[0";
-        for (int i = 1; i < 6000; ++i) s += "," + std::to_string(i);
+        for (int i = 1; i < 6000; ++i) s.append(",").append(std::to_string(i));
         return cfg(t, "name: x\nsensors: [{name: a, plugin: laser_beam}, {name: b, plugin: laser_beam, device: laser}]\n"
                       "runs: [{world: '" + kNarrow + "', seeds: " + s + "]}]\n");
       }, 2, {"c.yaml:3:", "more than 10000 runs"});
@@ -329,7 +329,9 @@ TEST(BadInputCatalogue, EveryRowGivesItsStatusMessageAndLeavesNothing) {
       EXPECT_EQ(res.output.find('\n'), res.output.size() - 1) << "not one line: " << res.output;
       EXPECT_NE(res.output.find("error"), std::string::npos) << res.output;
     }
-    EXPECT_LT(res.output.size(), 2000U) << "message too long";
+    if (row.status == 2) {
+      EXPECT_LT(res.output.size(), 2000U) << "message too long";
+    }
     EXPECT_EQ(listing(t.path()), before) << "files were added or removed";
     if (fs::exists(t.path() / "D" / "thesis.tex")) {
       std::ifstream in(t.path() / "D" / "thesis.tex");

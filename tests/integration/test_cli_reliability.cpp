@@ -18,7 +18,7 @@ namespace {
 
 std::string long_config() {
   std::string seeds = "[1";
-  for (int i = 2; i <= 80; ++i) seeds += ", " + std::to_string(i);
+  for (int i = 2; i <= 80; ++i) seeds.append(", ").append(std::to_string(i));
   return std::string("name: long\n"
                      "sensors: [{name: sonar, plugin: sonar_cone}]\n"
                      "indicators: [{plugin: total}]\n"

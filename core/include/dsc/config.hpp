@@ -35,8 +35,6 @@ struct PluginUse {
   std::string name;    // label in outputs (defaults to the plugin name)
   std::string plugin;  // plugin name in the registry
   Location where;
-  Location name_where;    // where the name was given (the entry if defaulted)
-  std::string name_path;  // its key path, e.g. "sensors[1].name"
   std::vector<std::pair<std::string, yaml::Value>> params;
 };
 

@@ -64,16 +64,24 @@ fs::path resolve_path(const yaml::Value& v, const fs::path& config_dir,
   return p.lexically_normal();
 }
 
+// Names must be unique: the second use is reported at its own place.
+struct NameUse {
+  std::string name;
+  Location where;
+  std::string path;  // key path, e.g. "runs[3].name" or "runs[3]"
+};
+
+// `name` receives the name with where it was given (the entry if defaulted).
 PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_key,
-                           const std::string& kind) {
+                           const std::string& kind, NameUse& name) {
   PluginUse use;
   use.where = m.where();
   use.plugin = m.required("plugin").as_string();
   const std::optional<yaml::Value> given = m.optional(default_name_key);
   use.name = check_name(given ? given->as_string() : use.plugin, given ? &*given : nullptr, m,
                         kind);
-  use.name_where = given ? given->where() : use.where;
-  use.name_path = given ? given->path : m.value().path;
+  name = NameUse{use.name, given ? given->where() : use.where,
+                 given ? given->path : m.value().path};
   if (auto params = m.optional("params")) {
     if (!params->is_null()) {
       yaml::MapReader pm(*params);
@@ -84,13 +92,6 @@ PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_k
   }
   return use;
 }
-
-// Names must be unique: the second use is reported at its own place.
-struct NameUse {
-  std::string name;
-  Location where;
-  std::string path;  // key path, e.g. "runs[3].name" or "runs[3]"
-};
 
 void check_unique(const std::vector<NameUse>& names, const std::string& what) {
   std::map<std::string, const NameUse*> seen;
@@ -167,11 +168,12 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
     for (const yaml::Value& v : sv.as_sequence()) {
       yaml::MapReader sm(v);
       SensorConfig s;
-      s.model = parse_plugin_use(sm, "name", "sensor");
+      NameUse name;
+      s.model = parse_plugin_use(sm, "name", "sensor", name);
       s.device = sm.get_string("device", s.model.name);
       if (auto r = sm.optional("update_rate_hz")) s.update_rate_hz = r->as_double_in(1e-6, 1e6);
       sm.finish();
-      names.push_back({s.model.name, s.model.name_where, s.model.name_path});
+      names.push_back(std::move(name));
       c.sensors.push_back(std::move(s));
     }
     if (c.sensors.empty()) sv.fail("at least one sensor is required");
@@ -189,10 +191,10 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
       std::vector<NameUse> names;
       for (const yaml::Value& v : iv->as_sequence()) {
         yaml::MapReader im(v);
-        c.indicators.push_back(parse_plugin_use(im, "name", "indicator"));
+        NameUse name;
+        c.indicators.push_back(parse_plugin_use(im, "name", "indicator", name));
         im.finish();
-        const PluginUse& u = c.indicators.back();
-        names.push_back({u.name, u.name_where, u.name_path});
+        names.push_back(std::move(name));
       }
       if (c.indicators.size() > static_cast<std::size_t>(kMaxIndicators)) {
         iv->fail("more than " + std::to_string(kMaxIndicators) +
