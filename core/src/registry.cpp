@@ -264,17 +264,22 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
       start = end + 1;
     }
   }
-  // Then exactly one tree: the build tree's plugins for a program run from
-  // the build tree, else the install tree the program belongs to
-  // (<exe>/../lib/dsconflict/plugins). Never both: an installed program
-  // would otherwise find every plugin twice.
+  // Then exactly one tree: the install tree the program belongs to
+  // (<exe>/../lib/dsconflict/plugins) if it exists, else — for a program
+  // run from the build tree — the build tree's plugins. Never both: an
+  // installed program would otherwise find every plugin twice.
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path own = ec ? fs::path() : exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR;
   const std::string build_tree = DSC_BUILD_TREE_DIR;
-  if (!build_tree.empty() && !ec && exe.string().rfind(build_tree + "/", 0) == 0) {
-    if (std::string(DSC_BUILD_PLUGIN_DIR).size() > 0) out.emplace_back(DSC_BUILD_PLUGIN_DIR);
-  } else if (!ec) {
-    out.push_back(exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR);
+  std::error_code ec2;
+  if (!own.empty() && fs::is_directory(own, ec2)) {
+    out.push_back(own);
+  } else if (!ec && !build_tree.empty() && exe.string().rfind(build_tree + "/", 0) == 0 &&
+             std::string(DSC_BUILD_PLUGIN_DIR).size() > 0) {
+    out.emplace_back(DSC_BUILD_PLUGIN_DIR);
+  } else if (!own.empty()) {
+    out.push_back(own);  // reported as missing by scan()
   } else if (std::string(DSC_INSTALL_PLUGIN_DIR).size() > 0) {
     out.emplace_back(DSC_INSTALL_PLUGIN_DIR);
   }

@@ -108,9 +108,18 @@ TEST(CliRun, RerunReplacesTheOldResults) {
   TempFolder t("run_rerun");
   const fs::path cfg = t.write("small.yaml", config_text("out"));
   ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
-  t.write("out/stale.txt", "old");
+  // Inside runs/ (which a run writes) a stale file goes with the old results.
+  t.write("out/runs/stale.txt", "old");
   ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
-  EXPECT_FALSE(fs::exists(t.path() / "out" / "stale.txt"));
+  EXPECT_FALSE(fs::exists(t.path() / "out" / "runs" / "stale.txt"));
+  // Beside the results, a file a run does not write is the user's: the
+  // folder is not replaced (issue 14 row 12).
+  t.write("out/thesis.tex", "precious");
+  const auto refused = run_cli("run --quiet '" + cfg.string() + "'", t.path());
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("thesis.tex"), std::string::npos) << refused.output;
+  EXPECT_TRUE(fs::exists(t.path() / "out" / "thesis.tex"));
+  fs::remove(t.path() / "out" / "thesis.tex");
   EXPECT_TRUE(fs::exists(t.path() / "out" / "samples.csv"));
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(t.path())) {

@@ -31,7 +31,7 @@ mkdir -p "$work/elsewhere"
 (cd "$work/elsewhere" && env -u DSC_PLUGIN_PATH "$dsconflict" plugins) > "$work/plugins0.txt" 2>&1 ||
   { cat "$work/plugins0.txt"; fail "installed dsconflict plugins"; }
 if grep -q "shadowed" "$work/plugins0.txt"; then cat "$work/plugins0.txt"; fail "plugins found twice"; fi
-if grep -q "$build" "$work/plugins0.txt"; then cat "$work/plugins0.txt"; fail "searched the build tree"; fi
+if grep -q "$build/plugins" "$work/plugins0.txt"; then cat "$work/plugins0.txt"; fail "searched the build tree"; fi
 grep -q "^13 plugins found in: $prefix/lib/dsconflict/plugins\$" "$work/plugins0.txt" ||
   { cat "$work/plugins0.txt"; fail "expected exactly the 13 installed plugins"; }
 share=$prefix/share/dsconflict/configs

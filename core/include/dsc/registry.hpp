@@ -72,9 +72,10 @@ class PluginRegistry {
 };
 
 // The default search path, in order: `extra` (e.g. the config's plugin_paths),
-// each folder of $DSC_PLUGIN_PATH (':'-separated), the build tree's plugin
-// folder, and the install tree's (<prefix>/lib/dsconflict/plugins, found
-// relative to the running executable and at the configured install prefix).
+// each folder of $DSC_PLUGIN_PATH (':'-separated), then exactly one tree:
+// the install tree of the running program (<exe>/../lib/dsconflict/plugins)
+// if it exists, else the build tree's plugin folder for a program inside the
+// build tree. An installed program never searches the build tree.
 [[nodiscard]] std::vector<std::filesystem::path> plugin_search_path(
     const std::vector<std::filesystem::path>& extra = {});
 
