@@ -9,7 +9,9 @@
 #include "cli_util.hpp"
 
 namespace fs = std::filesystem;
+using dsc::test::lines;
 using dsc::test::run_cli;
+using dsc::test::slurp;
 using dsc::test::TempFolder;
 
 namespace {
@@ -34,17 +36,6 @@ std::string config_text(bool two_environments) {
   return s +
          "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\n"
          "output: {images: false, maps: false}\n";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::size_t lines(const std::string& s) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
 class CliLearn : public ::testing::Test {

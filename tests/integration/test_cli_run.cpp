@@ -7,7 +7,9 @@
 #include "cli_util.hpp"
 
 namespace fs = std::filesystem;
+using dsc::test::lines;
 using dsc::test::run_cli;
+using dsc::test::slurp;
 using dsc::test::TempFolder;
 
 namespace {
@@ -24,17 +26,6 @@ std::string config_text(const std::string& out) {
          DSC_SOURCE_DIR + "/configs/worlds/narrow.yaml', seeds: [1, 2]}\n" +
          "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\n"
          "output: {dir: " + out + "}\n";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::size_t lines(const std::string& s) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
 TEST(CliRun, WritesTheResultFolder) {

@@ -217,11 +217,8 @@ std::string findings_paragraph(const SampleTable& t, const Analysis& a, std::siz
     const TestSummary* best = nullptr;
     for (const TestSummary& ts : a.summary) {
       if (ts.score != k || ts.test != b.test || !ts.best) continue;
-      const bool bounded = t.indicators[ts.indicator].bounded && b.test == EvalTest::kEstimation;
       const auto key = [&](const TestSummary& x) {
-        const double v = *x.best;
-        if (b.test == EvalTest::kIsolation) return -v;
-        return bounded ? std::abs(v) : v;
+        return best_key(*x.best, b.test, t.indicators[x.indicator].bounded);
       };
       if (best == nullptr || key(ts) > key(*best)) best = &ts;
     }

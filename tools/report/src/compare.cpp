@@ -17,13 +17,6 @@ namespace {
 constexpr EvalTest kTests[] = {EvalTest::kEstimation, EvalTest::kIsolation,
                                EvalTest::kClassification};
 
-// Larger is better after this key: r (|r| if bounded), −Δ², FLD.
-double better_key(double v, EvalTest test, bool bounded) {
-  if (test == EvalTest::kIsolation) return -v;
-  if (test == EvalTest::kEstimation && bounded) return std::abs(v);
-  return v;
-}
-
 // A Markdown table (as markdown_table() writes it) as an HTML table.
 std::string html_table(const std::string& md) {
   std::string out = "<table>\n";
@@ -174,7 +167,7 @@ std::vector<Row> rows_for(const std::vector<Folder>& fs_, ScoreAggregation score
     for (std::size_t j = 0; j < r.values.size(); ++j) {
       if (!r.values[j]) continue;
       if (!r.winner ||
-          better_key(*r.values[j], test, bounded) > better_key(*r.values[*r.winner], test, bounded)) {
+          best_key(*r.values[j], test, bounded) > best_key(*r.values[*r.winner], test, bounded)) {
         r.winner = j;
       }
     }
@@ -210,8 +203,8 @@ std::string verdict(const std::vector<Folder>& fs_, const std::vector<Row>& rows
     const Row& r = rows[i];
     const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
     if (r.winner && !r.tie && everywhere) ++wins[*r.winner];
-    if (r.winner && (!top_row || better_key(*r.values[*r.winner], test, false) >
-                                     better_key(*rows[*top_row].values[*rows[*top_row].winner],
+    if (r.winner && (!top_row || best_key(*r.values[*r.winner], test, false) >
+                                     best_key(*rows[*top_row].values[*rows[*top_row].winner],
                                                 test, false))) {
       top_row = i;
     }

@@ -241,7 +241,7 @@ std::optional<std::pair<std::size_t, std::size_t>> best_estimator(const SampleTa
   for (std::size_t i = 0; i < t.indicators.size(); ++i) {
     const TestSummary* ts = find_summary(a, k, i, EvalTest::kEstimation);
     if (ts == nullptr || !ts->best) continue;
-    const double v = t.indicators[i].bounded ? std::abs(*ts->best) : *ts->best;
+    const double v = best_key(*ts->best, EvalTest::kEstimation, t.indicators[i].bounded);
     if (v > key) {
       key = v;
       best = std::make_pair(i, *ts->best_point);
