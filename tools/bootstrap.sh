@@ -3,6 +3,7 @@
 #
 #   tools/bootstrap.sh run [CONFIG] [-- run options]   install, build, run the main job
 #   tools/bootstrap.sh test                            install, build, run every test
+#   tools/bootstrap.sh bench [FILTER]                  install, build, run every benchmark
 #
 # Both install the Debian packages the project needs (apt-get; nothing else is
 # downloaded), configure with the CMake presets and build. `run` then runs
@@ -18,6 +19,8 @@ PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcl
           libbenchmark-dev)
 # The test command also opens the HTML report in a headless browser.
 TEST_PACKAGES=(chromium)
+# The benchmarks also compare with MRPT's occupancy grid (bench_mrpt).
+BENCH_PACKAGES=(libmrpt-maps-dev libmrpt-obs-dev)
 
 install_packages() {  # install_packages [EXTRA_PACKAGE...]
   local missing=()
@@ -55,8 +58,20 @@ case "$cmd" in
     build asan
     ctest --preset asan-core -j "$(nproc)"
     ;;
+  bench)
+    # Every Google Benchmark program of the release build, one after the
+    # other (FILTER: --benchmark_filter of each). Timings are only meaningful
+    # on an otherwise idle machine; each program prints the machine's load.
+    install_packages "${BENCH_PACKAGES[@]}"
+    build release
+    for b in build/release/tests/bench/bench_*; do
+      [ -x "$b" ] || continue
+      echo "== $b"
+      if [ $# -gt 0 ]; then "$b" --benchmark_filter="$1"; else "$b"; fi
+    done
+    ;;
   *)
-    echo "usage: tools/bootstrap.sh run [CONFIG] [-- run options] | tools/bootstrap.sh test" >&2
+    echo "usage: tools/bootstrap.sh run [CONFIG] [-- run options] | tools/bootstrap.sh test | tools/bootstrap.sh bench [FILTER]" >&2
     exit 2
     ;;
 esac

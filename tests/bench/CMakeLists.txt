@@ -19,3 +19,18 @@ dsc_add_benchmark(bench_indicators)
 dsc_add_benchmark(bench_analysis)
 target_link_libraries(bench_analysis PRIVATE dsconflict_report)
 dsc_add_benchmark(bench_eval)
+
+# The same-run comparison with MRPT on the CSAIL log (issue 13): built when
+# MRPT's maps and obs components are installed (Debian: libmrpt-maps-dev,
+# libmrpt-obs-dev; `tools/bootstrap.sh bench` installs them).
+find_package(mrpt-maps CONFIG QUIET)
+find_package(mrpt-obs CONFIG QUIET)
+if(TARGET mrpt::maps AND TARGET mrpt::obs)
+  dsc_add_benchmark(bench_mrpt)
+  target_link_libraries(bench_mrpt PRIVATE mrpt::maps mrpt::obs)
+  target_compile_definitions(bench_mrpt PRIVATE
+    DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+else()
+  message(STATUS "bench_mrpt: not built (MRPT maps/obs not found; apt-get install "
+                 "libmrpt-maps-dev libmrpt-obs-dev)")
+endif()

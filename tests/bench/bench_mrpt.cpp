@@ -1,0 +1,375 @@
+// Same-run comparison with MRPT's occupancy grid mapper (issue 13) on a real
+// log: the 1,988 scans of MIT CSAIL with raw odometry (mit-csail.clf, read by
+// dsc::CarmenReader), inserted
+//  * into mrpt::maps::COccupancyGridMap2D (8-bit log-odds cells,
+//    insertObservation of a CObservation2DRangeScan), and
+//  * into our fusion grid through laser_beam (both DS states, CellUpdate
+//    records: what a run does), first with no indicator, then with all 11
+//    indicators observing every scan (the runner's per-scan observe),
+// with the same geometry in both: 0.1016 m cells, an 80 m square grid centred
+// on the first pose, ranges used up to 8 m, a range ≥ 32 m (the FLASER
+// sentinel) is invalid and clears free space up to 8 m (MRPT's
+// considerInvalidRangesAsFreeSpace; laser_beam `no_echo: free`).
+//
+// Each benchmark iteration inserts the whole log into a fresh grid (the
+// grid's construction is not timed); the counter `scans_per_s` is the
+// throughput. After the benchmarks the program prints the ratios to MRPT and
+// how far the two maps agree on which cells are occupied and free (our
+// BetP(O) = mO + mΘ/2 against MRPT's p(occupied) = 1 − getCell(), both
+// against 0.5; cells
+// neither mapper updated are left out).
+//
+// The log: $DSC_CSAIL_LOG, else <shared data>/mit-csail/mit-csail.clf; the
+// program says so and exits 0 when it is missing. Plugins come from the
+// default search path (the build tree's plugins).
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <dsc/beam_neighbours.hpp>
+#include <dsc/carmen.hpp>
+#include <dsc/fusion_grid.hpp>
+#include <dsc/indicator.hpp>
+#include <dsc/registry.hpp>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose3D.h>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr double kResolution = 0.1016;  // m
+constexpr double kGridSize = 80.0;      // m
+constexpr double kUsedRange = 8.0;      // m
+constexpr double kNoEcho = 32.0;        // m: a range ≥ this is invalid
+
+std::filesystem::path log_path() {
+  if (const char* p = std::getenv("DSC_CSAIL_LOG")) return p;
+  return std::filesystem::path(DSC_SHARED_DATA_DIR) / "mit-csail" / "mit-csail.clf";
+}
+
+struct Log {
+  std::vector<dsc::Scan> scans;
+  dsc::Device device;
+  dsc::GridGeometry geometry;
+};
+
+const Log& the_log() {
+  static const Log log = [] {
+    Log l;
+    dsc::CarmenOptions options;
+    options.pose = dsc::CarmenOptions::PoseSource::kOdometry;
+    options.max_range_m = kNoEcho;
+    dsc::CarmenReader reader(log_path(), options);
+    l.device = reader.devices().at(0);
+    l.scans = reader.scans();
+    const dsc::Pose2 first = l.scans.front().robot;
+    l.geometry = dsc::GridGeometry::centred(kGridSize, kResolution, {first.x, first.y});
+    return l;
+  }();
+  return log;
+}
+
+// ---------------------------------------------------------------- MRPT ----
+
+std::unique_ptr<mrpt::maps::COccupancyGridMap2D> mrpt_grid(const dsc::GridGeometry& g) {
+  const double x0 = g.origin().x;
+  const double y0 = g.origin().y;
+  auto grid = std::make_unique<mrpt::maps::COccupancyGridMap2D>(
+      static_cast<float>(x0), static_cast<float>(x0 + g.width() * g.resolution()),
+      static_cast<float>(y0), static_cast<float>(y0 + g.height() * g.resolution()),
+      static_cast<float>(g.resolution()));
+  grid->insertionOptions.maxDistanceInsertion = static_cast<float>(kUsedRange);
+  grid->insertionOptions.considerInvalidRangesAsFreeSpace = true;
+  return grid;
+}
+
+// The log's scans as MRPT observations (built once: the comparison times
+// insertion, not conversion). A CARMEN front laser's beams share one mount
+// point and are evenly spaced, counter-clockwise.
+struct MrptScans {
+  std::vector<mrpt::obs::CObservation2DRangeScan> obs;
+  std::vector<mrpt::poses::CPose3D> robot;
+};
+
+const MrptScans& mrpt_scans() {
+  static const MrptScans m = [] {
+    const Log& l = the_log();
+    MrptScans out;
+    const auto& beams = l.device.beams;
+    const double first = beams.front().theta;
+    const double last = beams.back().theta;
+    for (const dsc::Scan& s : l.scans) {
+      mrpt::obs::CObservation2DRangeScan o;
+      o.aperture = static_cast<float>(last - first);
+      o.rightToLeft = true;
+      o.maxRange = static_cast<float>(kNoEcho);
+      o.sensorPose = mrpt::poses::CPose3D(beams.front().x, beams.front().y, 0.0,
+                                          0.5 * (first + last), 0.0, 0.0);
+      o.resizeScan(s.ranges.size());
+      for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+        const float r = s.ranges[i];
+        const bool valid = std::isfinite(r) && r >= l.device.min_range_m && r < kNoEcho;
+        o.setScanRange(i, valid ? r : static_cast<float>(kNoEcho));
+        o.setScanRangeValidity(i, valid);
+      }
+      out.obs.push_back(std::move(o));
+      out.robot.emplace_back(s.robot.x, s.robot.y, 0.0, s.robot.theta, 0.0, 0.0);
+    }
+    return out;
+  }();
+  return m;
+}
+
+std::map<std::string, double>& rates() {
+  static std::map<std::string, double> r;
+  return r;
+}
+
+void BM_Mrpt(benchmark::State& state) {
+  const MrptScans& m = mrpt_scans();
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto grid = mrpt_grid(the_log().geometry);
+    state.ResumeTiming();
+    for (std::size_t i = 0; i < m.obs.size(); ++i) grid->insertObservation(m.obs[i], m.robot[i]);
+    benchmark::DoNotOptimize(grid.get());
+    state.PauseTiming();
+    grid.reset();
+    state.ResumeTiming();
+  }
+  state.counters["scans_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * m.obs.size()), benchmark::Counter::kIsRate);
+}
+
+// ----------------------------------------------------------- dsconflict ----
+
+const dsc::LoadedPlugin& plugin(dsc::PluginKind kind, const std::string& name) {
+  auto& reg = dsc::PluginRegistry::instance();
+  if (reg.try_find(kind, name) == nullptr) reg.scan(dsc::plugin_search_path());
+  return reg.find(kind, name);
+}
+
+std::unique_ptr<dsc::SensorModel> laser_model(const dsc::GridGeometry& g) {
+  const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kSensorModel, "laser_beam");
+  dsc::ParamValues params = dsc::default_fixed_params(p.info->schema);
+  params.set("max_range", kNoEcho);
+  params.set("max_used_range", kUsedRange);
+  auto model = p.create_sensor(params);
+  model->bind(g);
+  return model;
+}
+
+const std::vector<std::string>& indicator_names() {
+  static const std::vector<std::string> names = {
+      "total",   "angular_resolution", "range_resolution", "update_rate",        "maximum_increase",
+      "average", "average_sequence",   "frequency",        "increase_frequency", "gambino",
+      "area"};
+  return names;
+}
+
+std::vector<std::unique_ptr<dsc::Indicator>> indicators(const dsc::GridGeometry& g,
+                                                        const dsc::SensorTraits& traits) {
+  dsc::IndicatorContext ctx;
+  ctx.geometry = g;
+  ctx.sensors.push_back(traits);
+  std::vector<std::unique_ptr<dsc::Indicator>> out;
+  for (const std::string& name : indicator_names()) {
+    const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kIndicator, name);
+    out.push_back(p.create_indicator(dsc::default_fixed_params(p.info->schema)));
+    out.back()->reset(ctx);
+  }
+  return out;
+}
+
+// The replay's per-scan work (core/src/experiment/replay.cpp, integrate_scan):
+// neighbouring returns, rasterize, combine with records; then observe.
+struct OurMapper {
+  const Log& log;
+  std::unique_ptr<dsc::SensorModel> model;
+  dsc::FusionGrid grid;
+  std::vector<dsc::CellEvidence> evidence;
+  std::vector<dsc::CellUpdate> updates;
+  dsc::BeamEnds ends;
+  std::vector<std::unique_ptr<dsc::Indicator>> observers;
+
+  OurMapper(const Log& l, bool with_indicators)
+      : log(l), model(laser_model(l.geometry)), grid(l.geometry) {
+    evidence.resize(model->max_cells_per_reading());
+    updates.reserve(l.device.beams.size() * model->max_cells_per_reading());
+    if (with_indicators) observers = indicators(l.geometry, model->traits());
+  }
+
+  void insert(const dsc::Scan& scan, std::uint32_t& reading_index) {
+    updates.clear();
+    ends.compute(scan.robot, log.device, scan.ranges);
+    for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+      const double range = scan.ranges[b];
+      if (!std::isfinite(range) || range < log.device.min_range_m) continue;
+      dsc::Reading r;
+      r.pose = dsc::compose(scan.robot, log.device.beams[b]);
+      r.no_echo = range >= kNoEcho;
+      r.range = r.no_echo ? kNoEcho : range;
+      r.index = reading_index++;
+      ends.fill(b, r);
+      const std::size_t n = model->rasterize(r, std::span<dsc::CellEvidence>(evidence));
+      grid.apply(0, r.index, std::span<const dsc::CellEvidence>(evidence).first(n), updates);
+    }
+    for (auto& ind : observers) ind->observe(updates);
+  }
+
+  std::size_t insert_all() {
+    std::uint32_t reading_index = 0;
+    for (const dsc::Scan& s : log.scans) insert(s, reading_index);
+    return log.scans.size();
+  }
+};
+
+void BM_Dsc(benchmark::State& state) {
+  const Log& l = the_log();
+  const bool with_indicators = state.range(0) != 0;
+  std::int64_t updates = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto mapper = std::make_unique<OurMapper>(l, with_indicators);
+    state.ResumeTiming();
+    mapper->insert_all();
+    updates += static_cast<std::int64_t>(mapper->grid.total_updates());
+    state.PauseTiming();
+    mapper.reset();
+    state.ResumeTiming();
+  }
+  state.counters["scans_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * l.scans.size()), benchmark::Counter::kIsRate);
+  state.counters["cells_per_scan"] =
+      static_cast<double>(updates) / static_cast<double>(state.iterations() * l.scans.size());
+}
+
+// Captures each benchmark's scans/s for the ratios.
+class RateReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      const auto it = r.counters.find("scans_per_s");
+      if (it != r.counters.end() && r.run_type == Run::RT_Iteration) {
+        rates()[r.benchmark_name()] = it->second.value;
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+// Which cells the two mappers call occupied / free after the whole log.
+void print_agreement() {
+  const Log& l = the_log();
+  auto theirs = mrpt_grid(l.geometry);
+  const MrptScans& m = mrpt_scans();
+  for (std::size_t i = 0; i < m.obs.size(); ++i) theirs->insertObservation(m.obs[i], m.robot[i]);
+  OurMapper ours(l, false);
+  ours.insert_all();
+  const dsc::GridGeometry& g = l.geometry;
+  long both_occ = 0, both_free = 0, we_occ_they_free = 0, we_free_they_occ = 0;
+  long only_ours = 0, only_theirs = 0;
+  const float eps = 1e-3F;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const std::uint32_t i = g.index({x, y});
+      const bool we_known = ours.grid.update_counts()[i] > 0;
+      const dsc::Mass& s = ours.grid.cell(i).shafer;
+      const double betp = s.o + 0.5 * s.theta;
+      const dsc::Point2 c = g.center({x, y});
+      // getCell() is MRPT's probability that the cell is free (isStaticCell:
+      // getCell ≤ threshold is an obstacle).
+      const float p = 1.0F - theirs->getCell(theirs->x2idx(c.x), theirs->y2idx(c.y));
+      const bool they_known = std::fabs(p - 0.5F) > eps;
+      if (!we_known && !they_known) continue;
+      if (we_known != they_known) {
+        (we_known ? only_ours : only_theirs)++;
+        continue;
+      }
+      const bool we_o = betp > 0.5;
+      const bool they_o = p > 0.5F;
+      if (we_o && they_o) ++both_occ;
+      else if (!we_o && !they_o) ++both_free;
+      else if (we_o) ++we_occ_they_free;
+      else ++we_free_they_occ;
+    }
+  }
+  const long both = both_occ + both_free + we_occ_they_free + we_free_they_occ;
+  std::printf(
+      "\nAgreement after the whole log (cells known to both: %ld)\n"
+      "  same label: %.2f %% (occupied in both %ld, free in both %ld)\n"
+      "  occupied here, free in MRPT: %ld; free here, occupied in MRPT: %ld\n"
+      "  known to one mapper only: ours %ld, MRPT %ld\n",
+      both, 100.0 * static_cast<double>(both_occ + both_free) / static_cast<double>(both),
+      both_occ, both_free, we_occ_they_free, we_free_they_occ, only_ours, only_theirs);
+}
+
+// Bytes per grid cell: the heap each part allocates for this grid (mallinfo2
+// before and after), divided by the number of cells.
+void print_memory() {
+  const Log& l = the_log();
+  const double cells = static_cast<double>(l.geometry.cell_count());
+  const auto heap = [] { return static_cast<double>(mallinfo2().uordblks + mallinfo2().hblkhd); };
+  double before = heap();
+  auto grid = std::make_unique<dsc::FusionGrid>(l.geometry);
+  std::printf("\nBytes per cell (%.0f cells)\n  fusion grid (both states + update count): %.1f\n",
+              cells, (heap() - before) / cells);
+  auto model = laser_model(l.geometry);
+  dsc::IndicatorContext ctx;
+  ctx.geometry = l.geometry;
+  ctx.sensors.push_back(model->traits());
+  for (const std::string& name : indicator_names()) {
+    const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kIndicator, name);
+    before = heap();
+    auto ind = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+    ind->reset(ctx);
+    std::printf("  %-20s %.1f\n", name.c_str(), (heap() - before) / cells);
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Mrpt)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+int main(int argc, char** argv) {
+  if (!std::filesystem::exists(log_path())) {
+    std::printf("bench_mrpt: skipped, no log at %s (set DSC_CSAIL_LOG)\n", log_path().c_str());
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  std::printf("log: %s, %zu scans, grid %d x %d cells of %.4f m\n", log_path().c_str(),
+              the_log().scans.size(), the_log().geometry.width(), the_log().geometry.height(),
+              kResolution);
+  RateReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto& r = rates();
+  const auto get = [&](const char* k) {
+    const auto it = r.find(k);
+    return it == r.end() ? 0.0 : it->second;
+  };
+  const double mrpt = get("BM_Mrpt");
+  if (mrpt > 0.0) {
+    std::printf("\nScans per second, ratio to MRPT\n");
+    std::printf("  MRPT insertObservation          %9.0f  1\n", mrpt);
+    std::printf("  laser_beam, no indicator        %9.0f  %.3f\n", get("BM_Dsc/0"),
+                get("BM_Dsc/0") / mrpt);
+    std::printf("  laser_beam, all 11 indicators   %9.0f  %.3f\n", get("BM_Dsc/1"),
+                get("BM_Dsc/1") / mrpt);
+  }
+  print_agreement();
+  print_memory();
+  benchmark::Shutdown();
+  return 0;
+}
