@@ -19,6 +19,9 @@ dsc_add_benchmark(bench_indicators)
 dsc_add_benchmark(bench_analysis)
 target_link_libraries(bench_analysis PRIVATE dsconflict_report)
 dsc_add_benchmark(bench_eval)
+dsc_add_benchmark(bench_carmen)
+target_compile_definitions(bench_carmen PRIVATE
+  DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 # The same-run comparison with MRPT on the CSAIL log (issue 13): built when
 # MRPT's maps and obs components are installed (Debian: libmrpt-maps-dev,

@@ -26,6 +26,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +34,7 @@
 #include <dsc/carmen.hpp>
 #include <dsc/fusion_grid.hpp>
 #include <dsc/indicator.hpp>
+#include <dsc/params.hpp>
 #include <dsc/registry.hpp>
 #include <filesystem>
 #include <map>
@@ -201,12 +203,15 @@ struct OurMapper {
   std::vector<dsc::CellUpdate> updates;
   dsc::BeamEnds ends;
   std::vector<std::unique_ptr<dsc::Indicator>> observers;
+  bool count_conflicting = false;
+  std::uint64_t conflicting = 0;  // updates with Con > 0 (when counted)
 
-  OurMapper(const Log& l, bool with_indicators)
-      : log(l), model(laser_model(l.geometry)), grid(l.geometry) {
+  OurMapper(const Log& l, bool with_indicators) : OurMapper(l, with_indicators, l.geometry) {}
+  OurMapper(const Log& l, bool with_indicators, const dsc::GridGeometry& g)
+      : log(l), model(laser_model(g)), grid(g) {
     evidence.resize(model->max_cells_per_reading());
     updates.reserve(l.device.beams.size() * model->max_cells_per_reading());
-    if (with_indicators) observers = indicators(l.geometry, model->traits());
+    if (with_indicators) observers = indicators(g, model->traits());
   }
 
   void insert(const dsc::Scan& scan, std::uint32_t& reading_index) {
@@ -225,12 +230,16 @@ struct OurMapper {
       grid.apply(0, r.index, std::span<const dsc::CellEvidence>(evidence).first(n), updates);
     }
     for (auto& ind : observers) ind->observe(updates);
+    if (count_conflicting) {
+      for (const dsc::CellUpdate& u : updates) conflicting += u.con > 0.0 ? 1 : 0;
+    }
   }
 
-  std::size_t insert_all() {
+  std::size_t insert_all(std::size_t max_scans = static_cast<std::size_t>(-1)) {
     std::uint32_t reading_index = 0;
-    for (const dsc::Scan& s : log.scans) insert(s, reading_index);
-    return log.scans.size();
+    const std::size_t n = std::min(max_scans, log.scans.size());
+    for (std::size_t i = 0; i < n; ++i) insert(log.scans[i], reading_index);
+    return n;
   }
 };
 
@@ -254,6 +263,92 @@ void BM_Dsc(benchmark::State& state) {
       static_cast<double>(updates) / static_cast<double>(state.iterations() * l.scans.size());
 }
 
+
+// Cost growth (issue 13, Deliver 4), 1: the replay with all 11 indicators
+// over the first N scans of the log (N = a quarter, half, all): time per
+// scan should not grow with N.
+void BM_DscScans(benchmark::State& state) {
+  const Log& l = the_log();
+  const auto n = std::min(static_cast<std::size_t>(state.range(0)), l.scans.size());
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto mapper = std::make_unique<OurMapper>(l, true);
+    state.ResumeTiming();
+    mapper->insert_all(n);
+    state.PauseTiming();
+    mapper.reset();
+    state.ResumeTiming();
+  }
+  state.counters["scans_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
+}
+
+// Cost growth, 2: evaluating every indicator at P parameter points (the first
+// P values of its first swept parameter, any other swept parameter at its
+// first value) after the whole log, on square grids of S m centred on the
+// first pose. Counters: observed cells, grid cells, (point × grid cell)
+// evaluations per second. evaluate() runs over the whole grid, so its cost follows grid cells
+// × points, not observed cells.
+struct Evaluated {
+  std::unique_ptr<OurMapper> mapper;
+  std::vector<std::vector<std::vector<double>>> points;  // indicator → point → values
+  std::size_t observed = 0;
+};
+
+const Evaluated& evaluated(int size_m) {
+  static std::map<int, Evaluated> cache;
+  auto it = cache.find(size_m);
+  if (it != cache.end()) return it->second;
+  const Log& l = the_log();
+  const dsc::Pose2 first = l.scans.front().robot;
+  const auto g = dsc::GridGeometry::centred(size_m, kResolution, {first.x, first.y});
+  Evaluated e;
+  e.mapper = std::make_unique<OurMapper>(l, true, g);
+  e.mapper->insert_all();
+  for (const std::uint32_t c : e.mapper->grid.update_counts()) e.observed += c > 0 ? 1 : 0;
+  for (const std::string& name : indicator_names()) {
+    const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kIndicator, name);
+    std::vector<std::vector<double>> sweeps;
+    for (const auto& spec : p.info->schema.params) {
+      if (spec.swept) sweeps.push_back(dsc::default_sweep(spec));
+    }
+    std::vector<std::vector<double>> pts;
+    for (std::size_t k = 0; k < 16; ++k) {
+      std::vector<double> v;
+      for (std::size_t j = 0; j < sweeps.size(); ++j) {
+        v.push_back(j == 0 ? sweeps[0][k % sweeps[0].size()] : sweeps[j].front());
+      }
+      pts.push_back(std::move(v));
+    }
+    e.points.push_back(std::move(pts));
+  }
+  return cache.emplace(size_m, std::move(e)).first->second;
+}
+
+void BM_Evaluate(benchmark::State& state) {
+  const int size_m = static_cast<int>(state.range(0));
+  const auto points = static_cast<std::size_t>(state.range(1));
+  const Evaluated& e = evaluated(size_m);
+  dsc::IndicatorMap map;
+  map.resize(e.mapper->grid.geometry().cell_count());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < e.mapper->observers.size(); ++i) {
+      for (std::size_t k = 0; k < points; ++k) {
+        e.mapper->observers[i]->evaluate(dsc::ParamPoint{e.points[i][k]}, map);
+        benchmark::DoNotOptimize(map.suspect.data());
+      }
+    }
+  }
+  const auto cells = static_cast<double>(e.mapper->grid.geometry().cell_count());
+  const double evals =
+      static_cast<double>(state.iterations() * points * e.mapper->observers.size());
+  state.counters["observed_cells"] = static_cast<double>(e.observed);
+  state.counters["grid_cells"] = cells;
+  // (point × grid cell) evaluations per second; 1e9 / this = ns each.
+  state.counters["point_cells_per_s"] =
+      benchmark::Counter(evals * cells, benchmark::Counter::kIsRate);
+}
+
 // Captures each benchmark's scans/s for the ratios.
 class RateReporter : public benchmark::ConsoleReporter {
  public:
@@ -275,6 +370,7 @@ void print_agreement() {
   const MrptScans& m = mrpt_scans();
   for (std::size_t i = 0; i < m.obs.size(); ++i) theirs->insertObservation(m.obs[i], m.robot[i]);
   OurMapper ours(l, false);
+  ours.count_conflicting = true;
   ours.insert_all();
   const dsc::GridGeometry& g = l.geometry;
   long both_occ = 0, both_free = 0, we_occ_they_free = 0, we_free_they_occ = 0;
@@ -309,9 +405,12 @@ void print_agreement() {
       "\nAgreement after the whole log (cells known to both: %ld)\n"
       "  same label: %.2f %% (occupied in both %ld, free in both %ld)\n"
       "  occupied here, free in MRPT: %ld; free here, occupied in MRPT: %ld\n"
-      "  known to one mapper only: ours %ld, MRPT %ld\n",
+      "  known to one mapper only: ours %ld, MRPT %ld\n"
+      "  our updates with Con > 0: %.1f %% of %llu\n",
       both, 100.0 * static_cast<double>(both_occ + both_free) / static_cast<double>(both),
-      both_occ, both_free, we_occ_they_free, we_free_they_occ, only_ours, only_theirs);
+      both_occ, both_free, we_occ_they_free, we_free_they_occ, only_ours, only_theirs,
+      100.0 * static_cast<double>(ours.conflicting) / static_cast<double>(ours.grid.total_updates()),
+      static_cast<unsigned long long>(ours.grid.total_updates()));
 }
 
 // Bytes per grid cell: the heap each part allocates for this grid (mallinfo2
@@ -341,6 +440,10 @@ void print_memory() {
 
 BENCHMARK(BM_Mrpt)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_DscScans)->Arg(497)->Arg(994)->Arg(1988)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate)
+    ->ArgsProduct({{20, 40, 80}, {1, 4, 16}})
+    ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (!std::filesystem::exists(log_path())) {

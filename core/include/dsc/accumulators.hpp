@@ -102,9 +102,14 @@ class ConSum {
  public:
   void reset(std::size_t cells) { sum_.assign(cells, 0.0); }
 
+  // Quiet updates (Con = 0, most of a run's) are skipped: sums start at +0
+  // and Con ≥ 0, so adding 0 never changes a sum's bits, and skipping them
+  // keeps the scattered read-modify-write for the updates that matter.
   void observe(std::span<const CellUpdate> updates) noexcept {
     double* sum = sum_.data();
-    for (const CellUpdate& u : updates) sum[u.cell] += u.con;
+    for (const CellUpdate& u : updates) {
+      if (u.con != 0.0) sum[u.cell] += u.con;
+    }
   }
 
   // Σ Con / divisor[u.sensor] (one divisor per sensor, see sensor_divisors).
@@ -112,7 +117,7 @@ class ConSum {
     double* sum = sum_.data();
     for (const CellUpdate& u : updates) {
       if (u.sensor >= divisor.size()) throw_unknown_sensor(u.sensor, divisor.size());
-      sum[u.cell] += u.con / divisor[u.sensor];
+      if (u.con != 0.0) sum[u.cell] += u.con / divisor[u.sensor];  // 0 / d = +0: as above
     }
   }
 
@@ -131,7 +136,10 @@ class ConMax {
 
   void observe(std::span<const CellUpdate> updates) noexcept {
     double* m = max_.data();
-    for (const CellUpdate& u : updates) m[u.cell] = std::max(m[u.cell], u.con);
+    // max(m, 0) = m for m ≥ 0: quiet updates are skipped (see ConSum).
+    for (const CellUpdate& u : updates) {
+      if (u.con != 0.0) m[u.cell] = std::max(m[u.cell], u.con);
+    }
   }
 
   [[nodiscard]] double operator[](std::size_t i) const noexcept { return max_[i]; }
@@ -289,7 +297,11 @@ class EventCount {
   template <class Pred>
   void observe_if(std::span<const CellUpdate> updates, Pred&& pred) {
     std::uint32_t* count = count_.data();
-    for (const CellUpdate& u : updates) count[u.cell] += pred(u) ? 1U : 0U;
+    // The predicate reads the record only, so the cell's counter is touched
+    // only for an event.
+    for (const CellUpdate& u : updates) {
+      if (pred(u)) ++count[u.cell];
+    }
   }
 
   [[nodiscard]] std::uint32_t operator[](std::size_t i) const noexcept { return count_[i]; }
