@@ -6,7 +6,10 @@
 // (on Σ Con) × size (cells). Neighbourhood: `connectivity` 8 (default: edges
 // and corners, so a diagonal wall is one region) or 4 (edges only), fixed.
 // value = Σ Con on kept cells, 0 elsewhere.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <dsc/accumulators.hpp>
 #include <dsc/error.hpp>
 #include <dsc/plugin.hpp>
@@ -52,9 +55,17 @@ class Area final : public Indicator {
     const double size = point[1];
     const auto min_size = size <= 0.0 ? std::size_t{0} : static_cast<std::size_t>(std::ceil(size));
     threshold_map(
-        sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
-    keep_large_regions(out.suspect, width_, height_, connectivity_, min_size, out.scratch);
-    for (std::size_t i = 0; i < out.value.size(); ++i) {
+        sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
+    // The whole rows that hold out.nonzero: every cell outside them is 0, so
+    // the regions found in this band are the regions of the whole raster.
+    const auto w = static_cast<std::size_t>(width_);
+    const std::size_t first_row = out.nonzero.begin / w;
+    const std::size_t end_row = std::min((out.nonzero.end + w - 1) / w, static_cast<std::size_t>(height_));
+    if (out.nonzero.empty() || end_row <= first_row) return;
+    const std::span<std::uint8_t> band(out.suspect.data() + first_row * w, (end_row - first_row) * w);
+    keep_large_regions(band, width_, static_cast<int>(end_row - first_row), connectivity_, min_size,
+                       out.scratch);
+    for (std::size_t i = first_row * w; i < end_row * w; ++i) {
       if (out.suspect[i] == 0) out.value[i] = 0.0F;
     }
   }

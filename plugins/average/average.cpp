@@ -28,7 +28,7 @@ class Average final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "average");
     threshold_map(
-        acc_.size(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
+        acc_.size(), acc_.conflicted(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
   }
 
  private:

@@ -36,7 +36,7 @@ class AverageSequence final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "average_sequence");
     threshold_map(
-        run_.size(), point[0], [this](std::size_t i) { return run_.mean(i); }, out);
+        run_.size(), run_.conflicted(), point[0], [this](std::size_t i) { return run_.mean(i); }, out);
   }
 
  private:

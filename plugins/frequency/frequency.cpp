@@ -30,7 +30,7 @@ class Frequency final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "frequency");
     threshold_map(
-        counts_.size(), point[0],
+        counts_.size(), counts_.conflicted(), point[0],
         [this](std::size_t i) {
           const acc::UpdateCounts::Cell& c = counts_[i];
           return c.updates == 0

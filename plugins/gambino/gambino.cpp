@@ -77,7 +77,7 @@ class Gambino final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "gambino");
     threshold_map(
-        events_.size(), point[0], [this](std::size_t i) { return static_cast<double>(events_[i]); },
+        events_.size(), events_.conflicted(), point[0], [this](std::size_t i) { return static_cast<double>(events_[i]); },
         out);
   }
 

@@ -42,7 +42,7 @@ class IncreaseFrequency final : public Indicator {
     const std::size_t level =
         find_level(counts_.levels(), point[1], "increase_frequency", "magnitude");
     threshold_map(
-        counts_.size(), point[0],
+        counts_.size(), counts_.conflicted(), point[0],
         [this, level](std::size_t i) {
           const std::uint32_t n = counts_.updates(i);
           return n == 0 ? 0.0

@@ -29,7 +29,7 @@ class MaximumIncrease final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "maximum_increase");
     threshold_map(
-        max_.size(), point[0], [this](std::size_t i) { return max_[i]; }, out);
+        max_.size(), max_.conflicted(), point[0], [this](std::size_t i) { return max_[i]; }, out);
   }
 
  private:

@@ -34,7 +34,7 @@ class RangeResolution final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "range_resolution");
     threshold_map(
-        sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
+        sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
   }
 
  private:

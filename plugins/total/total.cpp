@@ -28,7 +28,7 @@ class Total final : public Indicator {
   void evaluate(ParamPoint point, IndicatorMap& out) const override {
     expect_point_size(point, 1, "total");
     threshold_map(
-        sum_.size(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
+        sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
   }
 
  private:

@@ -44,6 +44,34 @@ TEST(CoreScore, EmptyConflictMapScoresZero) {
   EXPECT_EQ(conflict_score(m, ScoreAggregation::kMeanObserved, none), 0.0);
 }
 
+// map_totals reads only map.nonzero, with every cell in the lane (i mod 4)
+// the whole-map loop gives it: the same bits as reading everything.
+TEST(CoreScore, MapTotalsReadsTheNonzeroRangeWithTheSameBits) {
+  IndicatorMap m;
+  m.resize(11);  // 8 cells in groups of 4, then a tail of 3
+  const std::vector<float> v = {0.0F, 0.0F, 0.0F, 0.0F, 0.0F, 3e7F, 1.0F, 0.1F, 3e7F, 1.0F, 0.1F};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    m.value[i] = v[i];
+    m.suspect[i] = v[i] > 0.0F ? 1 : 0;
+  }
+  const MapTotals all = map_totals(m);
+  EXPECT_EQ(all.suspect, 6U);
+  EXPECT_EQ(all.cells, 11U);
+  m.nonzero = CellRange{5, 11};
+  const MapTotals part = map_totals(m);
+  EXPECT_EQ(part.sum, all.sum);  // bit for bit
+  EXPECT_EQ(part.suspect, all.suspect);
+  // Cells before the range's first group of 4 are not read (a writer that
+  // broke the contract would lose them): from cell 8 on, cells 5–7 are out.
+  m.nonzero = CellRange{8, 11};
+  EXPECT_EQ(map_totals(m).suspect, 3U);
+  m.nonzero = CellRange{6, 11};  // rounded down to cell 4: cell 5 is read
+  EXPECT_EQ(map_totals(m).suspect, 6U);
+  m.nonzero = CellRange{};
+  EXPECT_EQ(map_totals(m).suspect, 0U);
+  EXPECT_EQ(map_totals(m).sum, 0.0);
+}
+
 TEST(CoreScore, MeanObservedNeedsOneCountPerCell) {
   const std::vector<std::uint32_t> short_counts = {1, 1};
   EXPECT_THROW((void)conflict_score(sample_map(), ScoreAggregation::kMeanObserved, short_counts),

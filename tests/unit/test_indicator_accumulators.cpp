@@ -37,6 +37,38 @@ TEST(SuspectRule, ThresholdMapWritesValuesOnSuspectCellsOnly) {
   EXPECT_EQ(m.value, (std::vector<float>{0.0F, 0.3F, 0.25F, 0.0F, 0.0F}));
 }
 
+TEST(SuspectRule, ThresholdMapInsideTheLiveRangeClearsWhatWasWrittenBefore) {
+  const std::vector<double> f = {1.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0};
+  IndicatorMap m;
+  threshold_map(
+      f.size(), 0.5, [&](std::size_t i) { return f[i]; }, m);
+  EXPECT_EQ(m.suspect, (Mask{1, 1, 0, 1, 0, 0, 1, 1}));
+  EXPECT_EQ(m.nonzero, (CellRange{0, 8}));
+  // Now only cells 2, 3, 4 can be > 0: f is read there only, the cells
+  // written before outside are cleared, and the range says so.
+  std::vector<std::size_t> read;
+  threshold_map(
+      f.size(), CellRange{2, 5}, 0.5,
+      [&](std::size_t i) {
+        read.push_back(i);
+        return 2.0;
+      },
+      m);
+  EXPECT_EQ(read, (std::vector<std::size_t>{2, 3, 4}));
+  EXPECT_EQ(m.suspect, (Mask{0, 0, 1, 1, 1, 0, 0, 0}));
+  EXPECT_EQ(m.value, (std::vector<float>{0.0F, 0.0F, 2.0F, 2.0F, 2.0F, 0.0F, 0.0F, 0.0F}));
+  EXPECT_EQ(m.nonzero, (CellRange{2, 5}));
+  // An empty range clears everything that was written.
+  threshold_map(
+      f.size(), CellRange{}, 0.5, [&](std::size_t) { return 2.0; }, m);
+  EXPECT_EQ(m.suspect, Mask(8, 0));
+  EXPECT_TRUE(m.nonzero.empty());
+  // A map resized to a new size starts with the whole range.
+  IndicatorMap fresh;
+  fresh.resize(3);
+  EXPECT_EQ(fresh.nonzero, (CellRange{0, 3}));
+}
+
 TEST(ConnectedComponents, OneRowRaster) {
   std::vector<std::uint32_t> scratch;
   Mask m = {1, 1, 0, 1, 1};
@@ -150,6 +182,69 @@ TEST(Accumulators, LastRunAndAtLeastCounts) {
   EXPECT_EQ(at.at_least(1, 0), 1U);  // Con ≥ 1.0
   EXPECT_EQ(at.at_least(1, 1), 2U);  // Con ≥ 0.5
   EXPECT_EQ(at.updates(0), 0U);
+}
+
+// conflicted(): the smallest cell range holding every cell whose function can
+// be > 0 — the cells with an update of Con > 0 (AtLeastCounts: Con ≥ its
+// smallest level; EventCount: an event). Quiet updates do not widen it.
+TEST(Accumulators, ConflictedRangeHoldsTheCellsWithConflict) {
+  const auto batch = [](std::vector<std::pair<std::uint32_t, double>> cells_cons) {
+    std::vector<CellUpdate> us;
+    for (const auto& [cell, con] : cells_cons) {
+      CellUpdate u;
+      u.cell = cell;
+      u.con = con;
+      us.push_back(u);
+    }
+    return us;
+  };
+  const auto quiet = batch({{1, 0.0}, {19, 0.0}});
+  const auto mixed = batch({{7, 0.0}, {3, 0.5}, {9, 0.2}, {15, 0.0}});
+
+  acc::ConSum sum;
+  sum.reset(20);
+  sum.observe(quiet);
+  EXPECT_TRUE(sum.conflicted().empty());
+  sum.observe(mixed);
+  EXPECT_EQ(sum.conflicted(), (CellRange{3, 10}));
+  EXPECT_DOUBLE_EQ(sum[3], 0.5);
+  EXPECT_EQ(sum[7], 0.0);
+  sum.reset(20);
+  EXPECT_TRUE(sum.conflicted().empty());
+
+  acc::ConMax max;
+  max.reset(20);
+  max.observe(mixed);
+  EXPECT_EQ(max.conflicted(), (CellRange{3, 10}));
+
+  acc::UpdateCounts counts;
+  counts.reset(20);
+  counts.observe(quiet);
+  counts.observe(mixed);
+  EXPECT_EQ(counts.conflicted(), (CellRange{3, 10}));
+  EXPECT_EQ(counts[19].updates, 1U);  // quiet updates are still counted
+
+  acc::ConSumCount mean;
+  mean.reset(20);
+  mean.observe(mixed);
+  EXPECT_EQ(mean.conflicted(), (CellRange{3, 10}));
+
+  acc::LastRun run;
+  run.reset(20);
+  run.observe(mixed);
+  EXPECT_EQ(run.conflicted(), (CellRange{3, 10}));
+
+  acc::AtLeastCounts at;
+  const std::vector<double> levels = {1.0, 0.5};
+  at.reset(20, levels);
+  at.observe(batch({{4, 0.2}, {6, 0.5}, {12, 0.49}}));  // only Con ≥ 0.5 counts
+  EXPECT_EQ(at.conflicted(), (CellRange{6, 7}));
+
+  acc::EventCount events;
+  events.reset(20);
+  events.observe_if(mixed, [](const CellUpdate& u) { return u.con > 0.3; });
+  EXPECT_EQ(events.conflicted(), (CellRange{3, 4}));
+  EXPECT_EQ(events[9], 0U);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // than `size` cells removed. A 30 × 30 grid with hand-placed regions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "dsc/error.hpp"
 #include "test_indicator_support.hpp"
 
@@ -63,6 +65,33 @@ TEST(IndicatorArea, RegionOfExactlySizeCellsIsKept) {
   EXPECT_EQ(m.suspect[at(4, 24)], 1);
   EXPECT_EQ(m.suspect[at(5, 25)], 1);
   EXPECT_EQ(m.value[at(5, 25)], 1.0F);
+}
+
+// Conflict in rows 10–16 only: the regions are found in that band of the
+// grid, and a map that held suspect cells everywhere before is cleared
+// outside it.
+TEST(IndicatorArea, ConflictInARowBandAndStaleCellsElsewhere) {
+  auto ind = make("area");
+  ind->reset(context(kW, kH));
+  std::vector<CellUpdate> u;
+  block(u, 0, 10, 7, 7, 0.25);   // 49 cells, rows 10–16
+  block(u, 20, 12, 3, 1, 1.0);   // 3 cells, row 12
+  ind->observe(u);
+  IndicatorMap m;
+  m.resize(kW * kH);
+  std::fill(m.suspect.begin(), m.suspect.end(), std::uint8_t{1});
+  std::fill(m.value.begin(), m.value.end(), 9.0F);
+  ind->evaluate(ParamPoint{std::vector<double>{0.25, 49}}, m);
+  EXPECT_EQ(test::suspect_count(m), 49U);
+  EXPECT_EQ(m.suspect[at(0, 0)], 0);  // stale, outside the band
+  EXPECT_EQ(m.value[at(29, 29)], 0.0F);
+  EXPECT_EQ(m.suspect[at(21, 12)], 0);  // the 3-cell region is too small
+  EXPECT_EQ(m.value[at(21, 12)], 0.0F);
+  EXPECT_EQ(m.suspect[at(6, 16)], 1);
+  EXPECT_EQ(m.nonzero, (CellRange{at(0, 10), at(6, 16) + 1}));
+  ind->evaluate(ParamPoint{std::vector<double>{0.25, 3}}, m);
+  EXPECT_EQ(test::suspect_count(m), 52U);
+  EXPECT_EQ(m.value[at(21, 12)], 1.0F);
 }
 
 TEST(IndicatorArea, FourConnectivitySplitsCornerTouchingBlocks) {

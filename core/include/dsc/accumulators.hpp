@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "dsc/cell_update.hpp"
@@ -46,18 +47,44 @@ inline constexpr double kThresholdRelativeSlack = 1e-9;
 // Fills `out` for a per-cell-threshold indicator: for each cell i < cells,
 // v = f(i); suspect[i] = reaches(v, threshold); value[i] = suspect ? v : 0.
 // Branch-free, so that the loop vectorizes when f does.
+//
+// With `live` (the accumulator's conflicted(): the cells where f may be
+// > 0; f(i) must be ≤ 0 outside it), f is evaluated inside `live` only, the
+// cells of out.nonzero outside `live` are cleared, and out.nonzero becomes
+// `live` — the same map as the whole-grid loop, at the cost of the cells that
+// ever had conflict.
 template <class F>
-void threshold_map(std::size_t cells, double threshold, F&& f, IndicatorMap& out) {
+void threshold_map(std::size_t cells, CellRange live, double threshold, F&& f, IndicatorMap& out) {
   out.resize(cells);
-  const double cut = threshold_cut(threshold);
+  live.end = std::min(live.end, cells);
+  if (live.empty()) live = CellRange{0, 0};
+  const CellRange old{out.nonzero.begin, std::min(out.nonzero.end, cells)};
   std::uint8_t* suspect = out.suspect.data();
   float* value = out.value.data();
-  for (std::size_t i = 0; i < cells; ++i) {
+  const auto clear = [&](std::size_t b, std::size_t e) {
+    if (e <= b) return;
+    std::fill(suspect + b, suspect + e, std::uint8_t{0});
+    std::fill(value + b, value + e, 0.0F);
+  };
+  if (live.empty()) {
+    clear(old.begin, old.end);
+  } else {
+    clear(old.begin, std::min(old.end, live.begin));
+    clear(std::max(old.begin, live.end), old.end);
+  }
+  const double cut = threshold_cut(threshold);
+  for (std::size_t i = live.begin; i < live.end; ++i) {
     const double v = f(i);
     const bool s = (v > 0.0) & (v >= cut);
     suspect[i] = static_cast<std::uint8_t>(s);
     value[i] = s ? static_cast<float>(v) : 0.0F;
   }
+  out.nonzero = live;
+}
+
+template <class F>
+void threshold_map(std::size_t cells, double threshold, F&& f, IndicatorMap& out) {
+  threshold_map(cells, CellRange{0, cells}, threshold, std::forward<F>(f), out);
 }
 
 // Throws dsc::PluginError naming `plugin` unless the point has `n` values.
@@ -97,10 +124,36 @@ enum class SensorTrait { kAngularResolutionDeg, kRangeResolutionCm, kUpdateRateH
 
 namespace acc {
 
+// The smallest range of cells that holds every cell added since reset(): an
+// accumulator adds the cells whose per-cell function can be > 0 (those with
+// an update of Con > 0), and its conflicted() range tells threshold_map
+// where to look. Two compares per added cell.
+class LiveRange {
+ public:
+  void reset() noexcept {
+    lo_ = UINT32_MAX;
+    hi_ = 0;
+  }
+  void add(std::uint32_t cell) noexcept {
+    lo_ = std::min(lo_, cell);
+    hi_ = std::max(hi_, cell + 1);
+  }
+  [[nodiscard]] CellRange range() const noexcept {
+    return lo_ < hi_ ? CellRange{lo_, hi_} : CellRange{0, 0};
+  }
+
+ private:
+  std::uint32_t lo_ = UINT32_MAX;
+  std::uint32_t hi_ = 0;  // one past the last added cell
+};
+
 // Σ x per cell with x = Con, or x = Con / divisor[sensor of the update].
 class ConSum {
  public:
-  void reset(std::size_t cells) { sum_.assign(cells, 0.0); }
+  void reset(std::size_t cells) {
+    sum_.assign(cells, 0.0);
+    live_.reset();
+  }
 
   // Quiet updates (Con = 0, most of a run's) are skipped: sums start at +0
   // and Con ≥ 0, so adding 0 never changes a sum's bits, and skipping them
@@ -108,7 +161,10 @@ class ConSum {
   void observe(std::span<const CellUpdate> updates) noexcept {
     double* sum = sum_.data();
     for (const CellUpdate& u : updates) {
-      if (u.con != 0.0) sum[u.cell] += u.con;
+      if (u.con != 0.0) {
+        sum[u.cell] += u.con;
+        live_.add(u.cell);
+      }
     }
   }
 
@@ -117,36 +173,51 @@ class ConSum {
     double* sum = sum_.data();
     for (const CellUpdate& u : updates) {
       if (u.sensor >= divisor.size()) throw_unknown_sensor(u.sensor, divisor.size());
-      if (u.con != 0.0) sum[u.cell] += u.con / divisor[u.sensor];  // 0 / d = +0: as above
+      if (u.con != 0.0) {  // 0 / d = +0: as above
+        sum[u.cell] += u.con / divisor[u.sensor];
+        live_.add(u.cell);
+      }
     }
   }
 
   [[nodiscard]] double operator[](std::size_t i) const noexcept { return sum_[i]; }
   [[nodiscard]] std::span<const double> values() const noexcept { return sum_; }
   [[nodiscard]] std::size_t size() const noexcept { return sum_.size(); }
+  // The cells with a sum > 0 lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<double> sum_;
+  LiveRange live_;
 };
 
 // max Con of a single update per cell (0 for a cell never updated).
 class ConMax {
  public:
-  void reset(std::size_t cells) { max_.assign(cells, 0.0); }
+  void reset(std::size_t cells) {
+    max_.assign(cells, 0.0);
+    live_.reset();
+  }
 
   void observe(std::span<const CellUpdate> updates) noexcept {
     double* m = max_.data();
     // max(m, 0) = m for m ≥ 0: quiet updates are skipped (see ConSum).
     for (const CellUpdate& u : updates) {
-      if (u.con != 0.0) m[u.cell] = std::max(m[u.cell], u.con);
+      if (u.con != 0.0) {
+        m[u.cell] = std::max(m[u.cell], u.con);
+        live_.add(u.cell);
+      }
     }
   }
 
   [[nodiscard]] double operator[](std::size_t i) const noexcept { return max_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return max_.size(); }
+  // The cells with a maximum > 0 lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<double> max_;
+  LiveRange live_;
 };
 
 // Per cell: the number of updates, and the number with Con > 0 (conflicting).
@@ -157,21 +228,30 @@ class UpdateCounts {
     std::uint32_t conflicting = 0;
   };
 
-  void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }
+  void reset(std::size_t cells) {
+    cells_.assign(cells, Cell{});
+    live_.reset();
+  }
 
   void observe(std::span<const CellUpdate> updates) noexcept {
     Cell* c = cells_.data();
     for (const CellUpdate& u : updates) {
       ++c[u.cell].updates;
-      c[u.cell].conflicting += u.con > 0.0 ? 1U : 0U;
+      if (u.con > 0.0) {
+        ++c[u.cell].conflicting;
+        live_.add(u.cell);
+      }
     }
   }
 
   [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  // The cells with conflicting > 0 lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<Cell> cells_;
+  LiveRange live_;
 };
 
 // Per cell: Σ Con and the number of updates (for means).
@@ -182,13 +262,17 @@ class ConSumCount {
     std::uint32_t updates = 0;
   };
 
-  void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }
+  void reset(std::size_t cells) {
+    cells_.assign(cells, Cell{});
+    live_.reset();
+  }
 
   void observe(std::span<const CellUpdate> updates) noexcept {
     Cell* c = cells_.data();
     for (const CellUpdate& u : updates) {
       c[u.cell].sum += u.con;
       ++c[u.cell].updates;
+      if (u.con > 0.0) live_.add(u.cell);
     }
   }
 
@@ -199,9 +283,12 @@ class ConSumCount {
   }
   [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  // The cells with a sum > 0 lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<Cell> cells_;
+  LiveRange live_;
 };
 
 // Per cell and per level m_j (fixed at reset): the number of updates with
@@ -213,6 +300,8 @@ class AtLeastCounts {
     levels_.assign(levels.begin(), levels.end());
     stride_ = levels_.size() + 1;
     counts_.assign(cells * stride_, 0U);
+    min_level_ = levels_.empty() ? HUGE_VAL : *std::min_element(levels_.begin(), levels_.end());
+    live_.reset();
   }
 
   void observe(std::span<const CellUpdate> updates) noexcept {
@@ -223,6 +312,7 @@ class AtLeastCounts {
       std::uint32_t* c = counts + static_cast<std::size_t>(u.cell) * stride_;
       ++c[0];
       for (std::size_t j = 0; j < n; ++j) c[j + 1] += u.con >= lv[j] ? 1U : 0U;
+      if (u.con >= min_level_) live_.add(u.cell);
     }
   }
 
@@ -236,11 +326,15 @@ class AtLeastCounts {
   [[nodiscard]] std::size_t size() const noexcept {
     return stride_ == 0 ? 0 : counts_.size() / stride_;
   }
+  // The cells with at_least(cell, j) > 0 for some level j lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<double> levels_;
   std::size_t stride_ = 0;
   std::vector<std::uint32_t> counts_;
+  double min_level_ = HUGE_VAL;
+  LiveRange live_;
 };
 
 // Per cell: the most recent run of consecutive conflicting (Con > 0) updates.
@@ -256,13 +350,17 @@ class LastRun {
     std::uint32_t open = 0;    // 1 while the cell's last update was conflicting
   };
 
-  void reset(std::size_t cells) { cells_.assign(cells, Cell{}); }
+  void reset(std::size_t cells) {
+    cells_.assign(cells, Cell{});
+    live_.reset();
+  }
 
   void observe(std::span<const CellUpdate> updates) noexcept {
     Cell* cells = cells_.data();
     for (const CellUpdate& u : updates) {
       Cell& c = cells[u.cell];
       if (u.con > 0.0) {
+        live_.add(u.cell);
         if (c.open == 0) {
           c.sum = 0.0;
           c.length = 0;
@@ -283,16 +381,22 @@ class LastRun {
   }
   [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  // The cells with a run (length > 0) lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<Cell> cells_;
+  LiveRange live_;
 };
 
 // Per cell: the number of updates for which `pred(update)` holds. The
 // predicate is a plugin's inline lambda (no virtual call per update).
 class EventCount {
  public:
-  void reset(std::size_t cells) { count_.assign(cells, 0U); }
+  void reset(std::size_t cells) {
+    count_.assign(cells, 0U);
+    live_.reset();
+  }
 
   template <class Pred>
   void observe_if(std::span<const CellUpdate> updates, Pred&& pred) {
@@ -300,15 +404,21 @@ class EventCount {
     // The predicate reads the record only, so the cell's counter is touched
     // only for an event.
     for (const CellUpdate& u : updates) {
-      if (pred(u)) ++count[u.cell];
+      if (pred(u)) {
+        ++count[u.cell];
+        live_.add(u.cell);
+      }
     }
   }
 
   [[nodiscard]] std::uint32_t operator[](std::size_t i) const noexcept { return count_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return count_.size(); }
+  // The cells with a count > 0 lie in this range.
+  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<std::uint32_t> count_;
+  LiveRange live_;
 };
 
 }  // namespace acc

@@ -49,9 +49,28 @@ struct IndicatorContext {
   std::vector<std::vector<double>> sweep;
 };
 
+// A half-open range [begin, end) of linear cell indices (GridGeometry::index:
+// row-major, so a range of whole rows is a horizontal band of the grid).
+struct CellRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+
+  [[nodiscard]] bool empty() const noexcept { return end <= begin; }
+  [[nodiscard]] std::size_t size() const noexcept { return empty() ? 0 : end - begin; }
+  friend bool operator==(const CellRange&, const CellRange&) = default;
+};
+
 // The result of evaluating one parameter point over the grid.
 //  value[i]   — the indicator's per-cell function if cell i is suspect, else 0
 //  suspect[i] — 1 if cell i is suspect (the conflict map), else 0
+//  nonzero    — every cell outside this range has value 0 and suspect 0
+//               (cells inside may be 0 too; `end` may exceed the map's size:
+//               readers clamp it). Readers may skip the cells outside
+//               (map_totals does); writers keep it true: it starts as the
+//               whole map, resize() to a new size resets it so, threshold_map()
+//               narrows it to the indicator's conflicted cells, and a plugin
+//               that fills the map by itself either keeps the whole range or
+//               sets a range it has cleared outside.
 //  scratch    — working storage an indicator may use during evaluate (e.g.
 //               area's connected components); its content is unspecified
 //               afterwards. Owned by the caller so evaluate stays const and
@@ -60,10 +79,13 @@ struct IndicatorMap {
   std::vector<float> value;
   std::vector<std::uint8_t> suspect;
   std::vector<std::uint32_t> scratch;
+  CellRange nonzero{0, SIZE_MAX};  // until a writer narrows it: the whole map
 
   void resize(std::size_t cells) {
+    if (cells == value.size() && cells == suspect.size()) return;
     value.resize(cells);
     suspect.resize(cells);
+    nonzero = CellRange{0, cells};
   }
 };
 

@@ -31,7 +31,9 @@
 //    rasterize(reading, vector&)).
 // 4: Reading carries prev_end / next_end, end points of neighbouring returns
 //    of the same scan (NaN when absent; dsc/beam_neighbours.hpp).
-#define DSC_PLUGIN_ABI_VERSION 4
+// 5: IndicatorMap carries `nonzero`, the cell range outside which the map
+//    is 0 (threshold_map keeps it; map_totals reads only inside).
+#define DSC_PLUGIN_ABI_VERSION 5
 
 namespace dsc {
 

@@ -1,5 +1,7 @@
 #include "dsc/score.hpp"
 
+#include <algorithm>
+
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -38,18 +40,24 @@ MapTotals map_totals(const IndicatorMap& map) noexcept {
   const std::size_t cells = map.value.size();
   // Four partial sums over cells i ≡ 0, 1, 2, 3 (mod 4), added in a fixed
   // order: deterministic, and not bound by the latency of one addition chain.
+  // Only map.nonzero is read (from its start rounded down to a multiple of
+  // 4, so every cell keeps its lane): the cells outside hold +0, and adding
+  // +0 to a partial sum that starts at +0 never changes its bits, so the
+  // totals equal those of the whole map.
   double part[4] = {0.0, 0.0, 0.0, 0.0};
   std::size_t suspect = 0;
   const float* value = map.value.data();
   const std::uint8_t* mask = map.suspect.data();
-  std::size_t i = 0;
-  for (; i + 4 <= cells; i += 4) {
+  const std::size_t full = cells / 4 * 4;  // the last cells % 4 cells go to part[0]
+  const std::size_t end = map.nonzero.empty() ? 0 : std::min(map.nonzero.end, cells);
+  const std::size_t group_end = std::min((end + 3) / 4 * 4, full);
+  for (std::size_t i = map.nonzero.begin / 4 * 4; i < group_end; i += 4) {
     for (std::size_t j = 0; j < 4; ++j) {
       part[j] += static_cast<double>(value[i + j]);
       suspect += mask[i + j] != 0 ? 1U : 0U;
     }
   }
-  for (; i < cells; ++i) {
+  for (std::size_t i = std::max(full, map.nonzero.begin); i < end; ++i) {
     part[0] += static_cast<double>(value[i]);
     suspect += mask[i] != 0 ? 1U : 0U;
   }
