@@ -18,7 +18,12 @@
 #include "dsc/eval/baddeley.hpp"
 
 // Every allocation of this test program is counted, so that a test can
-// check that warmed-up Δ² calls allocate nothing.
+// check that warmed-up Δ² calls allocate nothing. (GCC 12 reports the
+// replaced operator delete's free() of memory from the replaced operator
+// new's malloc() as mismatched where it inlines both: a false positive.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 namespace {
 std::atomic<std::size_t> g_allocations{0};
 }  // namespace
@@ -103,6 +108,22 @@ TEST(CoreEvalBaddeley, TwoSinglePixelsOneApart) {
   const Image a2 = pixels_at(3, 3, {{0, 0}});
   const Image b2 = pixels_at(3, 3, {{1, 1}});
   EXPECT_DOUBLE_EQ(baddeley_delta2(a2, b2, 3, 3), std::sqrt(2.0));
+}
+
+// delta2(b, begin, end): B's set pixels are looked for in [begin, end) only.
+// A = (0, 0), B = (1, 1) on 3 × 3 (index 4): Δ² = √2 with any range holding
+// index 4; a range without it sees B empty (kUnion: Δ² = c).
+TEST(CoreEvalBaddeley, SetRangeOfB) {
+  const Image a = pixels_at(3, 3, {{0, 0}});
+  const Image b = pixels_at(3, 3, {{1, 1}});
+  Baddeley m;
+  m.set_reference(a, 3, 3, 100.0, BaddeleyX::kUnion);
+  EXPECT_DOUBLE_EQ(m.delta2(b), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(m.delta2(b, 3, 6), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(m.delta2(b, 4, 5), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(m.delta2(b, 0, 100), std::sqrt(2.0));  // end clamped to the raster
+  EXPECT_EQ(m.delta2(b, 5, 9), 100.0);
+  EXPECT_EQ(m.delta2(b, 4, 4), 100.0);
 }
 
 // One image empty: X is the other's pixels, each term (0 − c)²: Δ² = c.

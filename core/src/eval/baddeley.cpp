@@ -41,11 +41,17 @@ std::size_t last_set(const std::uint8_t* p, std::size_t n) {
 
 // Bounding box of the set pixels of an image (empty if none): the first and
 // last set byte give the rows, the rows between them the columns.
-RasterRect bounding_box(std::span<const std::uint8_t> img, int width) {
-  const std::size_t n = img.size();
-  const std::size_t first = first_set(img.data(), n);
-  if (first == n) return RasterRect{};
-  const std::size_t last = last_set(img.data(), n);
+// Only the bytes [begin, end) are read: the caller knows every set byte lies
+// there.
+RasterRect bounding_box(std::span<const std::uint8_t> img, int width, std::size_t begin,
+                        std::size_t end) {
+  end = std::min(end, img.size());
+  if (end <= begin) return RasterRect{};
+  const std::size_t n = end - begin;
+  const std::size_t found = first_set(img.data() + begin, n);
+  if (found == n) return RasterRect{};
+  const std::size_t first = begin + found;
+  const std::size_t last = begin + last_set(img.data() + begin, n);
   const auto w = static_cast<std::size_t>(width);
   const int y0 = static_cast<int>(first / w), y1 = static_cast<int>(last / w) + 1;
   std::size_t x0 = w, x1 = 0;
@@ -95,7 +101,7 @@ void Baddeley::set_reference(std::span<const std::uint8_t> a, int width, int hei
   a_.assign(a.begin(), a.end());
   da_.resize(cells);
   db_.resize(cells);
-  a_box_ = bounding_box(a, width);
+  a_box_ = bounding_box(a, width, 0, a.size());
   if (!a_box_.empty()) {
     dt_.squared(a, width, height, std::span<float>(da_));
   } else {
@@ -110,10 +116,13 @@ void Baddeley::set_reference(std::span<const std::uint8_t> a, int width, int hei
   }
 }
 
-double Baddeley::delta2(std::span<const std::uint8_t> b) {
+double Baddeley::delta2(std::span<const std::uint8_t> b) { return delta2(b, 0, b.size()); }
+
+double Baddeley::delta2(std::span<const std::uint8_t> b, std::size_t set_begin,
+                        std::size_t set_end) {
   const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   if (b.size() != cells) throw std::invalid_argument("Baddeley: B needs width·height entries");
-  const RasterRect b_box = bounding_box(b, width_);
+  const RasterRect b_box = bounding_box(b, width_, set_begin, set_end);
   const bool a_empty = a_box_.empty(), b_empty = b_box.empty();
 
   if (x_ == BaddeleyX::kUnion) {

@@ -69,7 +69,9 @@ std::vector<std::vector<std::vector<std::uint32_t>>> final_maps(
     out[i].resize(s.plugin->point_count());
     for (std::size_t p = 0; p < out[i].size(); ++p) {
       s.evaluate(p);
-      for (std::size_t c = 0; c < s.map.suspect.size(); ++c) {
+      // Suspect cells lie in map.nonzero only.
+      const std::size_t end = std::min(s.map.nonzero.end, s.map.suspect.size());
+      for (std::size_t c = s.map.nonzero.begin; c < end; ++c) {
         if (s.map.suspect[c] != 0) out[i][p].push_back(static_cast<std::uint32_t>(c));
       }
     }

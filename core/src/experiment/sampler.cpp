@@ -46,7 +46,9 @@ Sample Sampler::take(int index, const FusionGrid& grid, std::vector<IndicatorSta
         is.score[p * scores.size() + k] = conflict_score(totals, scores[k], s.observed_cells);
       }
       is.suspect[p] = static_cast<std::uint32_t>(totals.suspect);
-      if (truth_ != nullptr) is.delta2[p] = baddeley_.delta2(st.map.suspect);
+      if (truth_ != nullptr) {
+        is.delta2[p] = baddeley_.delta2(st.map.suspect, st.map.nonzero.begin, st.map.nonzero.end);
+      }
     }
     s.indicators.push_back(std::move(is));
   }

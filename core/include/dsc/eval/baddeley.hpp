@@ -17,6 +17,7 @@
 // the sum is taken in double in row-major pixel order.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -52,6 +53,11 @@ class Baddeley {
   //    d(x, B) = 0).
   //  * kAll: B's transform over the whole raster.
   [[nodiscard]] double delta2(std::span<const std::uint8_t> b);
+  // The same when every set pixel of b has its index in [set_begin, set_end)
+  // (e.g. a conflict map's IndicatorMap::nonzero): B's bounding box is then
+  // searched there only. Pixels set outside the range are ignored.
+  [[nodiscard]] double delta2(std::span<const std::uint8_t> b, std::size_t set_begin,
+                              std::size_t set_end);
 
  private:
   int width_ = 0, height_ = 0;
