@@ -106,7 +106,7 @@ class ExperimentTest : public ::testing::Test {
 TEST_F(ExperimentTest, SamplesHoldTheHandComputedState) {
   dsc::RunOptions opt;
   const dsc::RunResult r =
-      dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "line-s", 0, {0}}, opt);
+      dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "line-s", 0, {0}, {}}, opt);
   // Grid centred on the first pose (0, 0.05): 276 x 276 cells of 0.1016 m.
   EXPECT_EQ(r.geometry.width(), 276);
   EXPECT_EQ(r.scans, 4U);
@@ -156,7 +156,7 @@ TEST_F(ExperimentTest, DataEndingEarlyGivesFewerSamples) {
   config_.sampling.count = 10;  // 0.5 .. 5.0 m, but the robot stops at 1.5 m
   dsc::RunOptions opt;
   const dsc::RunResult r =
-      dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "x", 0, {0}}, opt);
+      dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "x", 0, {0}, {}}, opt);
   EXPECT_EQ(r.samples.size(), 3U);
 }
 
@@ -164,7 +164,7 @@ TEST_F(ExperimentTest, MaxDistanceStopsTheReplay) {
   config_.runs[0].max_distance_m = 0.75;
   dsc::RunOptions opt;
   const dsc::RunResult r =
-      dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "x", 0, {0}}, opt);
+      dsc::run_job(config_, plugins_, inputs_, dsc::RunJob{0, "x", 0, {0}, {}}, opt);
   EXPECT_EQ(r.scans, 2U);  // scans at travel 0 and 0.5; the one at 1.0 is past 0.75
   EXPECT_EQ(r.samples.size(), 1U);
 }
@@ -172,7 +172,7 @@ TEST_F(ExperimentTest, MaxDistanceStopsTheReplay) {
 TEST_F(ExperimentTest, ResultsDoNotDependOnTheThreadCount) {
   std::vector<dsc::RunJob> jobs;
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
-    jobs.push_back(dsc::RunJob{0, "s" + std::to_string(seed), seed, {0}});
+    jobs.push_back(dsc::RunJob{0, "s" + std::to_string(seed), seed, {0}, {}});
   }
   config_.sampling.count = 8;
   dsc::RunOptions one;

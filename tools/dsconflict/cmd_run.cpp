@@ -23,6 +23,7 @@
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
 #include "dsc/learn.hpp"
+#include "dsc/reference_map.hpp"
 #include "dsc/report/report.hpp"
 #include "sources.hpp"
 
@@ -57,9 +58,9 @@ extern "C" void on_signal(int /*sig*/) { g_cancel.store(true); }
 
 // What a run (and `analyze`, `learn`) writes into a result folder: nothing
 // else may be in a folder that is replaced.
-constexpr std::array<const char*, 10> kResultEntries = {
-    "config.yaml", "manifest.json", "samples.csv", "points.csv", "summary.csv",
-    "summary.md",  "report.html",   "runs",        "learned.csv", "learned.md"};
+constexpr std::array<const char*, 11> kResultEntries = {
+    "config.yaml", "manifest.json", "samples.csv", "points.csv",  "summary.csv", "summary.md",
+    "report.html", "runs",          "reference",   "learned.csv", "learned.md"};
 
 // Why `dir` (an existing path) must not be replaced, or "" if it is an
 // earlier dsconflict result folder: a folder holding a manifest.json that is
@@ -109,7 +110,8 @@ void run_experiment(const RunArgs& args) {
   if (!args.out.empty()) config.output.dir = args.out;
   const ResolvedPlugins plugins = resolve_plugins(config, PluginRegistry::instance());
   print_plugin_warnings();
-  const RunInputs inputs = make_run_inputs(config);
+  RunInputs inputs = make_run_inputs(config);
+  const auto references = use_reference_maps(config, plugins, inputs);
   const std::vector<RunJob> jobs = plan_runs(config, inputs);
 
   // The result folder. An existing one is replaced only if it holds earlier
@@ -191,6 +193,7 @@ void run_experiment(const RunArgs& args) {
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
   if (terminal) fmt::print("\r\x1b[K");
   const WrittenResults written = write_results(tmp, config, plugins, results);
+  write_reference_maps(tmp / "reference", *references);
   if (config.output.images) {
     write_best_maps(tmp / "runs", config, inputs, results, written.table, written.analysis);
   }

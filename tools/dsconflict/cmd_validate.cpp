@@ -6,6 +6,7 @@
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
+#include "dsc/reference_map.hpp"
 #include "sources.hpp"
 
 namespace dsc::cli {
@@ -35,12 +36,15 @@ void add_validate_command(CLI::App& app) {
     print_plugin_warnings();
     for (const RunConfig& r : config.runs) {
       check_exists(r.path, r.where, r.kind == RunConfig::Kind::kLog ? "log" : "world");
-      if (r.truth) check_exists(*r.truth, r.where, "truth map");
+      if (r.truth) check_exists(*r.truth, r.truth_where, "truth map");
+      if (r.corrected) check_exists(*r.corrected, r.corrected_where, "corrected log");
       if (r.rig) check_exists(*r.rig, r.where, "rig");
     }
     // Open every source once, as a run would: this reads the logs and world
     // files (and simulator options) and checks each sensor has its device.
-    const std::vector<RunJob> jobs = plan_runs(config, make_run_inputs(config));
+    RunInputs inputs = make_run_inputs(config);
+    (void)use_reference_maps(config, plugins, inputs);
+    const std::vector<RunJob> jobs = plan_runs(config, inputs);
     std::size_t points = 0;
     for (const auto& i : plugins.indicators) points += i.point_count();
     fmt::print("{}: ok — {} sensor{}, {} indicator{} ({} parameter points), {} run{}\n", *file,

@@ -1,6 +1,10 @@
 #include "sources.hpp"
 
+#include <fmt/core.h>
+
 #include <fstream>
+#include <map>
+#include <mutex>
 
 #include "dsc/carmen.hpp"
 #include "dsc/error.hpp"
@@ -84,6 +88,78 @@ void check_log_path(const RunConfig& entry) {
   }
 }
 
+// A log held in memory, shared by the runs of a study entry (read once).
+struct HeldLog {
+  std::vector<Device> devices;
+  std::vector<Scan> scans;
+  std::string description;
+};
+
+class HeldLogSource final : public ScanSource {
+ public:
+  explicit HeldLogSource(std::shared_ptr<const HeldLog> log) : log_(std::move(log)) {}
+  const std::vector<Device>& devices() const override { return log_->devices; }
+  bool next(Scan& out) override {
+    if (cursor_ >= log_->scans.size()) return false;
+    const Scan& s = log_->scans[cursor_++];
+    out.time = s.time;
+    out.robot = s.robot;
+    out.robot_true = s.robot_true;
+    out.device = s.device;
+    out.ranges.assign(s.ranges.begin(), s.ranges.end());
+    out.source_line = s.source_line;
+    return true;
+  }
+  std::string description() const override { return log_->description; }
+
+ private:
+  std::shared_ptr<const HeldLog> log_;
+  std::size_t cursor_ = 0;
+};
+
+void check_file(const fs::path& p, const Location& where, const char* what) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (ec || !fs::exists(st)) {
+    throw DataError(where, fmt::format("{} '{}' does not exist", what, p.string()));
+  }
+  if (!fs::is_regular_file(st)) {
+    throw DataError(Location{p.string()}, "is not a regular file; logs must be files");
+  }
+}
+
+// The scans of a study entry: a raw log paired with its corrected log
+// (CarmenPairedSource; every corrected scan must be found in the raw log), or
+// a CARMEN log whose poses are the corrected ones (log_poses: corrected).
+std::shared_ptr<const HeldLog> read_study_log(const RunConfig& entry) {
+  check_log_path(entry);
+  auto log = std::make_shared<HeldLog>();
+  if (entry.corrected) {
+    check_file(*entry.corrected, entry.corrected_where, "corrected log");
+    CarmenPairedSource paired(entry.path, *entry.corrected);
+    if (paired.unmatched() > 0) {
+      throw DataError(
+          Location{entry.corrected->string(), static_cast<int>(paired.first_unmatched_line())},
+          fmt::format("run '{}', key 'corrected': {} of the {} scans of this log are not in {} "
+                      "(no raw scan, in order, has the same ranges within 0.011 m); this is the "
+                      "first — is it the corrected log of the same run?",
+                      entry.name, paired.unmatched(), paired.unmatched() + paired.matched(),
+                      entry.path.string()));
+    }
+    log->devices = paired.devices();
+    log->scans = paired.scans();
+    log->description = paired.description();
+  } else {
+    CarmenOptions options;
+    options.poses_corrected = entry.log_poses_corrected;
+    CarmenReader reader(entry.path, options);
+    log->devices = reader.devices();
+    log->scans = reader.scans();
+    log->description = reader.description();
+  }
+  return log;
+}
+
 std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
   check_log_path(entry);
   const std::string format = log_format(entry);
@@ -103,7 +179,28 @@ std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
 
 RunInputs make_run_inputs(const Config& /*config*/) {
   RunInputs in;
-  in.open_source = [](const RunConfig& entry, std::uint64_t seed) -> std::unique_ptr<ScanSource> {
+  // Study logs by entry name, read once (runs of one entry run in parallel).
+  struct Held {
+    std::mutex mutex;
+    std::map<std::string, std::shared_ptr<const HeldLog>> logs;
+  };
+  auto held = std::make_shared<Held>();
+  in.open_source = [held](const RunConfig& entry,
+                          std::uint64_t seed) -> std::unique_ptr<ScanSource> {
+    if (entry.kind == RunConfig::Kind::kLog && (entry.is_study() || entry.has_corrected_poses())) {
+      std::shared_ptr<const HeldLog> log;
+      {
+        std::lock_guard lock(held->mutex);
+        auto& slot = held->logs[entry.name];
+        if (!slot) slot = read_study_log(entry);
+        log = slot;
+      }
+      std::unique_ptr<ScanSource> source = std::make_unique<HeldLogSource>(std::move(log));
+      if (entry.rig) {
+        source = std::make_unique<RiggedSource>(std::move(source), load_rig(*entry.rig), entry);
+      }
+      return source;
+    }
     if (entry.kind == RunConfig::Kind::kWorld) {
       const sim::SimOptions options = entry.sim ? sim::read_sim_options(*entry.sim) : sim::SimOptions{};
       return sim::make_source(sim::load_world(entry.path), options, seed);
@@ -116,6 +213,10 @@ RunInputs make_run_inputs(const Config& /*config*/) {
     if (entry.kind == RunConfig::Kind::kWorld) {
       return sim::truth_map(sim::load_world(entry.path), geometry);
     }
+    return std::nullopt;
+  };
+  in.truth_geometry = [](const RunConfig& entry) -> std::optional<GridGeometry> {
+    if (entry.truth) return read_map_server(*entry.truth).map.geometry;
     return std::nullopt;
   };
   return in;

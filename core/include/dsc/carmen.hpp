@@ -154,6 +154,8 @@ class CarmenPairedSource final : public ScanSource {
   [[nodiscard]] std::size_t unmatched() const noexcept { return unmatched_; }
   // The largest distance between the raw and the aligned corrected position.
   [[nodiscard]] double max_drift_m() const noexcept { return max_drift_; }
+  // The line of the corrected log's first scan not found in the raw log (0: all found).
+  [[nodiscard]] std::int64_t first_unmatched_line() const noexcept { return first_unmatched_; }
 
  private:
   std::string description_;
@@ -162,6 +164,7 @@ class CarmenPairedSource final : public ScanSource {
   std::size_t matched_ = 0;
   std::size_t unmatched_ = 0;
   double max_drift_ = 0.0;
+  std::int64_t first_unmatched_ = 0;
   std::size_t cursor_ = 0;
 };
 

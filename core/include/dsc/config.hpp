@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dsc/eval/baddeley.hpp"
+#include "dsc/odometry_noise.hpp"
 #include "dsc/registry.hpp"
 #include "dsc/score.hpp"
 #include "dsc/yaml_reader.hpp"
@@ -83,6 +84,32 @@ struct OutputConfig {
   std::vector<MapAt> maps_at;
 };
 
+// Real-data studies (docs/real-data.md): which poses a log entry's runs map
+// with. kLog: the poses as read; kCorrected: the corrected (SLAM) path,
+// interpolated between corrected scans; kOdometry: the corrected pose at the
+// run's first scan, then the log's own pose increments (raw odometry).
+enum class PoseMode { kLog, kCorrected, kOdometry };
+[[nodiscard]] const char* to_string(PoseMode mode) noexcept;  // "log", "corrected", "odometry"
+
+// runs[].segments: the log cut into consecutive pieces of `length_m` of
+// corrected travel, each starting at a scan with a corrected pose.
+struct SegmentsConfig {
+  double length_m = 6.0;
+  int count = 0;  // at most this many, spread evenly over the log; 0 = all
+  Location where;
+};
+
+// runs[].odometry_noise: Thrun et al.'s model (odometry_noise.hpp) applied to
+// the increments of each pose mode; severity k uses α = k·alpha, one run per
+// severity (0 = no noise: the poses unchanged).
+struct OdometryNoiseConfig {
+  OdometryAlphas alpha{};
+  std::vector<double> severities;
+  Location where;
+};
+inline constexpr double kMaxOdometrySeverity = 10.0;
+inline constexpr double kMaxOdometryAlpha = 1.0;
+
 // Where a run's scans come from: a log file or a simulated world.
 struct RunConfig {
   std::string name;
@@ -100,6 +127,25 @@ struct RunConfig {
   // Worlds: simulator options as YAML (read by the simulator, which checks
   // them strictly: docs/simulator.md). Absent = the simulator's defaults.
   std::optional<yaml::Value> sim;
+  // Real-data studies (docs/real-data.md, docs/config.md `runs`).
+  std::optional<std::filesystem::path> corrected;  // SLAM-corrected log of the same run
+  Location corrected_where;
+  bool log_poses_corrected = false;  // `log_poses: corrected`: the log's own poses are corrected
+  bool truth_reference = false;      // `truth: reference`: built from the corrected scans
+  Location truth_where;              // the `truth` key
+  std::optional<SegmentsConfig> segments;
+  std::vector<PoseMode> poses{PoseMode::kLog};
+  std::optional<OdometryNoiseConfig> odometry_noise;
+  // True if the entry's runs need the whole log in memory (segments, pose
+  // modes, noise, a reference map).
+  [[nodiscard]] bool is_study() const noexcept {
+    return segments || odometry_noise || truth_reference || poses.size() != 1 ||
+           poses.front() != PoseMode::kLog;
+  }
+  // True if the scans carry corrected poses (Scan::robot_true).
+  [[nodiscard]] bool has_corrected_poses() const noexcept {
+    return corrected.has_value() || log_poses_corrected;
+  }
 };
 
 struct Config {

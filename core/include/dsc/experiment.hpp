@@ -39,19 +39,47 @@ struct RunInputs {
   std::function<std::optional<LabelMap>(const RunConfig&, std::uint64_t seed,
                                         const GridGeometry&)>
       truth;
+  // The geometry of an entry's truth map as given (before resampling), for
+  // the check that it covers every run's grid (plan_runs). Empty, or nothing
+  // for an entry: not checked (a world's own truth map is drawn on the grid).
+  std::function<std::optional<GridGeometry>(const RunConfig&)> truth_geometry;
+};
+
+// What a run of a real-data study takes from its entry's log
+// (docs/real-data.md, pose_variants.hpp): a piece of it, with which poses.
+struct RunVariant {
+  bool active = false;  // false: the source as it is (every entry that is not a study)
+  int segment = -1;     // segment index in the log, -1 = the whole log
+  std::size_t first_scan = 0;  // the scans [first_scan, end_scan) of the source
+  std::size_t end_scan = 0;
+  PoseMode poses = PoseMode::kLog;
+  std::optional<double> severity;  // odometry noise (α = severity × alpha); none = no noise key
+  std::uint64_t noise_seed = 0;    // seed of the noise (Rng), from the config seed and the name
 };
 
 struct RunJob {
   std::size_t entry = 0;         // index into Config::runs
-  std::string name;              // e.g. "narrow-s3-sonar"
+  std::string name;              // e.g. "narrow-s3-sonar", "csail-seg03-odometry-laser"
   std::uint64_t seed = 0;
   std::vector<std::size_t> sensors;  // indices into Config::sensors
+  RunVariant variant;
 };
 
-// Expands the run entries into jobs: seeds × (each sensor, or all fused).
-// Opens each source once to learn its devices. Throws ConfigError if a
-// listed sensor's device is missing from the source.
+// Expands the run entries into jobs: seeds × (each sensor, or all fused);
+// a real-data study entry (RunConfig::is_study) expands into segments × pose
+// modes × severities × sensors (docs/real-data.md). Opens each source once
+// to learn its devices (a study entry's whole log). Throws ConfigError if a
+// listed sensor's device is missing from the source, if the expansion has
+// more than kMaxRuns runs, or if an entry's truth map (truth_geometry) does
+// not cover a run's grid — all before any replay.
 [[nodiscard]] std::vector<RunJob> plan_runs(const Config& config, const RunInputs& inputs);
+
+// The grid of a run whose first mapping pose is `start`: config.grid, centred
+// on grid.centre or on `start`. For a real-data study entry
+// (RunConfig::is_study) the origin is moved to the nearest multiple of the
+// resolution, so that the runs' cells and the reference map's coincide
+// (resample() is then exact).
+[[nodiscard]] GridGeometry run_geometry(const Config& config, const RunConfig& entry, Point2 start);
 
 // One indicator at one sample, every point of its sweep.
 struct IndicatorSample {

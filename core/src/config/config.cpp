@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/core.h>
+
 namespace fs = std::filesystem;
 
 namespace dsc {
@@ -105,7 +107,127 @@ void check_unique(const std::vector<NameUse>& names, const std::string& what) {
   }
 }
 
+const char* to_string_impl(PoseMode m) {
+  switch (m) {
+    case PoseMode::kLog: return "log";
+    case PoseMode::kCorrected: return "corrected";
+    case PoseMode::kOdometry: return "odometry";
+  }
+  return "log";
+}
+
+// The keys of the real-data studies (docs/real-data.md): corrected,
+// log_poses, poses, segments, odometry_noise; and the checks that tie them to
+// `truth: reference` and the sampling schedule.
+void read_study_keys(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, const Config& c) {
+  const auto log_only = [&](const yaml::Value& v, const std::string& key) {
+    if (r.kind != RunConfig::Kind::kLog) v.fail(key + " applies to log entries only");
+    if (r.format != "auto" && r.format != "carmen") {
+      v.fail(fmt::format("{} needs a CARMEN log (format: {})", key, r.format));
+    }
+  };
+  if (auto v = rm.optional("corrected")) {
+    log_only(*v, "corrected");
+    r.corrected = resolve_path(*v, dir, c.data_dir);
+    r.corrected_where = v->where();
+  }
+  if (auto v = rm.optional("log_poses")) {
+    log_only(*v, "log_poses");
+    r.log_poses_corrected = v->as_choice({"raw", "corrected"}) == "corrected";
+    if (r.log_poses_corrected && r.corrected) {
+      v->fail("log_poses: corrected and 'corrected' exclude each other (which poses are the corrected ones?)");
+    }
+  }
+  const auto needs_corrected = [&](const yaml::Value& v, const std::string& what) {
+    if (!r.has_corrected_poses()) {
+      v.fail(what + " needs corrected poses: give 'corrected: LOG' (a SLAM-corrected log of "
+                    "the same run) or 'log_poses: corrected'");
+    }
+  };
+  if (auto v = rm.optional("poses")) {
+    log_only(*v, "poses");
+    const std::vector<yaml::Value> items =
+        v->is_sequence() ? v->as_sequence() : std::vector<yaml::Value>{*v};
+    if (items.empty()) v->fail("expected at least one of log, corrected, odometry");
+    r.poses.clear();
+    for (const yaml::Value& item : items) {
+      const std::string name = item.as_choice({"log", "corrected", "odometry"});
+      const PoseMode m = name == "log"         ? PoseMode::kLog
+                         : name == "corrected" ? PoseMode::kCorrected
+                                               : PoseMode::kOdometry;
+      if (m != PoseMode::kLog) needs_corrected(item, "poses: " + name);
+      if (std::find(r.poses.begin(), r.poses.end(), m) != r.poses.end()) {
+        item.fail("pose mode '" + name + "' is listed twice");
+      }
+      r.poses.push_back(m);
+    }
+  }
+  if (auto v = rm.optional("segments")) {
+    log_only(*v, "segments");
+    needs_corrected(*v, "segments");
+    yaml::MapReader sm(*v);
+    SegmentsConfig seg;
+    seg.where = v->where();
+    seg.length_m = sm.get_double("length_m", seg.length_m, 0.01, 1e6);
+    seg.count = static_cast<int>(sm.get_int("count", 0, 0, kMaxRuns));
+    sm.finish();
+    r.segments = seg;
+  }
+  if (auto v = rm.optional("odometry_noise")) {
+    log_only(*v, "odometry_noise");
+    yaml::MapReader nm(*v);
+    OdometryNoiseConfig noise;
+    noise.where = v->where();
+    const yaml::Value a = nm.required("alpha");
+    const std::vector<yaml::Value> av = a.as_sequence();
+    if (av.size() != 4) a.fail(fmt::format("expected the four α of the odometry model, [α1, α2, α3, α4], got {} values", av.size()));
+    for (std::size_t i = 0; i < 4; ++i) {
+      noise.alpha[i] = av[i].as_double();
+      if (noise.alpha[i] < 0.0 || noise.alpha[i] > kMaxOdometryAlpha) {
+        av[i].fail(fmt::format("α{} = {} is out of the range [0, {}]", i + 1, noise.alpha[i],
+                               kMaxOdometryAlpha));
+      }
+    }
+    const yaml::Value sv = nm.required("severities");
+    for (const yaml::Value& item : sv.as_sequence()) {
+      const double k = item.as_double();
+      if (k < 0.0 || k > kMaxOdometrySeverity) {
+        item.fail(fmt::format("severity {} is out of the range [0, {}] (α = severity × alpha)", k,
+                              kMaxOdometrySeverity));
+      }
+      if (std::find(noise.severities.begin(), noise.severities.end(), k) !=
+          noise.severities.end()) {
+        item.fail(fmt::format("severity {} is listed twice", k));
+      }
+      noise.severities.push_back(k);
+    }
+    if (noise.severities.empty()) sv.fail("expected at least one severity (0 = no noise)");
+    nm.finish();
+    r.odometry_noise = noise;
+  }
+  if (r.truth_reference && !r.has_corrected_poses()) {
+    throw ConfigError(r.truth_where,
+                      "truth: reference is built from corrected poses: give 'corrected: LOG' or "
+                      "'log_poses: corrected'");
+  }
+}
+
+// A segment must hold the whole sampling schedule.
+void check_segments(const Config& c) {
+  const double last = c.sampling.first_m + (c.sampling.count - 1) * c.sampling.every_m;
+  for (const RunConfig& r : c.runs) {
+    if (r.segments && r.segments->length_m < last) {
+      throw ConfigError(r.segments->where,
+                        fmt::format("segments.length_m {} m is shorter than the last sample at "
+                                    "{} m of travel (sampling: first_m + (count - 1)·every_m)",
+                                    r.segments->length_m, last));
+    }
+  }
+}
+
 }  // namespace
+
+const char* to_string(PoseMode mode) noexcept { return to_string_impl(mode); }
 
 Config load_config(const fs::path& file, const LoadOptions& options) {
   Config c;
@@ -247,7 +369,15 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
                             given ? &*given : nullptr, rm, "run");
         names.push_back({r.name, given ? given->where() : r.where, given ? given->path : rv.path + "[" + std::to_string(c.runs.size()) + "]"});
       }
-      if (auto t = rm.optional("truth")) r.truth = resolve_path(*t, dir, c.data_dir);
+      if (auto t = rm.optional("truth")) {
+        r.truth_where = t->where();
+        if (t->is_scalar() && t->node.Scalar() == "reference") {
+          r.truth_reference = true;
+        } else {
+          r.truth = resolve_path(*t, dir, c.data_dir);
+        }
+      }
+      read_study_keys(rm, r, dir, c);
       if (auto s = rm.optional("sensors")) {
         for (const yaml::Value& n : s->as_sequence()) {
           const std::string name = n.as_string();
@@ -350,6 +480,7 @@ Config load_config(const fs::path& file, const LoadOptions& options) {
   }
 
   top.finish();
+  check_segments(c);
   return c;
 }
 

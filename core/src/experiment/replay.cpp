@@ -8,6 +8,7 @@
 
 #include "dsc/beam_neighbours.hpp"
 #include "dsc/error.hpp"
+#include "dsc/pose_variants.hpp"
 #include "run_state.hpp"
 
 namespace dsc {
@@ -34,8 +35,7 @@ RunSetup set_up(const Config& config, const ResolvedPlugins& plugins, const RunI
                 const RunJob& job, const std::vector<Device>& devices, Point2 start) {
   const RunConfig& entry = config.runs[job.entry];
   RunSetup s;
-  const Point2 centre = config.grid.centre.value_or(start);
-  s.geometry = GridGeometry::centred(config.grid.size_m, config.grid.resolution_m, centre);
+  s.geometry = run_geometry(config, entry, start);
 
   IndicatorContext context;
   context.geometry = s.geometry;
@@ -76,11 +76,11 @@ RunSetup set_up(const Config& config, const ResolvedPlugins& plugins, const RunI
   return s;
 }
 
-// Rasterizes every valid beam of a scan into the grid; returns the updates of
-// the scan in `updates` (cleared first).
-// The neighbouring returns of each beam (Reading::prev_end/next_end, for the
-// laser model's surface rule) come from `ends`, computed once per scan.
-void integrate_scan(const Scan& scan, const Device& device, int sensor, const SensorModel& model,
+}  // namespace
+
+// run_state.hpp has the contract.
+void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
+                            const SensorModel& model,
                     std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
                     BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
                     RunResult& result) {
@@ -107,8 +107,6 @@ void integrate_scan(const Scan& scan, const Device& device, int sensor, const Se
   result.cell_updates += updates.size();
 }
 
-}  // namespace
-
 RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const RunInputs& inputs,
                   const RunJob& job, const RunOptions& options) {
   const auto t0 = Clock::now();
@@ -116,7 +114,8 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   RunResult result;
   result.job = job;
 
-  std::unique_ptr<ScanSource> source = inputs.open_source(entry, job.seed);
+  std::unique_ptr<ScanSource> source =
+      make_variant_source(inputs.open_source(entry, job.seed), entry, job.variant);
   const std::vector<Device>& devices = source->devices();
   Scan scan;
   if (!source->next(scan)) {
@@ -190,7 +189,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
                             device.name + "' has " + std::to_string(device.beams.size()) +
                             " beams");
       }
-      integrate_scan(scan, device, sensor, *setup.models[static_cast<std::size_t>(sensor)],
+      detail::integrate_scan(scan, device, sensor, *setup.models[static_cast<std::size_t>(sensor)],
                      reading_index, evidence, beam_ends, grid, updates, result);
       for (detail::IndicatorState& st : setup.indicators) st.indicator->observe(updates);
     }

@@ -6,12 +6,14 @@
 #include <optional>
 #include <vector>
 
+#include "dsc/beam_neighbours.hpp"
 #include "dsc/config.hpp"
 #include "dsc/eval/baddeley.hpp"
 #include "dsc/experiment.hpp"
 #include "dsc/fusion_grid.hpp"
 #include "dsc/indicator.hpp"
 #include "dsc/map_io.hpp"
+#include "dsc/sensor_model.hpp"
 
 namespace dsc::detail {
 
@@ -52,6 +54,16 @@ class Sampler {
   std::vector<std::uint8_t> error_mask_;  // the binarized error image
   eval::Baddeley baddeley_;
 };
+
+// Rasterizes every valid beam of a scan (posed by scan.robot) into the grid;
+// the updates of the scan in `updates` (cleared first); counts readings,
+// skipped readings and cell updates in `result`. The neighbouring returns of
+// each beam (Reading::prev_end/next_end) come from `ends`, computed once per
+// scan. Used by the replay and by the reference maps.
+void integrate_scan(const Scan& scan, const Device& device, int sensor, const SensorModel& model,
+                    std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
+                    BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
+                    RunResult& result);
 
 // Writes the pictures and maps of a run's final state into `dir`: the grid,
 // truth, error image, each indicator's conflict map at its default point and

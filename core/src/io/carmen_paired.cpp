@@ -50,6 +50,7 @@ CarmenPairedSource::CarmenPairedSource(const std::filesystem::path& raw,
       }
     }
     if (hit == scans_.size()) {
+      if (unmatched_ == 0) first_unmatched_ = c.source_line;
       ++unmatched_;
       continue;
     }
