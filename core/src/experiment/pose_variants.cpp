@@ -125,8 +125,8 @@ std::vector<LogSegment> cut_segments(const PosedLog& log, double length_m, int c
       if (travel > length_m) break;
     }
     if (k >= span.end) break;  // the last piece is shorter than length_m
-    all.push_back(LogSegment{start, k, static_cast<int>(all.size())});
-    start = k;
+    all.push_back(LogSegment{start, k + 1, static_cast<int>(all.size())});
+    start = k + 1;
     while (start < span.end && !log.scans[start].robot_true) ++start;
   }
   if (count <= 0 || all.size() <= static_cast<std::size_t>(count)) return all;

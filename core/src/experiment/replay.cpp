@@ -156,18 +156,26 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     options.progress(p);
   };
 
+  // Travel: the path length of the mapping pose; in a real-data study, of
+  // the corrected path where the scan has one, so that sample j of every
+  // pose variant of a segment holds the same scans (docs/real-data.md).
+  const bool true_travel = entry.is_study();
+  const auto travel_pose = [&](const Scan& s) -> const Pose2& {
+    return true_travel && s.robot_true ? *s.robot_true : s.robot;
+  };
   int next_sample = 0;
-  Point2 last{scan.robot.x, scan.robot.y};
+  Point2 last{travel_pose(scan).x, travel_pose(scan).y};
   std::uint32_t reading_index = 0;
   auto last_report = Clock::now();
   do {
     if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
       throw Interrupted();
     }
-    const double dx = scan.robot.x - last.x;
-    const double dy = scan.robot.y - last.y;
+    const Pose2& at = travel_pose(scan);
+    const double dx = at.x - last.x;
+    const double dy = at.y - last.y;
     result.distance_m += std::sqrt(dx * dx + dy * dy);
-    last = Point2{scan.robot.x, scan.robot.y};
+    last = Point2{at.x, at.y};
     // Sample before integrating the first scan taken at or past the sample's
     // travel distance: the grid then holds every reading up to that point.
     if (entry.max_distance_m && result.distance_m > *entry.max_distance_m) break;
