@@ -260,6 +260,25 @@ std::vector<Row> rows() {
   add("new-indicator-keyword", [](auto&) { return std::string("new-indicator class --dir n"); }, 2, {"invalid plugin name 'class'"});
   add("new-indicator-scaffold-name", [](auto&) { return std::string("new-indicator cell_sums --dir n"); }, 2, {"invalid plugin name"});
   add("new-indicator-upper", [](auto&) { return std::string("new-indicator Bad --dir n"); }, 2, {"invalid plugin name"});
+  // ---- issue 12: real-data study keys ------------------------------------------------
+  const std::string two_scans = flaser("0") + flaser("0.1");
+  add("paired-scans-differ", [two_scans](auto& t) { t.write("a.log", two_scans); t.write("b.log", flaser("0") + "FLASER 3 1.5 2.5 3.5 0.1 0 0 0.1 0 0 1 h 1\n"); return cfg(t, config("[{log: a.log, corrected: b.log, poses: corrected}]")); }, 2, {"b.log:2", "key 'corrected'", "1 of the 2 scans", "a.log"});
+  add("paired-scans-differ-run", [two_scans](auto& t) { t.write("a.log", two_scans); t.write("b.log", flaser("0") + "FLASER 3 1.5 2.5 3.5 0.1 0 0 0.1 0 0 1 h 1\n"); return cfg(t, config("[{log: a.log, corrected: b.log, poses: corrected}]"), "run --quiet"); }, 2, {"b.log:2", "key 'corrected'"});
+  add("paired-no-scan-matches", [two_scans](auto& t) { t.write("a.log", two_scans); t.write("b.log", "FLASER 3 1.5 2.5 3.5 0.1 0 0 0.1 0 0 1 h 1\n"); return cfg(t, config("[{log: a.log, corrected: b.log, truth: reference}]")); }, 2, {"b.log", "no scan of this log appears in", "a.log"});
+  add("corrected-missing", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, corrected: nope.log, poses: corrected}]")); }, 2, {"c.yaml:4:", "corrected log", "nope.log", "does not exist"});
+  const auto small_map = [](const TempFolder& t) { t.write("t.yaml", map_yaml("t.pgm")); t.write("t.pgm", "P5\n10 10\n255\n" + std::string(100, '\xfe')); };
+  add("truth-not-covering-grid", [two_scans, small_map](auto& t) { small_map(t); t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, truth: t.yaml}]")); }, 2, {"c.yaml:4:", "truth", "covers x 0.00..1.00, y 0.00..1.00 m", "run 'a-laser'", "must cover the whole grid"});
+  add("truth-not-covering-grid-run", [two_scans, small_map](auto& t) { small_map(t); t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, truth: t.yaml}]"), "run --quiet"); }, 2, {"c.yaml:4:", "must cover the whole grid"});
+  add("truth-not-covering-world", [small_map](auto& t) { small_map(t); return cfg(t, config("[{world: '" + kNarrow + "', truth: t.yaml}]")); }, 2, {"truth", "must cover the whole grid"});
+  add("truth-reference-needs-corrected", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, truth: reference}]")); }, 2, {"c.yaml:4:", "truth: reference", "corrected"});
+  add("severity-out-of-range", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, log_poses: corrected, odometry_noise: {alpha: [0.1, 0.01, 0.1, 0.01], severities: [0, 12]}}]")); }, 2, {"c.yaml:4:", "severity 12", "out of the range [0, 10]"});
+  add("severity-negative", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, log_poses: corrected, odometry_noise: {alpha: [0.1, 0.01, 0.1, 0.01], severities: [-1]}}]")); }, 2, {"c.yaml:4:", "severity -1", "out of the range"});
+  add("odometry-alpha-out-of-range", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, log_poses: corrected, odometry_noise: {alpha: [0.1, 2, 0, 0], severities: [1]}}]")); }, 2, {"c.yaml:4:", "α2 = 2", "[0, 1]"});
+  add("odometry-alpha-count", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, log_poses: corrected, odometry_noise: {alpha: [0.1], severities: [1]}}]")); }, 2, {"c.yaml:4:", "four", "got 1"});
+  add("poses-need-corrected", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, poses: [corrected, odometry]}]")); }, 2, {"c.yaml:4:", "poses: corrected", "needs corrected poses"});
+  add("segments-shorter-than-sampling", [two_scans](auto& t) { t.write("a.log", two_scans); std::string c = config("[{log: a.log, log_poses: corrected, segments: {length_m: 6}}]"); c.replace(c.find("count: 1"), 8, "count: 20"); return cfg(t, c); }, 2, {"c.yaml:4:", "segments.length_m 6 m", "9.5 m"});
+  add("segments-longer-than-log", [two_scans](auto& t) { t.write("a.log", two_scans); return cfg(t, config("[{log: a.log, log_poses: corrected, segments: {length_m: 6}}]")); }, 2, {"c.yaml:4:", "shorter than one segment of 6 m"});
+  add("study-keys-on-world", [](auto& t) { return cfg(t, config("[{world: '" + kNarrow + "', segments: {length_m: 6}}]")); }, 2, {"c.yaml:4:", "segments applies to log entries only"});
   // ---- classes that already worked ----------------------------------------------------
   add("config-missing", [](auto&) { return std::string("validate /nonexistent/x.yaml"); }, 2, {"/nonexistent/x.yaml", "cannot open file"});
   add("config-empty", [](auto& t) { return cfg(t, ""); }, 2, {"c.yaml", "empty"});
