@@ -41,6 +41,17 @@ sampling:
   every_m: 0.5
   count: 10
 
+# Error is a sum over the counted cells (Eq. 2), and a real laser grid counts
+# thousands: the paper's fixed 300 (chosen by eye on its 28 m hallways) marks
+# most normal samples degraded here, so the study uses the k-means rule — the
+# paper's "between the groups" made automatic (docs/evaluation.md). The
+# paper's rule: dsconflict analyze DIR --error-threshold 300.
+# fraction_suspect beside the paper's mean_suspect: mean_suspect averages Con
+# over the suspect cells and so hides how many there are (docs/real-data.md).
+evaluation:
+  error_threshold: kmeans
+  score: [mean_suspect, fraction_suspect]
+
 output:
   dir: results/csail_odometry
   images: true

@@ -4,8 +4,8 @@
 # the truth map of its runs. Each log is cut into 6 m segments of corrected
 # travel; two of them, spread over the log, are replayed with the same real
 # scans and poses perturbed by Thrun et al.'s odometry motion model, starting
-# at the segment's corrected pose, at four severities: 0 (the corrected
-# poses: normal), 1, 2 and 4 (α = severity × alpha). The noise is fixed by the
+# at the segment's corrected pose, at three severities: 0 (the corrected
+# poses: normal), 1 and 4 (α = severity × alpha). The noise is fixed by the
 # config's seed and the run's name. The paper's sampling inside each segment.
 #   dsconflict run configs/real/radish_degraded.yaml --data-dir ../shared/data
 # Which logs: the runs list; which severities: odometry_noise.severities.
@@ -36,7 +36,7 @@ indicators: all
 runs:
   - {name: acapulco, log: "${data_dir}/radish-corrected/acapulco-corrected.log.gz", log_poses: corrected,
      truth: reference, poses: corrected, segments: {length_m: 6.0, count: 2},
-     odometry_noise: &noise {alpha: [0.05, 0.002, 0.01, 0.001], severities: [0, 1, 2, 4]}}
+     odometry_noise: &noise {alpha: [0.05, 0.002, 0.01, 0.001], severities: [0, 1, 4]}}
   - {name: belgioioso, log: "${data_dir}/radish-corrected/belgioioso-corrected.log.gz", log_poses: corrected,
      truth: reference, poses: corrected, segments: {length_m: 6.0, count: 2}, odometry_noise: *noise}
   - {name: edmonton, log: "${data_dir}/radish-corrected/edmonton-corrected.log.gz", log_poses: corrected,
@@ -58,6 +58,17 @@ sampling:
   first_m: 1.0
   every_m: 0.5
   count: 10
+
+# Error is a sum over the counted cells (Eq. 2), and a real laser grid counts
+# thousands: the paper's fixed 300 (chosen by eye on its 28 m hallways) marks
+# most normal samples degraded here, so the study uses the k-means rule — the
+# paper's "between the groups" made automatic (docs/evaluation.md). The
+# paper's rule: dsconflict analyze DIR --error-threshold 300.
+# fraction_suspect beside the paper's mean_suspect: mean_suspect averages Con
+# over the suspect cells and so hides how many there are (docs/real-data.md).
+evaluation:
+  error_threshold: kmeans
+  score: [mean_suspect, fraction_suspect]
 
 output:
   dir: results/radish_degraded

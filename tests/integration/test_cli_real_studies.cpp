@@ -63,8 +63,8 @@ TEST(RealStudies, ShippedConfigsPlanTheirRuns) {
   const auto radish = run_cli("validate " + std::string(DSC_SOURCE_DIR) +
                               "/configs/real/radish_degraded.yaml " + dir);
   EXPECT_EQ(radish.status, 0) << radish.output;
-  // 9 logs × 2 segments × 4 severities.
-  EXPECT_NE(radish.output.find("355 parameter points), 72 runs"), std::string::npos)
+  // 9 logs × 2 segments × 3 severities.
+  EXPECT_NE(radish.output.find("355 parameter points), 54 runs"), std::string::npos)
       << radish.output;
 }
 
