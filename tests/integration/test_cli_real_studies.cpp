@@ -137,8 +137,9 @@ TEST(RealStudies, RadishNoiseRaisesTheError) {
   ASSERT_EQ(noisy.size(), 10u);
   for (std::size_t j = 0; j < clean.size(); ++j) EXPECT_EQ(clean[j].scans, noisy[j].scans);
   EXPECT_GT(noisy.back().error, 1.3 * clean.back().error);
-  // Same config, same numbers: the noise is fixed by the seed and the run's name.
-  const auto again = run_cli("run --quiet c.yaml --out out2", t.path());
+  // Same config, same numbers on one thread: the noise is fixed by the seed
+  // and the run's name, not by the order the runs are taken in.
+  const auto again = run_cli("run --quiet --jobs 1 c.yaml --out out2", t.path());
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(dsc::test::slurp(t.path() / "out" / "samples.csv"),
             dsc::test::slurp(t.path() / "out2" / "samples.csv"));
