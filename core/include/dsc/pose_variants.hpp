@@ -15,12 +15,12 @@
 // anchored at both ends. Scans before the first and after the last corrected
 // scan have no corrected pose and belong to no segment.
 //
-// Segments. Segment 0 starts at the first corrected scan; a segment ends
-// with the first scan at which the corrected path has travelled more than
-// length_m from its start (so a replay reaches every sample up to length_m);
-// the next starts at the first corrected scan after it. A last piece shorter than length_m is dropped. With count > 0 and
-// more segments than that, `count` of them are kept, spread evenly
-// (indices round(i·(n − 1)/(count − 1))).
+// Segments. Segment 0 starts at the first corrected scan; a segment ends with
+// the first scan at which the corrected path has travelled more than length_m
+// from its start (so a replay reaches every sample up to length_m); the next
+// starts at the first corrected scan after it. A last piece shorter than
+// length_m is dropped. With count > 0 and more segments than that, `count` of
+// them are kept, spread evenly (indices round(i·(n − 1)/(count − 1))).
 //
 // A run's poses (scan k of the segment [s, e)):
 //   kLog:       robot_k as read;

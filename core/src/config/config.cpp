@@ -107,15 +107,6 @@ void check_unique(const std::vector<NameUse>& names, const std::string& what) {
   }
 }
 
-const char* to_string_impl(PoseMode m) {
-  switch (m) {
-    case PoseMode::kLog: return "log";
-    case PoseMode::kCorrected: return "corrected";
-    case PoseMode::kOdometry: return "odometry";
-  }
-  return "log";
-}
-
 // The keys of the real-data studies (docs/real-data.md): corrected,
 // log_poses, poses, segments, odometry_noise; and the checks that tie them to
 // `truth: reference` and the sampling schedule.
@@ -135,7 +126,8 @@ void read_study_keys(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, con
     log_only(*v, "log_poses");
     r.log_poses_corrected = v->as_choice({"raw", "corrected"}) == "corrected";
     if (r.log_poses_corrected && r.corrected) {
-      v->fail("log_poses: corrected and 'corrected' exclude each other (which poses are the corrected ones?)");
+      v->fail("log_poses: corrected and 'corrected' exclude each other (which poses are the "
+              "corrected ones?)");
     }
   }
   const auto needs_corrected = [&](const yaml::Value& v, const std::string& what) {
@@ -180,7 +172,11 @@ void read_study_keys(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, con
     noise.where = v->where();
     const yaml::Value a = nm.required("alpha");
     const std::vector<yaml::Value> av = a.as_sequence();
-    if (av.size() != 4) a.fail(fmt::format("expected the four α of the odometry model, [α1, α2, α3, α4], got {} values", av.size()));
+    if (av.size() != 4) {
+      a.fail(fmt::format("expected the four α of the odometry model, [α1, α2, α3, α4], got {} "
+                         "values",
+                         av.size()));
+    }
     for (std::size_t i = 0; i < 4; ++i) {
       noise.alpha[i] = av[i].as_double();
       if (noise.alpha[i] < 0.0 || noise.alpha[i] > kMaxOdometryAlpha) {
@@ -227,7 +223,14 @@ void check_segments(const Config& c) {
 
 }  // namespace
 
-const char* to_string(PoseMode mode) noexcept { return to_string_impl(mode); }
+const char* to_string(PoseMode mode) noexcept {
+  switch (mode) {
+    case PoseMode::kLog: return "log";
+    case PoseMode::kCorrected: return "corrected";
+    case PoseMode::kOdometry: return "odometry";
+  }
+  return "log";
+}
 
 Config load_config(const fs::path& file, const LoadOptions& options) {
   Config c;

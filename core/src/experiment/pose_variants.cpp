@@ -190,7 +190,8 @@ std::unique_ptr<ScanSource> make_variant_source(std::unique_ptr<ScanSource> inne
                         std::to_string(v.first_scan) + ".." + std::to_string(v.end_scan) +
                         " of " + std::to_string(log.scans.size()) + ")");
   }
-  const OdometryAlphas alpha = entry.odometry_noise ? entry.odometry_noise->alpha : OdometryAlphas{};
+  const OdometryAlphas alpha =
+      entry.odometry_noise ? entry.odometry_noise->alpha : OdometryAlphas{};
   std::vector<Pose2> poses = variant_poses(log, v, alpha);
   return std::make_unique<VariantSource>(std::move(log), std::move(poses), v.first_scan);
 }
