@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dsc/accumulators.hpp"
 #include "dsc/indicator.hpp"
 #include "dsc/plugin.hpp"
 #include "dsc/scan.hpp"
@@ -50,6 +51,17 @@ void SensorModel::rasterize_append(const Reading& reading, std::vector<CellEvide
   out.resize(base + n);
 }
 Indicator::~Indicator() = default;
+
+void Indicator::reset(const IndicatorContext& context) {
+  cells_ = context.geometry.cell_count();
+  reset_state(context);
+}
+
+void Indicator::evaluate(ParamPoint point, IndicatorMap& out) const {
+  if (point_size_ != SIZE_MAX) expect_point_size(point, point_size_, name_);
+  out.resize(cells_);
+  evaluate_into(point, out);
+}
 ScanSource::~ScanSource() = default;
 
 const char* to_string(PluginKind kind) noexcept {

@@ -21,7 +21,7 @@ class Area final : public Indicator {
  public:
   explicit Area(const ParamValues& fixed) : connectivity_(fixed.get_int("connectivity")) {
     if (connectivity_ != 4 && connectivity_ != 8) {
-      throw ConfigError("area: connectivity must be 4 or 8, got " + std::to_string(connectivity_));
+      throw ConfigError("connectivity must be 4 or 8, got " + std::to_string(connectivity_));
     }
   }
 
@@ -42,7 +42,7 @@ class Area final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     width_ = context.geometry.width();
     height_ = context.geometry.height();
     sum_.reset(context.geometry.cell_count());
@@ -50,8 +50,7 @@ class Area final : public Indicator {
 
   void observe(std::span<const CellUpdate> updates) override { sum_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 2, "area");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     const double size = point[1];
     const auto min_size = size <= 0.0 ? std::size_t{0} : static_cast<std::size_t>(std::ceil(size));
     threshold_map(

@@ -19,14 +19,13 @@ class Average final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     acc_.reset(context.geometry.cell_count());
   }
 
   void observe(std::span<const CellUpdate> updates) override { acc_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "average");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         acc_.size(), acc_.conflicted(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
   }

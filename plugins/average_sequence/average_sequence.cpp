@@ -27,14 +27,13 @@ class AverageSequence final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     run_.reset(context.geometry.cell_count());
   }
 
   void observe(std::span<const CellUpdate> updates) override { run_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "average_sequence");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         run_.size(), run_.conflicted(), point[0], [this](std::size_t i) { return run_.mean(i); }, out);
   }

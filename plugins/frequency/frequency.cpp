@@ -21,14 +21,13 @@ class Frequency final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     counts_.reset(context.geometry.cell_count());
   }
 
   void observe(std::span<const CellUpdate> updates) override { counts_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "frequency");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         counts_.size(), counts_.conflicted(), point[0],
         [this](std::size_t i) {

@@ -49,7 +49,7 @@ class Gambino final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     events_.reset(context.geometry.cell_count());
   }
 
@@ -74,8 +74,7 @@ class Gambino final : public Indicator {
     }
   }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "gambino");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         events_.size(), events_.conflicted(), point[0], [this](std::size_t i) { return static_cast<double>(events_[i]); },
         out);

@@ -30,17 +30,16 @@ class IncreaseFrequency final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
-    const std::vector<double> magnitudes = prepared_sweep(context, 1, 2, schema().params[1]);
+  void reset_state(const IndicatorContext& context) override {
+    const std::vector<double> magnitudes = prepared_sweep(context, schema().params, "magnitude");
     counts_.reset(context.geometry.cell_count(), magnitudes);
   }
 
   void observe(std::span<const CellUpdate> updates) override { counts_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 2, "increase_frequency");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     const std::size_t level =
-        find_level(counts_.levels(), point[1], "increase_frequency", "magnitude");
+        find_level(counts_.levels(), point[1], name(), "magnitude");
     threshold_map(
         counts_.size(), counts_.conflicted(), point[0],
         [this, level](std::size_t i) {

@@ -20,14 +20,13 @@ class MaximumIncrease final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     max_.reset(context.geometry.cell_count());
   }
 
   void observe(std::span<const CellUpdate> updates) override { max_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "maximum_increase");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         max_.size(), max_.conflicted(), point[0], [this](std::size_t i) { return max_[i]; }, out);
   }

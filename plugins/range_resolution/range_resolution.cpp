@@ -1,45 +1,17 @@
-// range_resolution — Σ Con / range resolution over the updates of a cell (paper §4.1, Table 1:
-// total normalized by the sensor's range resolution). Each update's Con is divided by
-// the trait of the sensor that made it (SensorTraits::range_resolution_cm, in centimetres),
-// so a cell seen by two sensors adds each update with its own divisor.
-// Unit of the value: 1/cm (Con per centimetre; with 1 cm resolution it equals total).
-// A cell is suspect when the sum is > 0 and reaches the threshold.
-#include <dsc/accumulators.hpp>
-#include <dsc/plugin.hpp>
+// range_resolution — total normalized by the range resolution of the
+// sensor that made each update (SensorTraits::range_resolution_cm, in
+// centimetres): Σ Con / cm over the updates of a cell (paper §4.1, Table 1;
+// dsc/normalized_total.hpp). Unit of the value: 1/cm (Con per centimetre;
+// with 1 cm resolution it equals total).
+#include <dsc/normalized_total.hpp>
 
 namespace dsc::plugins {
 
-class RangeResolution final : public Indicator {
- public:
-  explicit RangeResolution(const ParamValues& /*fixed*/) {}
-
+struct RangeResolution final : NormalizedTotal<SensorTrait::kRangeResolutionCm> {
+  using NormalizedTotal::NormalizedTotal;
   static PluginSchema schema() {
-    PluginSchema s;
-    s.version = "1.0";
-    s.description = "Sum of Con / range resolution (centimetres) of the updating sensor";
-    s.params = {swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "1/cm",
-                            "suspect when the cell's normalized total Con reaches this")};
-    return s;
+    return normalized_schema("Sum of Con / range resolution (centimetres) of the updating sensor", "1/cm", {.from = 0.25, .to = 5.0, .step = 0.25});
   }
-
-  void reset(const IndicatorContext& context) override {
-    divisor_ = sensor_divisors(context, SensorTrait::kRangeResolutionCm, "range_resolution");
-    sum_.reset(context.geometry.cell_count());
-  }
-
-  void observe(std::span<const CellUpdate> updates) override {
-    sum_.observe_divided(updates, divisor_);
-  }
-
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "range_resolution");
-    threshold_map(
-        sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
-  }
-
- private:
-  std::vector<double> divisor_;  // per sensor: the trait divided by
-  acc::ConSum sum_;
 };
 
 }  // namespace dsc::plugins

@@ -19,14 +19,13 @@ class Total final : public Indicator {
     return s;
   }
 
-  void reset(const IndicatorContext& context) override {
+  void reset_state(const IndicatorContext& context) override {
     sum_.reset(context.geometry.cell_count());
   }
 
   void observe(std::span<const CellUpdate> updates) override { sum_.observe(updates); }
 
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "total");
+  void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
   }

@@ -1,45 +1,16 @@
-// update_rate — Σ Con / mean update rate over the updates of a cell (paper §4.1, Table 1:
-// total normalized by the sensor's mean update rate). Each update's Con is divided by
-// the trait of the sensor that made it (SensorTraits::update_rate_hz, in Hz),
-// so a cell seen by two sensors adds each update with its own divisor.
-// Unit of the value: s (Con per Hz).
-// A cell is suspect when the sum is > 0 and reaches the threshold.
-#include <dsc/accumulators.hpp>
-#include <dsc/plugin.hpp>
+// update_rate — total normalized by the mean update rate of the sensor that
+// made each update (SensorTraits::update_rate_hz, scans per second): Σ Con /
+// Hz over the updates of a cell (paper §4.1, Table 1;
+// dsc/normalized_total.hpp). Unit of the value: s (Con per Hz).
+#include <dsc/normalized_total.hpp>
 
 namespace dsc::plugins {
 
-class UpdateRate final : public Indicator {
- public:
-  explicit UpdateRate(const ParamValues& /*fixed*/) {}
-
+struct UpdateRate final : NormalizedTotal<SensorTrait::kUpdateRateHz> {
+  using NormalizedTotal::NormalizedTotal;
   static PluginSchema schema() {
-    PluginSchema s;
-    s.version = "1.0";
-    s.description = "Sum of Con / mean update rate (Hz) of the updating sensor";
-    s.params = {swept_param("threshold", 0.025, 0.5, 0.025, 0.0, 1e9, "s",
-                            "suspect when the cell's normalized total Con reaches this")};
-    return s;
+    return normalized_schema("Sum of Con / mean update rate (Hz) of the updating sensor", "s", {.from = 0.025, .to = 0.5, .step = 0.025});
   }
-
-  void reset(const IndicatorContext& context) override {
-    divisor_ = sensor_divisors(context, SensorTrait::kUpdateRateHz, "update_rate");
-    sum_.reset(context.geometry.cell_count());
-  }
-
-  void observe(std::span<const CellUpdate> updates) override {
-    sum_.observe_divided(updates, divisor_);
-  }
-
-  void evaluate(ParamPoint point, IndicatorMap& out) const override {
-    expect_point_size(point, 1, "update_rate");
-    threshold_map(
-        sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);
-  }
-
- private:
-  std::vector<double> divisor_;  // per sensor: the trait divided by
-  acc::ConSum sum_;
 };
 
 }  // namespace dsc::plugins

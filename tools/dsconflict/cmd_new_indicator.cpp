@@ -95,8 +95,9 @@ constexpr const char* kSourceTemplate =
 // value is > 0 and reaches `threshold` (dsc::reaches, the project's rule).
 //
 // Contract (dsc/indicator.hpp): observe() is the hot path — per-cell state in
-// flat arrays sized at reset(), no allocation; evaluate() is const and must
-// not change the state, so any number of sweep points can be evaluated.
+// flat arrays sized at reset_state(), no allocation; evaluate_into() is const
+// and must not change the state, so any number of sweep points can be
+// evaluated. dsconflict checks each point's size and sizes `out` first.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
 
@@ -126,24 +127,27 @@ class @CLASS@ final : public dsc::Indicator {
     return s;
   }
 
-  void reset(const dsc::IndicatorContext& context) override {
-    cells_.assign(context.geometry.cell_count(), CellSums{});
-  }
-
   void observe(std::span<const dsc::CellUpdate> updates) override {
     CellSums* cells = cells_.data();
     for (const dsc::CellUpdate& u : updates) {
       if (u.con > min_con_) {
         cells[u.cell].sum += u.con;
         ++cells[u.cell].count;
+        live_.add(u.cell);  // the value can be > 0 here only
       }
     }
   }
 
-  void evaluate(dsc::ParamPoint point, dsc::IndicatorMap& out) const override {
-    dsc::expect_point_size(point, 1, "@NAME@");
+ protected:
+  void reset_state(const dsc::IndicatorContext& context) override {
+    cells_.assign(context.geometry.cell_count(), CellSums{});
+    live_.reset();
+  }
+
+  // Evaluates the cells of live_ only; every other cell's value is 0.
+  void evaluate_into(dsc::ParamPoint point, dsc::IndicatorMap& out) const override {
     dsc::threshold_map(
-        cells_.size(), point[0],
+        cells_.size(), live_.range(), point[0],
         [this](std::size_t i) {
           const CellSums& c = cells_[i];
           return c.count == 0 ? 0.0 : c.sum / static_cast<double>(c.count);
@@ -158,6 +162,7 @@ class @CLASS@ final : public dsc::Indicator {
   };
   double min_con_;
   std::vector<CellSums> cells_;
+  dsc::acc::LiveRange live_;  // the cells that had a conflicting update
 };
 
 }  // namespace my_plugins

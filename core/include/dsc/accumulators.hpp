@@ -116,6 +116,12 @@ enum class SensorTrait { kAngularResolutionDeg, kRangeResolutionCm, kUpdateRateH
 // context's sweep has the wrong number of lists or an empty list.
 [[nodiscard]] std::vector<double> prepared_sweep(const IndicatorContext& context, std::size_t index,
                                                  std::size_t count, const ParamSpec& spec);
+// The same for the swept parameter called `name` among a schema's `params`
+// (its index and the count of swept parameters follow from the schema);
+// dsc::PluginError if no swept parameter has that name.
+[[nodiscard]] std::vector<double> prepared_sweep(const IndicatorContext& context,
+                                                 std::span<const ParamSpec> params,
+                                                 std::string_view name);
 
 // Index of `value` in `levels` (equal within 1e-9 relative), or throws
 // dsc::PluginError naming `plugin` and `param` and listing the levels.

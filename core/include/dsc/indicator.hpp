@@ -26,6 +26,8 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "dsc/cell_update.hpp"
@@ -96,20 +98,48 @@ class Indicator {
   Indicator& operator=(const Indicator&) = delete;
   virtual ~Indicator();
 
-  // Sizes and clears the per-cell state for a new run. Throws dsc::DataError
-  // if the context cannot be used (e.g. a sensor trait the indicator divides
-  // by is not positive) and dsc::ConfigError for a sweep it cannot prepare.
-  virtual void reset(const IndicatorContext& context) = 0;
+  // Sizes and clears the per-cell state for a new run (remembers the grid's
+  // cell count, then reset_state()). Throws dsc::DataError if the context
+  // cannot be used (e.g. a sensor trait the indicator divides by is not
+  // positive) and dsc::ConfigError for a sweep it cannot prepare.
+  void reset(const IndicatorContext& context);
 
   // Accumulates a batch of updates, in time order. Every update's cell is
   // < geometry.cell_count() and its sensor < sensors.size() (for indicators
-  // that use sensor traits; others ignore the sensor).
+  // that use sensor traits; others ignore the sensor). Observing a batch
+  // equals observing its parts in order.
   virtual void observe(std::span<const CellUpdate> updates) = 0;
 
   // Writes the thresholded values and suspect mask for one sweep point (one
-  // value per swept parameter, schema order). `out` is resized to the grid's
-  // cell count, reusing its storage.
-  virtual void evaluate(ParamPoint point, IndicatorMap& out) const = 0;
+  // value per swept parameter, schema order): checks the point's size
+  // (dsc::PluginError naming the plugin otherwise), resizes `out` to the
+  // grid's cell count reusing its storage, then evaluate_into().
+  void evaluate(ParamPoint point, IndicatorMap& out) const;
+
+  // The plugin's name (set when the plugin library creates the object).
+  [[nodiscard]] const std::string& name() const noexcept { return name_; }
+
+ protected:
+  // What a plugin implements. reset_state: size and clear the state for
+  // `context`. evaluate_into: fill `out` (already sized; point already
+  // checked) for one point; const — evaluating must not change the state.
+  virtual void reset_state(const IndicatorContext& context) = 0;
+  virtual void evaluate_into(ParamPoint point, IndicatorMap& out) const = 0;
+
+ private:
+  friend struct IndicatorIdentity;
+  std::string name_ = "indicator";
+  std::size_t point_size_ = SIZE_MAX;  // values per point; SIZE_MAX: not checked
+  std::size_t cells_ = 0;              // the last reset's grid
+};
+
+// Set by DSC_EXPORT_INDICATOR's factory (dsc/plugin.hpp) from the plugin's
+// name and schema, so that a plugin states neither again.
+struct IndicatorIdentity {
+  static void set(Indicator& indicator, std::string name, std::size_t point_size) {
+    indicator.name_ = std::move(name);
+    indicator.point_size_ = point_size;
+  }
 };
 
 }  // namespace dsc

@@ -32,7 +32,9 @@
 // 4: Reading carries prev_end / next_end, end points of neighbouring returns
 //    of the same scan (NaN when absent; dsc/beam_neighbours.hpp).
 // 5: IndicatorMap carries `nonzero`, the cell range outside which the map
-//    is 0 (threshold_map keeps it; map_totals reads only inside).
+//    is 0 (threshold_map keeps it; map_totals reads only inside);
+//    Indicator's reset() and evaluate() are checked wrappers around the
+//    plugin's reset_state() and evaluate_into(), and it carries its name.
 #define DSC_PLUGIN_ABI_VERSION 5
 
 namespace dsc {
@@ -72,6 +74,12 @@ PluginInfo make_info(PluginKind kind, const char* name) {
   info.schema = T::schema();
   return info;
 }
+// The number of swept parameters: the values of one point of the sweep.
+inline std::size_t swept_count(const PluginSchema& schema) {
+  std::size_t n = 0;
+  for (const ParamSpec& p : schema.params) n += p.swept ? 1U : 0U;
+  return n;
+}
 }  // namespace plugin_detail
 
 }  // namespace dsc
@@ -99,7 +107,10 @@ PluginInfo make_info(PluginKind kind, const char* name) {
   DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, ::dsc::PluginKind::kIndicator)       \
   namespace dsc_plugin_export {                                                     \
   std::unique_ptr<::dsc::Indicator> create(const ::dsc::ParamValues& fixed) {       \
-    return std::make_unique<Class>(fixed);                                          \
+    auto made = std::make_unique<Class>(fixed);                                     \
+    ::dsc::IndicatorIdentity::set(*made, NameLiteral,                               \
+                                  ::dsc::plugin_detail::swept_count(info()->schema)); \
+    return made;                                                                    \
   }                                                                                 \
   }                                                                                 \
   BOOST_DLL_ALIAS(dsc_plugin_export::create, dsc_plugin_create_indicator)

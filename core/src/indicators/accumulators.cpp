@@ -74,6 +74,26 @@ std::vector<double> prepared_sweep(const IndicatorContext& context, std::size_t 
   return context.sweep[index];
 }
 
+std::vector<double> prepared_sweep(const IndicatorContext& context,
+                                   std::span<const ParamSpec> params, std::string_view name) {
+  std::size_t count = 0;
+  std::size_t index = params.size();
+  const ParamSpec* spec = nullptr;
+  for (const ParamSpec& p : params) {
+    if (!p.swept) continue;
+    if (p.name == name) {
+      index = count;
+      spec = &p;
+    }
+    ++count;
+  }
+  if (spec == nullptr) {
+    throw PluginError("prepared_sweep: the schema has no swept parameter '" + std::string(name) +
+                      "'");
+  }
+  return prepared_sweep(context, index, count, *spec);
+}
+
 std::size_t find_level(std::span<const double> levels, double value, std::string_view plugin,
                        std::string_view param) {
   for (std::size_t j = 0; j < levels.size(); ++j) {
