@@ -55,6 +55,28 @@ ParamSpec swept_param(std::string name, double sweep_min, double sweep_max, doub
   return p;
 }
 
+ParamSpec swept_param(SweptSpec spec) {
+  ParamSpec p = swept_param(std::move(spec.name), spec.from, spec.to, spec.step, spec.min, spec.max,
+                            std::move(spec.unit), std::move(spec.description));
+  if (spec.integer) p.type = ParamType::kInteger;
+  return p;
+}
+
+ParamSpec real_param(RealSpec spec) {
+  return real_param(std::move(spec.name), spec.value, spec.min, spec.max, std::move(spec.unit),
+                    std::move(spec.description));
+}
+
+ParamSpec integer_param(IntegerSpec spec) {
+  return integer_param(std::move(spec.name), spec.value, spec.min, spec.max,
+                       std::move(spec.description));
+}
+
+ParamSpec choice_param(ChoiceSpec spec) {
+  return choice_param(std::move(spec.name), std::move(spec.choices), spec.value,
+                      std::move(spec.description));
+}
+
 namespace {
 
 // The smallest power of ten S = 10^d, d ≤ 12, such that x·S is a whole number

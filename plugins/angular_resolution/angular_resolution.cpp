@@ -9,7 +9,8 @@ namespace dsc::plugins {
 struct AngularResolution final : NormalizedTotal<SensorTrait::kAngularResolutionDeg> {
   using NormalizedTotal::NormalizedTotal;
   static PluginSchema schema() {
-    return normalized_schema("Sum of Con / angular resolution (degrees) of the updating sensor", "1/deg", {.from = 0.025, .to = 0.5, .step = 0.025});
+    return normalized_schema("Sum of Con / angular resolution (degrees) of the updating sensor",
+                             "1/deg", {.from = 0.025, .to = 0.5, .step = 0.025});
   }
 };
 

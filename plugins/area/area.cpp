@@ -9,10 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <span>
 #include <dsc/accumulators.hpp>
 #include <dsc/error.hpp>
 #include <dsc/plugin.hpp>
+#include <span>
 #include <string>
 
 namespace dsc::plugins {
@@ -30,15 +30,31 @@ class Area final : public Indicator {
     s.version = "1.0";
     s.description =
         "total's conflict map with connected regions of fewer than `size` cells removed";
-    ParamSpec size = swept_param("size", 50, 250, 50, 1.0, 1e9, "cells",
-                                 "regions of fewer cells than this are removed");
-    size.type = ParamType::kInteger;
     s.params = {
-        swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "",
-                    "total's threshold: a cell is a candidate when its total Con "
-                    "reaches this"),
-        size,
-        integer_param("connectivity", 8, 4, 8, "neighbourhood of the connected regions: 4 or 8")};
+        swept_param(
+            {.name = "threshold",
+             .from = 0.25,
+             .to = 5.0,
+             .step = 0.25,
+             .min = 0.0,
+             .max = 1e9,
+             .unit = "",
+             .description =
+                 "total's threshold: a cell is a candidate when its total Con reaches this"}),
+        swept_param({.name = "size",
+                     .from = 50,
+                     .to = 250,
+                     .step = 50,
+                     .min = 1.0,
+                     .max = 1e9,
+                     .unit = "cells",
+                     .description = "regions of fewer cells than this are removed",
+                     .integer = true}),
+        integer_param({.name = "connectivity",
+                       .value = 8,
+                       .min = 4,
+                       .max = 8,
+                       .description = "neighbourhood of the connected regions: 4 or 8"})};
     return s;
   }
 
@@ -59,9 +75,11 @@ class Area final : public Indicator {
     // the regions found in this band are the regions of the whole raster.
     const auto w = static_cast<std::size_t>(width_);
     const std::size_t first_row = out.nonzero.begin / w;
-    const std::size_t end_row = std::min((out.nonzero.end + w - 1) / w, static_cast<std::size_t>(height_));
+    const std::size_t end_row =
+        std::min((out.nonzero.end + w - 1) / w, static_cast<std::size_t>(height_));
     if (out.nonzero.empty() || end_row <= first_row) return;
-    const std::span<std::uint8_t> band(out.suspect.data() + first_row * w, (end_row - first_row) * w);
+    const std::span<std::uint8_t> band(out.suspect.data() + first_row * w,
+                                       (end_row - first_row) * w);
     keep_large_regions(band, width_, static_cast<int>(end_row - first_row), connectivity_, min_size,
                        out.scratch);
     for (std::size_t i = first_row * w; i < end_row * w; ++i) {

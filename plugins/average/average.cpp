@@ -14,8 +14,15 @@ class Average final : public Indicator {
     PluginSchema s;
     s.version = "1.0";
     s.description = "Mean Con per update of a cell";
-    s.params = {swept_param("threshold", 0.025, 0.5, 0.025, 0.0, 1e9, "",
-                            "suspect when the cell's mean Con per update reaches this")};
+    s.params = {
+        swept_param({.name = "threshold",
+                     .from = 0.025,
+                     .to = 0.5,
+                     .step = 0.025,
+                     .min = 0.0,
+                     .max = 1e9,
+                     .unit = "",
+                     .description = "suspect when the cell's mean Con per update reaches this"})};
     return s;
   }
 
@@ -27,7 +34,8 @@ class Average final : public Indicator {
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
-        acc_.size(), acc_.conflicted(), point[0], [this](std::size_t i) { return acc_.mean(i); }, out);
+        acc_.size(), acc_.conflicted(), point[0], [this](std::size_t i) { return acc_.mean(i); },
+        out);
   }
 
  private:

@@ -21,9 +21,16 @@ class AverageSequence final : public Indicator {
     PluginSchema s;
     s.version = "1.0";
     s.description = "Mean Con over the last run of consecutive conflicting updates of a cell";
-    s.params = {swept_param("threshold", 0.05, 1.0, 0.05, 0.0, 1e9, "",
-                            "suspect when the mean Con of the cell's last conflicting run "
-                            "reaches this")};
+    s.params = {swept_param(
+        {.name = "threshold",
+         .from = 0.05,
+         .to = 1.0,
+         .step = 0.05,
+         .min = 0.0,
+         .max = 1e9,
+         .unit = "",
+         .description =
+             "suspect when the mean Con of the cell's last conflicting run reaches this"})};
     return s;
   }
 
@@ -35,7 +42,8 @@ class AverageSequence final : public Indicator {
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
-        run_.size(), run_.conflicted(), point[0], [this](std::size_t i) { return run_.mean(i); }, out);
+        run_.size(), run_.conflicted(), point[0], [this](std::size_t i) { return run_.mean(i); },
+        out);
   }
 
  private:

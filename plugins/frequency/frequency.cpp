@@ -15,8 +15,15 @@ class Frequency final : public Indicator {
     PluginSchema s;
     s.version = "1.0";
     s.description = "Fraction of a cell's updates with Con > 0";
-    s.params = {swept_param("threshold", 0.05, 0.95, 0.05, 0.0, 1.0, "",
-                            "suspect when the fraction of conflicting updates reaches this")};
+    s.params = {swept_param(
+        {.name = "threshold",
+         .from = 0.05,
+         .to = 0.95,
+         .step = 0.05,
+         .min = 0.0,
+         .max = 1.0,
+         .unit = "",
+         .description = "suspect when the fraction of conflicting updates reaches this"})};
     s.bounded = true;
     return s;
   }

@@ -12,8 +12,8 @@
 //   absolute (default)  m∅ after − m∅ before ≥ increase (a rise of 0.1 in m∅)
 //   relative            m∅ after − m∅ before ≥ increase · m∅ before, and > 0
 //                       (10 % of what m∅ already held; from m∅ = 0 any rise)
-// belief_level = 0.5 and increase = 0.1 are fixed (not swept) parameters. CellUpdate carries these masses in single
-// precision, so the two comparisons allow a slack of 1e-6 (far above float
+// belief_level = 0.5 and increase = 0.1 are fixed (not swept) parameters. CellUpdate carries these
+// masses in single precision, so the two comparisons allow a slack of 1e-6 (far above float
 // rounding, ~1e-7, far below any meaningful difference): an m∅ rise of exactly
 // 0.1 counts however it was rounded. Suspect when the count is > 0 and
 // reaches the threshold.
@@ -24,12 +24,13 @@ namespace dsc::plugins {
 
 class Gambino final : public Indicator {
  public:
+  enum class Rise { kAbsolute, kRelative };  // the `rise` choices, in order
   static constexpr double kFloatSlack = 1e-6;
 
   explicit Gambino(const ParamValues& fixed)
       : belief_cut_(fixed.get("belief_level") - kFloatSlack),
         increase_(fixed.get("increase")),
-        relative_(fixed.get_int("rise") == 1) {}
+        relative_(fixed.get_choice<Rise>("rise") == Rise::kRelative) {}
 
   static PluginSchema schema() {
     PluginSchema s;
@@ -37,15 +38,32 @@ class Gambino final : public Indicator {
     s.description =
         "Number of updates where Shafer mO or mE was >= belief_level before and Smets m_empty "
         "rose by >= increase";
-    s.params = {swept_param("threshold", 0.5, 10.0, 0.5, 0.0, 1e9, "updates",
-                            "suspect when the number of Gambino events reaches this"),
-                real_param("belief_level", 0.5, 0.0, 1.0, "",
-                           "Shafer mO or mE before the update must be at least this"),
-                real_param("increase", 0.1, 0.0, 1.0, "",
-                           "Smets m_empty must rise by at least this in the update"),
-                choice_param("rise", {"absolute", "relative"}, 0,
-                             "absolute: the rise is at least `increase`; relative: at least "
-                             "`increase` times m_empty before (and positive)")};
+    s.params = {
+        swept_param({.name = "threshold",
+                     .from = 0.5,
+                     .to = 10.0,
+                     .step = 0.5,
+                     .min = 0.0,
+                     .max = 1e9,
+                     .unit = "updates",
+                     .description = "suspect when the number of Gambino events reaches this"}),
+        real_param({.name = "belief_level",
+                    .value = 0.5,
+                    .min = 0.0,
+                    .max = 1.0,
+                    .unit = "",
+                    .description = "Shafer mO or mE before the update must be at least this"}),
+        real_param({.name = "increase",
+                    .value = 0.1,
+                    .min = 0.0,
+                    .max = 1.0,
+                    .unit = "",
+                    .description = "Smets m_empty must rise by at least this in the update"}),
+        choice_param({.name = "rise",
+                      .choices = {"absolute", "relative"},
+                      .value = 0,
+                      .description = "absolute: the rise is at least `increase`; relative: at "
+                                     "least `increase` times m_empty before (and positive)"})};
     return s;
   }
 
@@ -69,15 +87,16 @@ class Gambino final : public Indicator {
                r >= increase * static_cast<double>(u.phi_before) - kFloatSlack;
       });
     } else {
-      events_.observe_if(updates,
-                         [&](const CellUpdate& u) { return firm(u) && rise(u) >= increase - kFloatSlack; });
+      events_.observe_if(updates, [&](const CellUpdate& u) {
+        return firm(u) && rise(u) >= increase - kFloatSlack;
+      });
     }
   }
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
-        events_.size(), events_.conflicted(), point[0], [this](std::size_t i) { return static_cast<double>(events_[i]); },
-        out);
+        events_.size(), events_.conflicted(), point[0],
+        [this](std::size_t i) { return static_cast<double>(events_[i]); }, out);
   }
 
  private:

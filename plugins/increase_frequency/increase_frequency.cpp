@@ -21,11 +21,25 @@ class IncreaseFrequency final : public Indicator {
     PluginSchema s;
     s.version = "1.0";
     s.description = "Fraction of a cell's updates with Con >= magnitude";
-    s.params = {swept_param("threshold", 0.05, 0.95, 0.05, 0.0, 1.0, "",
-                            "suspect when the fraction of updates with Con >= magnitude "
-                            "reaches this"),
-                swept_param("magnitude", 0.5, 2.0, 0.5, 0.0, 1e9, "",
-                            "an update counts when its Con reaches this")};
+    s.params = {
+        swept_param(
+            {.name = "threshold",
+             .from = 0.05,
+             .to = 0.95,
+             .step = 0.05,
+             .min = 0.0,
+             .max = 1.0,
+             .unit = "",
+             .description =
+                 "suspect when the fraction of updates with Con >= magnitude reaches this"}),
+        swept_param({.name = "magnitude",
+                     .from = 0.5,
+                     .to = 2.0,
+                     .step = 0.5,
+                     .min = 0.0,
+                     .max = 1e9,
+                     .unit = "",
+                     .description = "an update counts when its Con reaches this"})};
     s.bounded = true;
     return s;
   }
@@ -38,8 +52,7 @@ class IncreaseFrequency final : public Indicator {
   void observe(std::span<const CellUpdate> updates) override { counts_.observe(updates); }
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
-    const std::size_t level =
-        find_level(counts_.levels(), point[1], name(), "magnitude");
+    const std::size_t level = find_level(counts_.levels(), point[1], name(), "magnitude");
     threshold_map(
         counts_.size(), counts_.conflicted(), point[0],
         [this, level](std::size_t i) {

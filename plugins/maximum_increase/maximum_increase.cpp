@@ -15,8 +15,14 @@ class MaximumIncrease final : public Indicator {
     PluginSchema s;
     s.version = "1.0";
     s.description = "Maximum Con of a single update of a cell";
-    s.params = {swept_param("threshold", 0.1, 2.0, 0.1, 0.0, 1e9, "",
-                            "suspect when one update's Con reaches this")};
+    s.params = {swept_param({.name = "threshold",
+                             .from = 0.1,
+                             .to = 2.0,
+                             .step = 0.1,
+                             .min = 0.0,
+                             .max = 1e9,
+                             .unit = "",
+                             .description = "suspect when one update's Con reaches this"})};
     return s;
   }
 

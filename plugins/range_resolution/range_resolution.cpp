@@ -10,7 +10,8 @@ namespace dsc::plugins {
 struct RangeResolution final : NormalizedTotal<SensorTrait::kRangeResolutionCm> {
   using NormalizedTotal::NormalizedTotal;
   static PluginSchema schema() {
-    return normalized_schema("Sum of Con / range resolution (centimetres) of the updating sensor", "1/cm", {.from = 0.25, .to = 5.0, .step = 0.25});
+    return normalized_schema("Sum of Con / range resolution (centimetres) of the updating sensor",
+                             "1/cm", {.from = 0.25, .to = 5.0, .step = 0.25});
   }
 };
 

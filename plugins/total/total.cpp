@@ -14,8 +14,14 @@ class Total final : public Indicator {
     PluginSchema s;
     s.version = "1.1";
     s.description = "Sum of Con = ln(1/(1-k)) over all updates of a cell";
-    s.params = {swept_param("threshold", 0.25, 5.0, 0.25, 0.0, 1e9, "",
-                            "suspect when the cell's total Con reaches this")};
+    s.params = {swept_param({.name = "threshold",
+                             .from = 0.25,
+                             .to = 5.0,
+                             .step = 0.25,
+                             .min = 0.0,
+                             .max = 1e9,
+                             .unit = "",
+                             .description = "suspect when the cell's total Con reaches this"})};
     return s;
   }
 

@@ -9,7 +9,8 @@ namespace dsc::plugins {
 struct UpdateRate final : NormalizedTotal<SensorTrait::kUpdateRateHz> {
   using NormalizedTotal::NormalizedTotal;
   static PluginSchema schema() {
-    return normalized_schema("Sum of Con / mean update rate (Hz) of the updating sensor", "s", {.from = 0.025, .to = 0.5, .step = 0.025});
+    return normalized_schema("Sum of Con / mean update rate (Hz) of the updating sensor", "s",
+                             {.from = 0.025, .to = 0.5, .step = 0.025});
   }
 };
 

@@ -55,6 +55,8 @@ namespace dsc::plugins {
 
 class LaserBeam final : public SensorModel {
  public:
+  enum class NoEcho { kFree, kIgnore };            // the `no_echo` choices, in order
+  enum class EmptyUntil { kSurface, kTolerance };  // the `empty_until` choices
   explicit LaserBeam(const ParamValues& p)
       : occupied_(static_cast<float>(p.get("occupied_mass"))),
         empty_(static_cast<float>(p.get("empty_mass"))),
@@ -62,9 +64,9 @@ class LaserBeam final : public SensorModel {
         max_range_(p.get("max_range")),
         max_used_range_(p.get("max_used_range")),
         min_range_(p.get("min_range")),
-        no_echo_free_(p.get_int("no_echo") == 0),
+        no_echo_free_(p.get_choice<NoEcho>("no_echo") == NoEcho::kFree),
         cone_half_angle_(p.get("cone_half_angle") * std::numbers::pi / 180.0),
-        surface_rule_(p.get_int("empty_until") == 0),
+        surface_rule_(p.get_choice<EmptyUntil>("empty_until") == EmptyUntil::kSurface),
         cos_agreement_(std::cos(p.get("surface_agreement") * std::numbers::pi / 180.0)),
         surface_margin_(p.get("surface_margin")),
         no_echo_margin_(p.get("no_echo_margin")),
@@ -80,36 +82,105 @@ class LaserBeam final : public SensorModel {
         "(estimated from the neighbouring beams), occupied where the beam ends; optional "
         "narrow cone";
     s.params = {
-        real_param("occupied_mass", 0.8, 0.0, 1.0, "", "mO of the cell(s) where the beam ends"),
-        real_param("empty_mass", 0.6, 0.0, 1.0, "", "mE of the cells the beam crosses before"),
-        real_param("tolerance", 0.0, 0.0, 5.0, "m",
-                   "cells within this distance before/after the hit are occupied too"),
-        real_param("max_range", 80.0, 0.1, 1000.0, "m", "a range >= this is a no-echo beam"),
-        real_param("max_used_range", 15.0, 0.1, 1000.0, "m",
-                   "no-echo and longer beams give empty evidence up to this distance only"),
-        real_param("min_range", 0.0, 0.0, 10.0, "m", "ranges below this give no evidence"),
-        choice_param("no_echo", {"free", "ignore"}, 0,
-                     "no-echo beams: empty evidence up to max_used_range, or no evidence"),
-        real_param("cone_half_angle", 0.0, 0.0, 45.0, "deg",
-                   "0: the beam is a line; > 0: also the cells whose centres lie in this cone"),
-        choice_param("empty_until", {"surface", "tolerance"}, 0,
-                     "surface: the empty part ends where the beam comes within one cell of the "
-                     "surface it hit (direction from the neighbouring returns); tolerance: at "
-                     "range - tolerance (the model before 1.1)"),
-        real_param("surface_agreement", 10.0, 0.0, 90.0, "deg",
-                   "surface rule: the directions to the previous and to the next return must "
-                   "agree within this, else the tolerance rule applies"),
-        real_param("surface_margin", 0.05, 0.0, 1.0, "m",
-                   "surface rule: the empty part ends this much farther from the surface than "
-                   "one cell (range noise)"),
-        real_param("no_echo_margin", 0.5, 0.0, 100.0, "m",
-                   "surface rule: no-echo beams clear up to this much less than their range"),
-        real_param("angular_resolution", 0.5, 0.001, 360.0, "deg",
-                   "beam spacing (trait for the angular_resolution indicator)"),
-        real_param("range_resolution", 1.0, 0.001, 1000.0, "cm",
-                   "range quantization (trait for the range_resolution indicator)"),
-        real_param("update_rate", 5.0, 0.001, 10000.0, "Hz",
-                   "mean scans per second (trait for the update_rate indicator)"),
+        real_param({.name = "occupied_mass",
+                    .value = 0.8,
+                    .min = 0.0,
+                    .max = 1.0,
+                    .unit = "",
+                    .description = "mO of the cell(s) where the beam ends"}),
+        real_param({.name = "empty_mass",
+                    .value = 0.6,
+                    .min = 0.0,
+                    .max = 1.0,
+                    .unit = "",
+                    .description = "mE of the cells the beam crosses before"}),
+        real_param(
+            {.name = "tolerance",
+             .value = 0.0,
+             .min = 0.0,
+             .max = 5.0,
+             .unit = "m",
+             .description = "cells within this distance before/after the hit are occupied too"}),
+        real_param({.name = "max_range",
+                    .value = 80.0,
+                    .min = 0.1,
+                    .max = 1000.0,
+                    .unit = "m",
+                    .description = "a range >= this is a no-echo beam"}),
+        real_param({.name = "max_used_range",
+                    .value = 15.0,
+                    .min = 0.1,
+                    .max = 1000.0,
+                    .unit = "m",
+                    .description =
+                        "no-echo and longer beams give empty evidence up to this distance only"}),
+        real_param({.name = "min_range",
+                    .value = 0.0,
+                    .min = 0.0,
+                    .max = 10.0,
+                    .unit = "m",
+                    .description = "ranges below this give no evidence"}),
+        choice_param(
+            {.name = "no_echo",
+             .choices = {"free", "ignore"},
+             .value = 0,
+             .description = "no-echo beams: empty evidence up to max_used_range, or no evidence"}),
+        real_param(
+            {.name = "cone_half_angle",
+             .value = 0.0,
+             .min = 0.0,
+             .max = 45.0,
+             .unit = "deg",
+             .description =
+                 "0: the beam is a line; > 0: also the cells whose centres lie in this cone"}),
+        choice_param(
+            {.name = "empty_until",
+             .choices = {"surface", "tolerance"},
+             .value = 0,
+             .description = "surface: the empty part ends where the beam comes within one cell of "
+                            "the surface it hit (direction from the neighbouring returns); "
+                            "tolerance: at range - tolerance (the model before 1.1)"}),
+        real_param(
+            {.name = "surface_agreement",
+             .value = 10.0,
+             .min = 0.0,
+             .max = 90.0,
+             .unit = "deg",
+             .description = "surface rule: the directions to the previous and to the next return "
+                            "must agree within this, else the tolerance rule applies"}),
+        real_param({.name = "surface_margin",
+                    .value = 0.05,
+                    .min = 0.0,
+                    .max = 1.0,
+                    .unit = "m",
+                    .description = "surface rule: the empty part ends this much farther from the "
+                                   "surface than one cell (range noise)"}),
+        real_param({.name = "no_echo_margin",
+                    .value = 0.5,
+                    .min = 0.0,
+                    .max = 100.0,
+                    .unit = "m",
+                    .description =
+                        "surface rule: no-echo beams clear up to this much less than their range"}),
+        real_param({.name = "angular_resolution",
+                    .value = 0.5,
+                    .min = 0.001,
+                    .max = 360.0,
+                    .unit = "deg",
+                    .description = "beam spacing (trait for the angular_resolution indicator)"}),
+        real_param(
+            {.name = "range_resolution",
+             .value = 1.0,
+             .min = 0.001,
+             .max = 1000.0,
+             .unit = "cm",
+             .description = "range quantization (trait for the range_resolution indicator)"}),
+        real_param({.name = "update_rate",
+                    .value = 5.0,
+                    .min = 0.001,
+                    .max = 10000.0,
+                    .unit = "Hz",
+                    .description = "mean scans per second (trait for the update_rate indicator)"}),
     };
     return s;
   }

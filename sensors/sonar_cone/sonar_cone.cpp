@@ -17,8 +17,9 @@ namespace dsc::plugins {
 
 class SonarCone final : public SensorModel {
  public:
+  enum class NoEcho { kFree, kIgnore };  // the `no_echo` choices, in order
   explicit SonarCone(const ParamValues& p)
-      : no_echo_free_(p.get_int("no_echo") == 0),
+      : no_echo_free_(p.get_choice<NoEcho>("no_echo") == NoEcho::kFree),
         range_resolution_cm_(p.get("range_resolution")),
         update_rate_hz_(p.get("update_rate")),
         angular_resolution_deg_(p.get("angular_resolution")),
@@ -35,21 +36,62 @@ class SonarCone final : public SensorModel {
     s.description =
         "Murphy's DS sonar cone: Region II empty, Region I occupied, defaults from the book";
     s.params = {
-        real_param("beta", 15.0, 0.1, 89.0, "deg", "half-angle of the cone (beam width 2 beta)"),
-        real_param("tolerance", 0.5, 0.0, 10.0, "m", "half-width of Region I around the reading"),
-        real_param("max_occupied", 0.98, 0.0, 1.0, "", "Max_occupied: scale of mO in Region I"),
-        real_param("max_range", 10.0, 0.1, 100.0, "m",
-                   "R: cone radius; a reading >= R is a no-echo reading"),
-        choice_param("no_echo", {"free", "ignore"}, 0,
-                     "readings without echo: Region II over the whole cone, or no evidence"),
-        real_param("min_range", 0.0, 0.0, 10.0, "m", "readings below this give no evidence"),
-        real_param("range_resolution", 1.0, 0.001, 1000.0, "cm",
-                   "range quantization (trait for the range_resolution indicator)"),
-        real_param("update_rate", 10.0, 0.001, 10000.0, "Hz",
-                   "mean scans per second: firing cycles of the ring, every transducer once "
-                   "(trait for the update_rate indicator)"),
-        real_param("angular_resolution", 0.0, 0.0, 360.0, "deg",
-                   "trait for the angular_resolution indicator; 0 = the beam width 2 beta"),
+        real_param({.name = "beta",
+                    .value = 15.0,
+                    .min = 0.1,
+                    .max = 89.0,
+                    .unit = "deg",
+                    .description = "half-angle of the cone (beam width 2 beta)"}),
+        real_param({.name = "tolerance",
+                    .value = 0.5,
+                    .min = 0.0,
+                    .max = 10.0,
+                    .unit = "m",
+                    .description = "half-width of Region I around the reading"}),
+        real_param({.name = "max_occupied",
+                    .value = 0.98,
+                    .min = 0.0,
+                    .max = 1.0,
+                    .unit = "",
+                    .description = "Max_occupied: scale of mO in Region I"}),
+        real_param({.name = "max_range",
+                    .value = 10.0,
+                    .min = 0.1,
+                    .max = 100.0,
+                    .unit = "m",
+                    .description = "R: cone radius; a reading >= R is a no-echo reading"}),
+        choice_param({.name = "no_echo",
+                      .choices = {"free", "ignore"},
+                      .value = 0,
+                      .description =
+                          "readings without echo: Region II over the whole cone, or no evidence"}),
+        real_param({.name = "min_range",
+                    .value = 0.0,
+                    .min = 0.0,
+                    .max = 10.0,
+                    .unit = "m",
+                    .description = "readings below this give no evidence"}),
+        real_param(
+            {.name = "range_resolution",
+             .value = 1.0,
+             .min = 0.001,
+             .max = 1000.0,
+             .unit = "cm",
+             .description = "range quantization (trait for the range_resolution indicator)"}),
+        real_param({.name = "update_rate",
+                    .value = 10.0,
+                    .min = 0.001,
+                    .max = 10000.0,
+                    .unit = "Hz",
+                    .description = "mean scans per second: firing cycles of the ring, every "
+                                   "transducer once (trait for the update_rate indicator)"}),
+        real_param({.name = "angular_resolution",
+                    .value = 0.0,
+                    .min = 0.0,
+                    .max = 360.0,
+                    .unit = "deg",
+                    .description =
+                        "trait for the angular_resolution indicator; 0 = the beam width 2 beta"}),
     };
     return s;
   }

@@ -34,9 +34,15 @@ class NormalizedTotal : public Indicator {
     PluginSchema s;
     s.version = "1.0";
     s.description = std::move(description);
-    s.params = {swept_param("threshold", sweep.from, sweep.to, sweep.step, 0.0, 1e9,
-                            std::move(unit),
-                            "suspect when the cell's normalized total Con reaches this")};
+    s.params = {
+        swept_param({.name = "threshold",
+                     .from = sweep.from,
+                     .to = sweep.to,
+                     .step = sweep.step,
+                     .min = 0.0,
+                     .max = 1e9,
+                     .unit = std::move(unit),
+                     .description = "suspect when the cell's normalized total Con reaches this"})};
     return s;
   }
 

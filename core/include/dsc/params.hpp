@@ -49,6 +49,49 @@ ParamSpec choice_param(std::string name, std::vector<std::string> choices,
 ParamSpec swept_param(std::string name, double sweep_min, double sweep_max, double sweep_step,
                       double min, double max, std::string unit, std::string description);
 
+// The same builders with every number named (C++20 designated initializers,
+// in the order the fields are declared), e.g.
+//   swept_param({.name = "threshold", .from = 0.5, .to = 10.0, .step = 0.5,
+//                .description = "suspect when ..."})
+//   real_param({.name = "max_range", .value = 80.0, .min = 0.1, .max = 1000.0,
+//               .unit = "m", .description = "..."})
+struct SweptSpec {
+  std::string name;
+  double from = 0.0;  // the default sweep: from, from + step, ..., to (paper Table 1)
+  double to = 0.0;
+  double step = 0.0;
+  double min = 0.0;  // the values a config may give
+  double max = 1e9;
+  std::string unit;
+  std::string description;
+  bool integer = false;  // whole values only (e.g. a region size in cells)
+};
+struct RealSpec {
+  std::string name;
+  double value = 0.0;  // the default
+  double min = 0.0;
+  double max = 0.0;
+  std::string unit;
+  std::string description;
+};
+struct IntegerSpec {
+  std::string name;
+  int value = 0;  // the default
+  int min = 0;
+  int max = 0;
+  std::string description;
+};
+struct ChoiceSpec {
+  std::string name;
+  std::vector<std::string> choices;
+  std::size_t value = 0;  // index of the default in `choices`
+  std::string description;
+};
+ParamSpec swept_param(SweptSpec spec);
+ParamSpec real_param(RealSpec spec);
+ParamSpec integer_param(IntegerSpec spec);
+ParamSpec choice_param(ChoiceSpec spec);
+
 // The values min + i·step for i = 0..n with n = ⌊(max−min)/step⌋ (up to a
 // 1e-9 tolerance), so none exceeds max. Computed without accumulated
 // rounding: when min and step are decimals with at most 15 digits after the
@@ -69,6 +112,12 @@ class ParamValues {
   [[nodiscard]] double get(std::string_view name) const;
   [[nodiscard]] int get_int(std::string_view name) const;
   [[nodiscard]] bool get_bool(std::string_view name) const;
+  // A choice parameter as the plugin's enum E, whose enumerators are the
+  // schema's choices in their order (E(0) = the first choice).
+  template <class E>
+  [[nodiscard]] E get_choice(std::string_view name) const {
+    return static_cast<E>(get_int(name));
+  }
   [[nodiscard]] const std::vector<std::pair<std::string, double>>& items() const noexcept {
     return values_;
   }
