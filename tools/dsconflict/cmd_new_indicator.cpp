@@ -118,9 +118,21 @@ class @CLASS@ final : public dsc::Indicator {
     s.description = "Mean Con of a cell's conflicting updates";
     s.params = {
         // Swept: one value per evaluate() call; default sweep 0.1, 0.2, ..., 1.0.
-        dsc::swept_param({.name = "threshold", .from = 0.1, .to = 1.0, .step = 0.1, .min = 0.0, .max = 1e9, .unit = "", .description = "suspect when the mean conflicting Con reaches this"}),
+        dsc::swept_param({.name = "threshold",
+                          .from = 0.1,
+                          .to = 1.0,
+                          .step = 0.1,
+                          .min = 0.0,
+                          .max = 1e9,
+                          .unit = "",
+                          .description = "suspect when the mean conflicting Con reaches this"}),
         // Fixed for a run: set in the config's params, or this default.
-        dsc::real_param({.name = "min_con", .value = 0.0, .min = 0.0, .max = 100.0, .unit = "", .description = "an update is conflicting when its Con is above this"}),
+        dsc::real_param({.name = "min_con",
+                         .value = 0.0,
+                         .min = 0.0,
+                         .max = 100.0,
+                         .unit = "",
+                         .description = "an update is conflicting when its Con is above this"}),
     };
     return s;
   }
