@@ -3,7 +3,7 @@
 //
 // One reading (one ping, range s) spreads evidence over the cells whose
 // centres lie in the cone of half-angle β and radius min(R, s + tolerance)
-// around the beam axis, with the masses of dsc::raster::murphy_mass:
+// around the beam axis, with the masses of dsc::sonar::murphy_mass:
 // Region II (r < s − tolerance) empty, Region I (|r − s| ≤ tolerance)
 // occupied, nothing beyond. A reading at or beyond R, or flagged no_echo,
 // gives Region II over the cone out to min(R, range) (`no_echo: free`) or nothing
@@ -12,6 +12,8 @@
 #include <dsc/plugin.hpp>
 #include <dsc/raster.hpp>
 #include <numbers>
+
+#include "murphy_model.hpp"
 
 namespace dsc::plugins {
 
@@ -128,11 +130,11 @@ class SonarCone final : public SensorModel {
     // (its maximum) or R, whichever is shorter — never past what it can see.
     sector.radius =
         no_echo ? std::min(model_.max_range, s) : std::min(model_.max_range, s + model_.tolerance);
-    const raster::MurphyKernel mass_of(model_);
+    const sonar::MurphyKernel mass_of(model_);
     // Every cone cell is written; the count advances past non-vacuous ones.
     std::size_t n = 0;
     raster::for_each_cone_cell(geometry_, sector, [&](std::uint32_t cell, double r, double alpha) {
-      const raster::OccEmpty mass = mass_of(s, r, alpha, no_echo);
+      const sonar::OccEmpty mass = mass_of(s, r, alpha, no_echo);
       out[n] = CellEvidence{cell, static_cast<float>(mass.o), static_cast<float>(mass.e)};
       n += (mass.o > 0.0 || mass.e > 0.0) ? 1U : 0U;
     });
@@ -140,7 +142,7 @@ class SonarCone final : public SensorModel {
   }
 
  private:
-  raster::MurphyParams model_;
+  sonar::MurphyParams model_;
   bool no_echo_free_;
   double range_resolution_cm_;
   double update_rate_hz_;

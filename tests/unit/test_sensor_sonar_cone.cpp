@@ -15,6 +15,7 @@
 #include <set>
 #include <vector>
 
+#include "sonar_cone/murphy_model.hpp"
 #include "test_sensor_support.hpp"
 
 namespace {
@@ -75,32 +76,32 @@ TEST(SonarConeMass, BookVectors) {
   // Region II, s = 6, r = 3.5, α = 0: mE = ((10−3.5)/10 + (15−0)/15)/2 = (0.65 + 1)/2 = 0.825.
   // Region I, s = 6, r = 6, α = 5°: mO = ((10−6)/10 + (15−5)/15)/2 · 0.98
   //                                   = (0.4 + 0.6667)/2 · 0.98 = 0.52267 ≈ 0.523.
-  dsc::raster::MurphyParams p;  // defaults: R 10, β 15°, tolerance 0.5, max_occupied 0.98
-  const auto m2 = dsc::raster::murphy_mass(p, 6.0, 3.5, 0.0, false);
+  dsc::sonar::MurphyParams p;  // defaults: R 10, β 15°, tolerance 0.5, max_occupied 0.98
+  const auto m2 = dsc::sonar::murphy_mass(p, 6.0, 3.5, 0.0, false);
   EXPECT_NEAR(m2.e, 0.825, 1e-12);
   EXPECT_EQ(m2.o, 0.0);
-  const auto m1 = dsc::raster::murphy_mass(p, 6.0, 6.0, 5.0 * kDeg, false);
+  const auto m1 = dsc::sonar::murphy_mass(p, 6.0, 6.0, 5.0 * kDeg, false);
   EXPECT_NEAR(m1.o, 0.98 * (0.4 + 10.0 / 15.0) / 2.0, 1e-12);
   EXPECT_NEAR(m1.o, 0.523, 5e-4);
   EXPECT_EQ(m1.e, 0.0);
   // Region I spans |r − s| ≤ 0.5; beyond is Region III (vacuous).
-  EXPECT_GT(dsc::raster::murphy_mass(p, 6.0, 6.5, 0.0, false).o, 0.0);
-  const auto m3 = dsc::raster::murphy_mass(p, 6.0, 6.51, 0.0, false);
+  EXPECT_GT(dsc::sonar::murphy_mass(p, 6.0, 6.5, 0.0, false).o, 0.0);
+  const auto m3 = dsc::sonar::murphy_mass(p, 6.0, 6.51, 0.0, false);
   EXPECT_EQ(m3.o, 0.0);
   EXPECT_EQ(m3.e, 0.0);
   // Just inside Region II boundary: r = 5.49 < 5.5 is empty, r = 5.5 occupied.
-  EXPECT_GT(dsc::raster::murphy_mass(p, 6.0, 5.49, 0.0, false).e, 0.0);
-  EXPECT_GT(dsc::raster::murphy_mass(p, 6.0, 5.5, 0.0, false).o, 0.0);
+  EXPECT_GT(dsc::sonar::murphy_mass(p, 6.0, 5.49, 0.0, false).e, 0.0);
+  EXPECT_GT(dsc::sonar::murphy_mass(p, 6.0, 5.5, 0.0, false).o, 0.0);
   // No echo: Region II everywhere in the cone, e.g. r = 8, α = 0: (0.2 + 1)/2 = 0.6.
-  EXPECT_NEAR(dsc::raster::murphy_mass(p, 10.0, 8.0, 0.0, true).e, 0.6, 1e-12);
+  EXPECT_NEAR(dsc::sonar::murphy_mass(p, 10.0, 8.0, 0.0, true).e, 0.6, 1e-12);
 }
 
 TEST(SonarConeMass, KernelEqualsReferenceFormula) {
   // The plugin's hot-loop mass function (MurphyKernel: inverses of R and β
   // precomputed) gives the book vectors and agrees with murphy_mass to
   // rounding over a grid of (s, r, α) inside the cone, echo and no echo.
-  const dsc::raster::MurphyParams p;
-  const dsc::raster::MurphyKernel k(p);
+  const dsc::sonar::MurphyParams p;
+  const dsc::sonar::MurphyKernel k(p);
   EXPECT_NEAR(k(6.0, 3.5, 0.0, false).e, 0.825, 1e-12);
   EXPECT_NEAR(k(6.0, 6.0, 5.0 * kDeg, false).o, 0.98 * (0.4 + 10.0 / 15.0) / 2.0, 1e-12);
   int checked = 0;
@@ -108,7 +109,7 @@ TEST(SonarConeMass, KernelEqualsReferenceFormula) {
     for (double r = 0.0; r <= 10.0; r += 0.125) {
       for (double a = 0.0; a <= 15.0 * kDeg; a += 0.9 * kDeg) {
         for (bool no_echo : {false, true}) {
-          const auto want = dsc::raster::murphy_mass(p, s, r, a, no_echo);
+          const auto want = dsc::sonar::murphy_mass(p, s, r, a, no_echo);
           const auto got = k(s, r, a, no_echo);
           ASSERT_NEAR(got.o, want.o, 1e-14);
           ASSERT_NEAR(got.e, want.e, 1e-14);
