@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/experiment.hpp"
 #include "dsc/registry.hpp"
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"

@@ -1,8 +1,9 @@
 // The experiment configuration: YAML -> typed config (DESIGN §6, docs/config.md).
 //
 // load_config() checks the structure (unknown keys, types, ranges, required
-// keys: every error names file:line:col and the key path). resolve_plugins()
-// then checks each plugin's params against the schema the plugin declares.
+// keys: every error names file:line:col and the key path). The config is data:
+// resolve_plugins() (dsc/resolved_plugins.hpp) then checks each plugin's
+// params against the schema the plugin declares.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,7 @@
 
 #include "dsc/eval/baddeley.hpp"
 #include "dsc/odometry_noise.hpp"
-#include "dsc/registry.hpp"
+#include "dsc/params.hpp"
 #include "dsc/score.hpp"
 #include "dsc/yaml_reader.hpp"
 
@@ -172,42 +173,5 @@ struct LoadOptions {
 
 // Reads and structurally validates a config. Throws ConfigError.
 [[nodiscard]] Config load_config(const std::filesystem::path& file, const LoadOptions& options = {});
-
-// A plugin use checked against its plugin's schema.
-struct ResolvedPlugin {
-  std::string name;
-  const LoadedPlugin* plugin = nullptr;
-  ParamValues fixed;                       // every non-swept parameter
-  std::vector<std::string> swept_names;    // swept parameters, schema order
-  std::vector<std::vector<double>> sweep;  // values of each swept parameter
-  // Number of sweep points (product of the sweep sizes; 1 if none).
-  [[nodiscard]] std::size_t point_count() const;
-  // The i-th point (last parameter varies fastest) into `values`.
-  void point(std::size_t i, std::vector<double>& values) const;
-  // Index of the default point: every swept parameter at its schema default.
-  [[nodiscard]] std::size_t default_point() const;
-};
-
-struct ResolvedPlugins {
-  std::vector<ResolvedPlugin> sensors;     // parallel to Config::sensors
-  std::vector<ResolvedPlugin> indicators;  // all found ones if all_indicators
-};
-
-// Scans the plugin search path (config plugin_paths first) and checks every
-// plugin use. Throws PluginError (unknown plugin) or ConfigError (bad param).
-[[nodiscard]] ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry);
-
-// Checks params (as YAML) against a schema; used by resolve_plugins and by
-// tools that build plugin uses themselves.
-[[nodiscard]] ResolvedPlugin resolve_plugin_use(const PluginUse& use, const LoadedPlugin& plugin);
-
-// The point of `use` (an entry of OutputConfig::maps_at) of `plugin`: the
-// default point with the listed parameters replaced. Throws ConfigError at
-// use.where naming a parameter that is not swept by the plugin.
-[[nodiscard]] std::vector<double> map_at_point(const MapAt& use, const ResolvedPlugin& plugin);
-
-// "threshold=0.25;size=50" for point `values` of `plugin`.
-[[nodiscard]] std::string format_point(const ResolvedPlugin& plugin,
-                                       const std::vector<double>& values);
 
 }  // namespace dsc

@@ -30,6 +30,8 @@
 
 namespace dsc {
 
+struct ResolvedPlugins;  // dsc/resolved_plugins.hpp
+
 // How runs get their scans and truth maps. The CLI wires in the log readers
 // and the simulator; tests may pass their own.
 struct RunInputs {

@@ -37,6 +37,8 @@
 
 namespace dsc {
 
+struct ResolvedPlugins;  // dsc/resolved_plugins.hpp
+
 inline constexpr double kReferenceOccupied = 0.65;
 inline constexpr double kReferenceFree = 0.196;
 

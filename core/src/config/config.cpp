@@ -1,3 +1,4 @@
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/config.hpp"
 
 #include <algorithm>

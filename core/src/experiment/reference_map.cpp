@@ -1,4 +1,5 @@
 // Reference maps from a log's corrected poses (reference_map.hpp has the rule).
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/reference_map.hpp"
 
 #include <fmt/core.h>

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <span>
 
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/beam_neighbours.hpp"
 #include "dsc/error.hpp"
 #include "dsc/pose_variants.hpp"

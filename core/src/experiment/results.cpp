@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
 

@@ -5,6 +5,7 @@
 
 #include <exception>
 
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/experiment.hpp"
 
 namespace dsc {

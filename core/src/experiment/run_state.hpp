@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/beam_neighbours.hpp"
 #include "dsc/config.hpp"
 #include "dsc/eval/baddeley.hpp"
