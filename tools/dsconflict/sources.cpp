@@ -99,17 +99,7 @@ class HeldLogSource final : public ScanSource {
  public:
   explicit HeldLogSource(std::shared_ptr<const HeldLog> log) : log_(std::move(log)) {}
   const std::vector<Device>& devices() const override { return log_->devices; }
-  bool next(Scan& out) override {
-    if (cursor_ >= log_->scans.size()) return false;
-    const Scan& s = log_->scans[cursor_++];
-    out.time = s.time;
-    out.robot = s.robot;
-    out.robot_true = s.robot_true;
-    out.device = s.device;
-    out.ranges.assign(s.ranges.begin(), s.ranges.end());
-    out.source_line = s.source_line;
-    return true;
-  }
+  bool next(Scan& out) override { return next_held_scan(log_->scans, cursor_, out); }
   std::string description() const override { return log_->description; }
 
  private:

@@ -55,4 +55,15 @@ class ScanSource {
   [[nodiscard]] virtual std::string description() const = 0;
 };
 
+// The next() of a source that holds its scans in memory: copies
+// scans[cursor] into `out` (copy assignment reuses out.ranges' storage, so
+// nothing is allocated once it has the capacity), advances the cursor, and
+// returns false at the end.
+[[nodiscard]] inline bool next_held_scan(const std::vector<Scan>& scans, std::size_t& cursor,
+                                         Scan& out) {
+  if (cursor >= scans.size()) return false;
+  out = scans[cursor++];
+  return true;
+}
+
 }  // namespace dsc

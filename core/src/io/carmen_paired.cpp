@@ -73,16 +73,6 @@ CarmenPairedSource::CarmenPairedSource(const std::filesystem::path& raw,
   }
 }
 
-bool CarmenPairedSource::next(Scan& out) {
-  if (cursor_ >= scans_.size()) return false;
-  const Scan& s = scans_[cursor_++];
-  out.time = s.time;
-  out.robot = s.robot;
-  out.robot_true = s.robot_true;
-  out.device = s.device;
-  out.ranges.assign(s.ranges.begin(), s.ranges.end());
-  out.source_line = s.source_line;
-  return true;
-}
+bool CarmenPairedSource::next(Scan& out) { return next_held_scan(scans_, cursor_, out); }
 
 }  // namespace dsc

@@ -361,15 +361,7 @@ bool CarmenReader::read_next(Stream& st, Scan& out) {
 
 bool CarmenReader::next(Scan& out) {
   if (streaming_) return read_next(*stream_, out);
-  if (cursor_ >= scans_.size()) return false;
-  const Scan& s = scans_[cursor_++];
-  out.time = s.time;
-  out.robot = s.robot;
-  out.robot_true = s.robot_true;
-  out.device = s.device;
-  out.ranges.assign(s.ranges.begin(), s.ranges.end());
-  out.source_line = s.source_line;
-  return true;
+  return next_held_scan(scans_, cursor_, out);
 }
 
 const std::vector<Scan>& CarmenReader::scans() {

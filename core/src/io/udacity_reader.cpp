@@ -93,16 +93,6 @@ void UdacitySonarReader::load(const std::filesystem::path& measurements,
   if (scans_.empty()) throw DataError(Location{m.path(), 1, 0}, "empty file");
 }
 
-bool UdacitySonarReader::next(Scan& out) {
-  if (cursor_ >= scans_.size()) return false;
-  const Scan& s = scans_[cursor_++];
-  out.time = s.time;
-  out.robot = s.robot;
-  out.robot_true = s.robot_true;
-  out.device = s.device;
-  out.ranges.assign(s.ranges.begin(), s.ranges.end());
-  out.source_line = s.source_line;
-  return true;
-}
+bool UdacitySonarReader::next(Scan& out) { return next_held_scan(scans_, cursor_, out); }
 
 }  // namespace dsc
