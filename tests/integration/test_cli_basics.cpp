@@ -26,6 +26,31 @@ TEST(Cli, PluginsJsonIsMachineReadable) {
   EXPECT_NE(r.output.find("\"count\": 20"), std::string::npos) << r.output;
 }
 
+// check-plugin: a built-in indicator keeps the contract (exit 0); the
+// fixture that breaks it is reported check by check (exit 1); a sensor model
+// or a missing file is bad input (exit 2).
+TEST(Cli, CheckPluginHoldsAPluginToTheIndicatorContract) {
+  const std::string plugins = DSC_PLUGIN_BUILD_DIR;
+  const std::string fixtures = plugins + "/../test-plugins";
+  auto r = run_cli("check-plugin '" + plugins + "/dsc_total.so'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("ok   monotone"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("total: keeps the contract"), std::string::npos) << r.output;
+  r = run_cli("check-plugin '" + plugins + "/dsc_total.so' '" + fixtures +
+              "/dsc_fixture_broken_indicator.so'");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL no_conflict: 300 suspect cells at point 0 without any conflict"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("fixture_broken_indicator: BREAKS the contract"), std::string::npos)
+      << r.output;
+  r = run_cli("check-plugin '" + plugins + "/dsc_laser_beam.so'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("is a sensor_model plugin"), std::string::npos) << r.output;
+  r = run_cli("check-plugin /nonexistent/dsc_x.so");
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
 TEST(Cli, ValidateRejectsABrokenConfigWithFileLineColumn) {
   TempFolder t("validate_broken");
   const fs::path cfg = t.write("broken.yaml",

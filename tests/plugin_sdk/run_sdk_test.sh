@@ -71,6 +71,12 @@ DSC_PLUGIN_PATH="$work/$plugin/build" "$dsconflict" plugins > "$work/plugins.txt
 grep -q "^indicator $plugin " "$work/plugins.txt" || { cat "$work/plugins.txt"; fail "not listed"; }
 grep -q "file: $so" "$work/plugins.txt" || { cat "$work/plugins.txt"; fail "listed from elsewhere"; }
 
+step "the installed dsconflict check-plugin: the skeleton keeps the indicator contract"
+"$dsconflict" check-plugin "$so" > "$work/check_plugin.txt" 2>&1 ||
+  { cat "$work/check_plugin.txt"; fail "check-plugin on the skeleton"; }
+grep -q "^$plugin: keeps the contract\$" "$work/check_plugin.txt" ||
+  { cat "$work/check_plugin.txt"; fail "check-plugin did not say the skeleton keeps the contract"; }
+
 step "run it from a program built against the installed package"
 "$cmake" -S "$check_src" -B "$work/check" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix"

@@ -17,6 +17,7 @@ void add_analyze_command(CLI::App& app);        // cmd_analyze.cpp
 void add_learn_command(CLI::App& app);          // cmd_learn.cpp
 
 void add_compare_command(CLI::App& app);        // cmd_compare.cpp
+void add_check_plugin_command(CLI::App& app);   // cmd_check_plugin.cpp
 
 // `run` as a function (compare runs configs with it).
 struct RunArgs {
@@ -39,5 +40,12 @@ void print_plugin_warnings();
 
 // Exit status for bad input (config, data, plugin): DESIGN §8.
 inline constexpr int kExitBadInput = 2;
+
+// The status main() returns when a command finishes without an error: 0
+// unless the command sets it (check-plugin: 1 when a check fails).
+inline int& exit_status() {
+  static int status = 0;
+  return status;
+}
 
 }  // namespace dsc::cli

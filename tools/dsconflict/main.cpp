@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   dsc::cli::add_analyze_command(app);
   dsc::cli::add_compare_command(app);
   dsc::cli::add_learn_command(app);
+  dsc::cli::add_check_plugin_command(app);
   // An unknown first word is a mistyped command, not "a subcommand is required".
   if (argc >= 2 && argv[1][0] != '-') {
     const std::string word = argv[1];
@@ -67,5 +68,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dsconflict: internal error: %s\n", e.what());
     return 1;
   }
-  return 0;
+  return dsc::cli::exit_status();
 }

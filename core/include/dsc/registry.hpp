@@ -57,7 +57,7 @@ class PluginRegistry {
   }
 
   // Creates a plugin object from fully validated fixed values (see
-  // resolve_fixed_params in config.hpp).
+  // resolve_plugin_use in dsc/resolved_plugins.hpp).
   [[nodiscard]] std::unique_ptr<Indicator> create_indicator(std::string_view name,
                                                             const ParamValues& fixed) const;
   [[nodiscard]] std::unique_ptr<SensorModel> create_sensor_model(std::string_view name,
