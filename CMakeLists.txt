@@ -33,6 +33,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of configs (sharded runs)
 find_package(TBB REQUIRED)
 find_package(CLI11 QUIET)
 

@@ -23,7 +23,7 @@ target_compile_definitions(dsconflict_core PUBLIC BOOST_DLL_USE_STD_FS
 target_link_libraries(dsconflict_core PRIVATE TBB::tbb)
 target_link_libraries(dsconflict_core
   PUBLIC Boost::headers Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS}
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB TBB::tbb)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB TBB::tbb OpenSSL::Crypto)
 dsc_target_flags(dsconflict_core)
 
 install(TARGETS dsconflict_core EXPORT dsconflictTargets

@@ -15,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev
-          libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libtbb-dev libgtest-dev
+          libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libssl-dev libtbb-dev libgtest-dev
           libbenchmark-dev)
 # The test command also opens the HTML report in a headless browser.
 TEST_PACKAGES=(chromium)

@@ -1,7 +1,7 @@
 file(GLOB DSC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(dsconflict ${DSC_CLI_SOURCES})
 target_compile_definitions(dsconflict PRIVATE DSC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(dsconflict PRIVATE dsconflict_core dsconflict_sim dsconflict_report fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(dsconflict PRIVATE dsconflict_core dsconflict_sim dsconflict_report fmt::fmt nlohmann_json::nlohmann_json TBB::tbb ZLIB::ZLIB)
 dsc_target_flags(dsconflict)
 set_target_properties(dsconflict PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS dsconflict RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -25,7 +25,10 @@
 #include "dsc/experiment.hpp"
 #include "dsc/learn.hpp"
 #include "dsc/reference_map.hpp"
+#include "dsc/file_hash.hpp"
 #include "dsc/report/report.hpp"
+#include "dsc/shard.hpp"
+#include "result_folder.hpp"
 #include "sources.hpp"
 
 namespace fs = std::filesystem;
@@ -34,61 +37,59 @@ namespace dsc::cli {
 
 namespace {
 
-// Removes a temporary folder unless released.
-class TempDir {
- public:
-  explicit TempDir(fs::path p) : path_(std::move(p)) {}
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() {
-    if (!path_.empty()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  void release() { path_.clear(); }
-
- private:
-  fs::path path_;
-};
-
 // Set by SIGINT, SIGTERM, SIGHUP or SIGQUIT; runs poll it and stop, so the
 // temporary result folder is removed before the program exits.
 std::atomic<bool> g_cancel{false};
 extern "C" void on_signal(int /*sig*/) { g_cancel.store(true); }
 
-// What a run (and `analyze`, `learn`) writes into a result folder: nothing
-// else may be in a folder that is replaced.
-constexpr std::array<const char*, 11> kResultEntries = {
-    "config.yaml", "manifest.json", "samples.csv", "points.csv",  "summary.csv", "summary.md",
-    "report.html", "runs",          "reference",   "learned.csv", "learned.md"};
-
-// Why `dir` (an existing path) must not be replaced, or "" if it is an
-// earlier dsconflict result folder: a folder holding a manifest.json that is
-// a JSON object with "dsconflict_version", and nothing but kResultEntries.
-std::string not_a_result_folder(const fs::path& dir) {
+// "" if config.output.dir already holds the complete results of this config
+// (or of this shard of it), else why not (--resume). Complete: a manifest of
+// this dsconflict version naming the config's SHA-256 and the same plan (and
+// shard), with the files written last. Folders are renamed into place only
+// when complete, so a folder that exists is never half-written.
+std::string complete_result_folder(const Config& config, const std::vector<RunJob>& plan,
+                                   const std::optional<ShardInfo>& shard) {
+  const fs::path dir = config.output.dir;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return "exists and is not a folder";
-  if (fs::is_empty(dir, ec)) return "";
-  const fs::path manifest = dir / "manifest.json";
-  if (!fs::is_regular_file(manifest, ec)) return "holds no manifest.json file";
+  if (!fs::is_regular_file(dir / "manifest.json", ec)) return "no results there yet";
+  nlohmann::json m;
   try {
-    std::ifstream in(manifest);
-    const nlohmann::json m = nlohmann::json::parse(in);
-    if (!m.is_object() || !m.contains("dsconflict_version")) {
-      return "its manifest.json is not a dsconflict manifest (no dsconflict_version)";
-    }
+    std::ifstream in(dir / "manifest.json");
+    m = nlohmann::json::parse(in);
   } catch (const std::exception&) {
     return "its manifest.json is not valid JSON";
   }
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (std::find(kResultEntries.begin(), kResultEntries.end(), name) == kResultEntries.end()) {
-      return "holds '" + name + "', which a run does not write";
-    }
+  if (!m.is_object() || m.value("dsconflict_version", "") != DSC_VERSION) {
+    return "written by another dsconflict version";
   }
-  if (ec) return "cannot be listed: " + ec.message();
-  return "";
+  if (m.value("config_sha256", "") != sha256_file(config.file)) return "results of another config";
+  if (!fs::is_regular_file(dir / "samples.csv", ec)) return "no samples.csv";
+  if (shard) {
+    if (!m.contains("shard")) return "the results of a whole run, not of a shard";
+    const nlohmann::json& s = m["shard"];
+    if (s.value("index", std::size_t{0}) != shard->spec.index ||
+        s.value("count", std::size_t{0}) != shard->spec.count) {
+      return fmt::format("the results of shard {}/{}", s.value("index", std::size_t{0}),
+                         s.value("count", std::size_t{0}));
+    }
+    nlohmann::json plan_json = nlohmann::json::array();
+    for (std::size_t j = 0; j < shard->plan_names.size(); ++j) {
+      plan_json.push_back({{"name", shard->plan_names[j]},
+                           {"source", shard->plan_sources[j]},
+                           {"work", shard->plan_work[j]}});
+    }
+    if (s.value("plan", nlohmann::json()) != plan_json) return "planned from other data";
+    return "";
+  }
+  if (m.contains("shard")) return "the results of a shard, not of a whole run";
+  if (!fs::is_regular_file(dir / "report.html", ec)) return "no report.html";
+  const nlohmann::json runs = m.value("runs", nlohmann::json::array());
+  bool same = runs.is_array() && runs.size() == plan.size();
+  for (std::size_t j = 0; same && j < plan.size(); ++j) {
+    same = runs[j].value("name", "") == plan[j].name &&
+           runs[j].value("source", "") == config.runs[plan[j].entry].path.string();
+  }
+  return same ? "" : "planned from other data";
 }
 
 }  // namespace
@@ -113,32 +114,34 @@ void run_experiment(const RunArgs& args) {
   print_plugin_warnings();
   RunInputs inputs = make_run_inputs(config);
   const auto references = use_reference_maps(config, plugins, inputs);
-  const std::vector<RunJob> jobs = plan_runs(config, inputs);
+  const std::vector<RunJob> plan = plan_runs(config, inputs);
 
-  // The result folder. An existing one is replaced only if it holds earlier
-  // results (a manifest.json): anything else at that path is the user's.
-  fs::path final_dir = fs::absolute(config.output.dir).lexically_normal();
-  if (final_dir.filename().empty()) final_dir = final_dir.parent_path();  // "dir/"
-  const Location out_where{final_dir.string()};
-  std::error_code ec;
-  if (final_dir == final_dir.root_path()) {
-    throw DataError(out_where, "the output folder cannot be the root folder");
+  // A shard runs its slice of the plan (docs/cluster.md).
+  std::optional<ShardInfo> shard;
+  std::vector<RunJob> jobs = plan;
+  if (!args.shard.empty()) {
+    shard = make_shard_info(config, plan, expected_work(config, inputs, plan),
+                            parse_shard(args.shard, "--shard"));
+    jobs.clear();
+    for (const std::size_t j : shard->runs) jobs.push_back(plan[j]);
   }
-  if (fs::exists(fs::symlink_status(final_dir, ec))) {
-    if (const std::string why = not_a_result_folder(final_dir); !why.empty()) {
-      throw DataError(out_where, "is not a dsconflict result folder (" + why +
-                                     "); refusing to replace it — choose another output folder");
+  if (args.resume) {
+    if (const std::string why = complete_result_folder(config, plan, shard); why.empty()) {
+      if (!args.quiet) {
+        fmt::print(stderr, "dsconflict: {} is already complete for this {}; not run again (--resume)\n",
+                   config.output.dir.string(),
+                   shard ? fmt::format("shard {}", to_string(shard->spec)) : std::string("config"));
+      }
+      return;
+    } else if (!args.quiet) {
+      fmt::print(stderr, "dsconflict: running ({}: {})\n", config.output.dir.string(), why);
     }
   }
-  const fs::path parent = final_dir.parent_path();
-  const std::string stem = final_dir.filename().string();
-  const fs::path tmp = parent / ("." + stem + ".partial-" + std::to_string(::getpid()));
-  fs::create_directories(parent, ec);
-  if (ec) throw DataError(Location{parent.string()}, "cannot create folder: " + ec.message());
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) throw DataError(Location{tmp.string()}, "cannot create folder: " + ec.message());
-  TempDir guard(tmp);
+
+  // The result folder: written under a temporary name, renamed at the end.
+  PendingResultFolder folder(config.output.dir);
+  const fs::path& tmp = folder.tmp();
+  const fs::path& final_dir = folder.final_dir();
 
   std::size_t points = 0;
   for (const auto& i : plugins.indicators) points += i.point_count();
@@ -193,28 +196,26 @@ void run_experiment(const RunArgs& args) {
   for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::sigaction(sig, &sa, nullptr);
   const std::vector<RunResult> results = run_all(config, plugins, inputs, jobs, ro);
   if (terminal) fmt::print("\r\x1b[K");
+  if (shard) {
+    write_shard_results(tmp, config, plugins, inputs, results, *shard);
+    // Every shard builds the same reference maps (its runs' truth); the
+    // merge takes them from the shards.
+    write_reference_maps(tmp / "reference", *references);
+    folder.commit();
+    if (!args.quiet) {
+      fmt::print("Shard {}: {} of {} runs in {} (merge the shards with `dsconflict merge OUT "
+                 "SHARD...`)\n",
+                 to_string(shard->spec), jobs.size(), plan.size(), final_dir.string());
+    }
+    return;
+  }
   const WrittenResults written = write_results(tmp, config, plugins, results);
   write_reference_maps(tmp / "reference", *references);
   if (config.output.images) {
     write_best_maps(tmp / "runs", config, inputs, results, written.table, written.analysis);
   }
   report::write_report(tmp, written.table, written.analysis);
-
-  // Swap into place: the old results (if any) are removed only after the new
-  // ones are complete.
-  const fs::path old = parent / ("." + stem + ".old-" + std::to_string(::getpid()));
-  const bool had_old = fs::exists(final_dir);
-  if (had_old) {
-    fs::rename(final_dir, old, ec);
-    if (ec) throw DataError(out_where, "cannot move the old results aside: " + ec.message());
-  }
-  fs::rename(tmp, final_dir, ec);
-  if (ec) {
-    if (had_old) fs::rename(old, final_dir);  // put the old results back
-    throw DataError(out_where, "cannot move the results into place: " + ec.message());
-  }
-  guard.release();
-  if (had_old) fs::remove_all(old, ec);
+  folder.commit();
 
   if (!args.quiet) {
     fmt::print("{}{}\nResults: {} (report.html, summary.md, points.csv, samples.csv)\n",
@@ -235,6 +236,12 @@ void add_run_command(CLI::App& app) {
             return jobs_error(s);
           },
           "0..65536", "JOBS"));
+  cmd->add_option("--shard", args->shard,
+                  "Run only shard I of N (0-based, I/N) and write its partial folder "
+                  "(docs/cluster.md)");
+  cmd->add_flag("--resume", args->resume,
+                "Do nothing if the output folder already holds this config's (or shard's) "
+                "complete results");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress or summary output");
   cmd->callback([args]() { run_experiment(*args); });
 }

@@ -17,6 +17,7 @@ void add_analyze_command(CLI::App& app);        // cmd_analyze.cpp
 void add_learn_command(CLI::App& app);          // cmd_learn.cpp
 
 void add_compare_command(CLI::App& app);        // cmd_compare.cpp
+void add_merge_command(CLI::App& app);          // cmd_merge.cpp
 
 // `run` as a function (compare runs configs with it).
 struct RunArgs {
@@ -25,6 +26,8 @@ struct RunArgs {
   std::string out;  // empty: the config's output.dir
   int jobs = 0;
   bool quiet = false;
+  std::string shard;    // "I/N": run only that shard (docs/cluster.md); empty: all
+  bool resume = false;  // skip when the output folder is already complete
 };
 void run_experiment(const RunArgs& args);
 

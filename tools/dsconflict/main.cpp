@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   dsc::cli::add_analyze_command(app);
   dsc::cli::add_compare_command(app);
   dsc::cli::add_learn_command(app);
+  dsc::cli::add_merge_command(app);
   // An unknown first word is a mistyped command, not "a subcommand is required".
   if (argc >= 2 && argv[1][0] != '-') {
     const std::string word = argv[1];

@@ -1,7 +1,10 @@
 #include "sources.hpp"
 
 #include <fmt/core.h>
+#include <zlib.h>
 
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -175,6 +178,43 @@ std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
   return source;
 }
 
+// The lines of a log file, plain or gzip (zlib reads both): its records, of
+// which the scans are most (for the shard balance: shard.hpp).
+double count_lines(const fs::path& file) {
+  gzFile f = gzopen(file.c_str(), "rb");
+  if (f == nullptr) return 0.0;
+  static constexpr unsigned kChunk = 1U << 16;
+  std::vector<char> buf(kChunk);
+  double lines = 0.0;
+  int n = 0;
+  while ((n = gzread(f, buf.data(), kChunk)) > 0) {
+    lines += static_cast<double>(std::count(buf.data(), buf.data() + n, '\n'));
+  }
+  gzclose(f);
+  return lines;
+}
+
+// The scans a run entry is expected to deliver: for a world, the simulated
+// drive's duration × the enabled devices' firing rates (scaled down to the
+// entry's max_distance_m); for a log, its lines (a udacity folder: those of
+// measurement.txt).
+double expected_scans(const RunConfig& entry, std::uint64_t seed) {
+  if (entry.kind == RunConfig::Kind::kWorld) {
+    const sim::World world = sim::load_world(entry.path);
+    const sim::SimOptions o = entry.sim ? sim::read_sim_options(*entry.sim) : sim::SimOptions{};
+    const double rate = (o.sonar.enabled ? 1.0 / o.sonar.period : 0.0) +
+                        (o.laser.enabled ? 1.0 / o.laser.period : 0.0);
+    double scans = sim::RobotPath(world.trajectory, seed).end_time() * rate;
+    if (entry.max_distance_m && *entry.max_distance_m < world.trajectory.distance) {
+      scans *= *entry.max_distance_m / world.trajectory.distance;
+    }
+    return scans;
+  }
+  std::error_code ec;
+  if (fs::is_directory(entry.path, ec)) return count_lines(entry.path / "measurement.txt");
+  return count_lines(entry.path);
+}
+
 }  // namespace
 
 RunInputs make_run_inputs(const Config& /*config*/) {
@@ -219,6 +259,7 @@ RunInputs make_run_inputs(const Config& /*config*/) {
     if (entry.truth) return read_map_server(*entry.truth).map.geometry;
     return std::nullopt;
   };
+  in.expected_scans = expected_scans;
   return in;
 }
 

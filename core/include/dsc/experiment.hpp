@@ -45,6 +45,10 @@ struct RunInputs {
   // the check that it covers every run's grid (plan_runs). Empty, or nothing
   // for an entry: not checked (a world's own truth map is drawn on the grid).
   std::function<std::optional<GridGeometry>(const RunConfig&)> truth_geometry;
+  // The number of scans a run entry's source is expected to deliver, cheap
+  // to compute (no replay): what balances shards by work (shard.hpp). Empty,
+  // or ≤ 0 for an entry: unknown, every such run counts alike.
+  std::function<double(const RunConfig&, std::uint64_t seed)> expected_scans;
 };
 
 // What a run of a real-data study takes from its entry's log
@@ -182,6 +186,14 @@ class Interrupted : public Error {
 void write_best_maps(const std::filesystem::path& image_dir, const Config& config,
                      const RunInputs& inputs, const std::vector<RunResult>& results,
                      const SampleTable& table, const Analysis& analysis);
+
+// The same for one run folder `dir` from the run's final suspect cells
+// (final_maps[indicator][point], ascending cell indices) and truth map (or
+// null): what write_best_maps and the merge of sharded runs draw with.
+void write_run_best_maps(const std::filesystem::path& dir, const GridGeometry& geometry,
+                         const std::vector<std::vector<std::vector<std::uint32_t>>>& final_maps,
+                         const LabelMap* truth, const SampleTable& table,
+                         const Analysis& analysis);
 
 // The sample table of a finished experiment (sample_table.hpp).
 [[nodiscard]] SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugins,

@@ -8,6 +8,9 @@
 #include "dsc/resolved_plugins.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
+#include "dsc/file_hash.hpp"
+#include "dsc/final_cells.hpp"
+#include "dsc/shard.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,11 +56,14 @@ nlohmann::json schema_json(const PluginSchema& schema) {
           {"params", params}};
 }
 
+// The manifest of `results`; with `shard`, a shard's (key "shard": the spec,
+// the whole plan and the plan indices of `results`, docs/cluster.md).
 void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
-                    const std::vector<RunResult>& results) {
+                    const std::vector<RunResult>& results, const ShardInfo* shard = nullptr) {
   nlohmann::json m;
   m["name"] = config.name;
   m["config"] = config.file.string();
+  m["config_sha256"] = sha256_file(config.file);
   m["seed"] = config.seed;
   m["dsconflict_version"] = DSC_VERSION;
   m["build"] = {{"compiler", __VERSION__},
@@ -122,6 +128,19 @@ void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlu
                                    {"height", r.geometry.height()},
                                    {"resolution", r.geometry.resolution()},
                                    {"origin", {r.geometry.origin().x, r.geometry.origin().y}}}}});
+  }
+  if (shard != nullptr) {
+    if (results.empty()) m["runs"] = nlohmann::json::array();
+    nlohmann::json plan = nlohmann::json::array();
+    for (std::size_t j = 0; j < shard->plan_names.size(); ++j) {
+      plan.push_back({{"name", shard->plan_names[j]},
+                      {"source", shard->plan_sources[j]},
+                      {"work", shard->plan_work[j]}});
+    }
+    m["shard"] = {{"index", shard->spec.index},
+                  {"count", shard->spec.count},
+                  {"plan", plan},
+                  {"runs", shard->runs}};
   }
   m["analysis"] = {{"error_threshold", threshold_json(config.evaluation.error_threshold)}};
   std::ofstream out(dir / "manifest.json");
@@ -213,6 +232,39 @@ WrittenResults write_results(const fs::path& dir, const Config& config, const Re
   write_samples_csv(dir / "samples.csv", w.table, w.analysis.degraded);
   write_analysis(dir, w.table, w.analysis);
   return w;
+}
+
+void write_shard_results(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
+                         const RunInputs& inputs, const std::vector<RunResult>& results,
+                         const ShardInfo& shard) {
+  if (shard.runs.size() != results.size()) {
+    throw Error("write_shard_results: the shard info does not list the results' runs");
+  }
+  fs::create_directories(dir);
+  copy_file_to(config.file, dir / "config.yaml");
+  write_manifest(dir, config, plugins, results, &shard);
+  // No analysis: the degraded flags need the whole table (the merge writes them).
+  write_samples_csv(dir / "samples.csv", make_sample_table(config, plugins, results), {});
+  for (const RunResult& r : results) {
+    if (r.final_maps.empty()) continue;
+    const fs::path run_dir = dir / "runs" / r.job.name;
+    std::error_code ec;
+    if (!fs::is_directory(run_dir, ec)) continue;
+    FinalCells cells;
+    cells.geometry = r.geometry;
+    if (inputs.truth) {
+      if (const auto truth = inputs.truth(config.runs[r.job.entry], r.job.seed, r.geometry)) {
+        cells.has_truth = true;
+        for (std::size_t c = 0; c < truth->labels.size(); ++c) {
+          if (truth->labels[c] == CellLabel::occupied) {
+            cells.truth_occupied.push_back(static_cast<std::uint32_t>(c));
+          }
+        }
+      }
+    }
+    cells.suspect = r.final_maps;
+    write_final_cells(run_dir / kFinalCellsFile, cells);
+  }
 }
 
 }  // namespace dsc

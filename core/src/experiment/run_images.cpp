@@ -89,11 +89,27 @@ std::string conflict_map_file(const std::string& indicator, const std::string& p
   return name + ".png";
 }
 
+void write_run_best_maps(const fs::path& dir, const GridGeometry& geometry,
+                         const std::vector<std::vector<std::vector<std::uint32_t>>>& final_maps,
+                         const LabelMap* truth, const SampleTable& table,
+                         const Analysis& analysis) {
+  if (analysis.scores.empty()) return;
+  const std::size_t k = analysis.scores.front();
+  std::vector<std::uint8_t> mask(geometry.cell_count());
+  for (std::size_t i = 0; i < table.indicators.size() && i < final_maps.size(); ++i) {
+    const TestSummary* s = find_summary(analysis, k, i, EvalTest::kIsolation);
+    if (s == nullptr || !s->best_point) continue;
+    std::fill(mask.begin(), mask.end(), std::uint8_t{0});
+    for (const std::uint32_t c : final_maps[i].at(*s->best_point)) mask[c] = 1;
+    write_png(dir / ("conflict_" + table.indicators[i].name + "_best.png"),
+              render_mask(geometry, mask, {255, 0, 0}, {255, 255, 255}, truth));
+  }
+}
+
 void write_best_maps(const fs::path& image_dir, const Config& config, const RunInputs& inputs,
                      const std::vector<RunResult>& results, const SampleTable& table,
                      const Analysis& analysis) {
   if (analysis.scores.empty()) return;
-  const std::size_t k = analysis.scores.front();
   for (const RunResult& r : results) {
     if (r.final_maps.empty()) continue;
     const fs::path dir = image_dir / r.job.name;
@@ -101,16 +117,7 @@ void write_best_maps(const fs::path& image_dir, const Config& config, const RunI
     if (!fs::is_directory(dir, ec)) continue;
     std::optional<LabelMap> truth;
     if (inputs.truth) truth = inputs.truth(config.runs[r.job.entry], r.job.seed, r.geometry);
-    std::vector<std::uint8_t> mask(r.geometry.cell_count());
-    for (std::size_t i = 0; i < table.indicators.size() && i < r.final_maps.size(); ++i) {
-      const TestSummary* s = find_summary(analysis, k, i, EvalTest::kIsolation);
-      if (s == nullptr || !s->best_point) continue;
-      std::fill(mask.begin(), mask.end(), std::uint8_t{0});
-      for (const std::uint32_t c : r.final_maps[i][*s->best_point]) mask[c] = 1;
-      write_png(dir / ("conflict_" + table.indicators[i].name + "_best.png"),
-                render_mask(r.geometry, mask, {255, 0, 0}, {255, 255, 255},
-                            truth ? &*truth : nullptr));
-    }
+    write_run_best_maps(dir, r.geometry, r.final_maps, truth ? &*truth : nullptr, table, analysis);
   }
 }
 
