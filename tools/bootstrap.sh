@@ -9,8 +9,10 @@
 # downloaded), configure with the CMake presets and build. `run` then runs
 # CONFIG (default: configs/examples/hallways.yaml, the simulated hallways,
 # which needs nothing outside the repository). `test` runs the whole suite in
-# the release build, then the core and sensor-model tests again under
-# ASan/UBSan (preset asan-core: labels core and sensor).
+# the release build, the sharded run on a one-node Slurm started for the test
+# (tests/slurm/run_slurm_test.sh: root only, installs slurm-wlm and munge),
+# then the core and sensor-model tests again under ASan/UBSan (preset
+# asan-core: labels core and sensor).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -55,6 +57,15 @@ case "$cmd" in
     install_packages "${TEST_PACKAGES[@]}"
     build release
     ctest --preset release -j "$(nproc)"
+    # Sharded runs on a real one-node Slurm (installs slurm-wlm and munge;
+    # needs root; exit 77 = cannot run here, the reason printed).
+    slurm_rc=0
+    tests/slurm/run_slurm_test.sh build/release || slurm_rc=$?
+    if [ "$slurm_rc" -eq 77 ]; then
+      echo "bootstrap: WARNING: the Slurm test did not run (reason above)" >&2
+    elif [ "$slurm_rc" -ne 0 ]; then
+      exit "$slurm_rc"
+    fi
     build asan
     ctest --preset asan-core -j "$(nproc)"
     ;;

@@ -40,5 +40,8 @@ foreach(src ${DSC_UNIT_TESTS})
   if(name MATCHES "^test_sensor_")
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/sensors)
   endif()
+  if(name STREQUAL "test_core_shard")
+    target_link_libraries(${name} PRIVATE ZLIB::ZLIB)  # writes corrupt final-cells files
+  endif()
   add_dependencies(${name} ${DSC_ALL_PLUGIN_TARGETS})
 endforeach()

@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -152,6 +153,9 @@ FinalCells read_final_cells(const fs::path& file) {
   const double resolution = body.real();
   const double ox = body.real();
   const double oy = body.real();
+  if (!(resolution > 0.0) || !std::isfinite(resolution) || !std::isfinite(ox) || !std::isfinite(oy)) {
+    body.fail("implausible grid resolution or origin");
+  }
   FinalCells c;
   c.geometry = GridGeometry(static_cast<int>(width), static_cast<int>(height), resolution,
                             Point2{ox, oy});

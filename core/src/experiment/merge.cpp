@@ -83,8 +83,12 @@ Part read_part(const fs::path& dir) {
   return p;
 }
 
-// The first key in which two manifests differ ("" if none).
+// The first key in which two manifests differ ("" if none): the config's
+// hash, version and build first (the likeliest causes), then in key order.
 std::string first_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* k : {"config_sha256", "dsconflict_version", "build"}) {
+    if (a.contains(k) != b.contains(k) || (a.contains(k) && a[k] != b[k])) return k;
+  }
   for (const auto& [k, v] : a.items()) {
     if (!b.contains(k) || b[k] != v) return k;
   }
@@ -147,9 +151,9 @@ std::vector<std::pair<std::size_t, std::size_t>> check_complete(const std::vecto
   }
   if (missing_count > 0) {
     if (missing_count > 20) missing += fmt::format(", … ({} in all)", missing_count);
-    throw DataError(fmt::format("merge: shard{} {} of {} missing (every shard 0..{} must be given "
-                                "once)",
-                                missing_count == 1 ? "" : "s", missing,
+    throw DataError(fmt::format("merge: shard{} {} of {} {} missing (every shard 0..{} must be "
+                                "given once)",
+                                missing_count == 1 ? "" : "s", missing, n,
                                 missing_count == 1 ? "is" : "are", n - 1));
   }
   const nlohmann::json& plan = parts.front().plan;
