@@ -37,3 +37,11 @@ else()
   message(STATUS "bench_mrpt: not built (MRPT maps/obs not found; apt-get install "
                  "libmrpt-maps-dev libmrpt-obs-dev)")
 endif()
+
+# The merge of 100 shards runs the CLI (it makes the shard folders with it).
+dsc_add_benchmark(bench_merge)
+target_link_libraries(bench_merge PRIVATE fmt::fmt)
+target_compile_definitions(bench_merge PRIVATE DSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           DSC_CLI="$<TARGET_FILE:dsconflict>")
+get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)
+add_dependencies(bench_merge dsconflict ${DSC_ALL_PLUGIN_TARGETS})

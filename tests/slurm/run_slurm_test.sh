@@ -46,8 +46,9 @@ cleanup() {
     kill -9 "$pid" 2>/dev/null || true
   done
   if [ $rc -ne 0 ]; then
-    for log in munged.log slurmctld.log slurmd.log shards/logs/shard-0.out shards/logs/merge.out; do
-      [ -f "$work/$log" ] && { echo "---- $log (last 30 lines)"; tail -n 30 "$work/$log"; }
+    for log in munged.stderr munged.log slurmctld.stderr slurmctld.log slurmd.stderr slurmd.log \
+               shards/logs/shard-0.out shards/logs/merge.out; do
+      [ -s "$work/$log" ] && { echo "---- $log (last 30 lines)"; tail -n 30 "$work/$log"; }
     done
   fi
   rm -rf "$work"
@@ -61,7 +62,7 @@ mungekey --create --keyfile "$work/munge.key" --force
 chmod 600 "$work/munge.key"
 munged --foreground --force --key-file="$work/munge.key" --socket="$work/munge.socket" \
   --pid-file="$work/munged.pid" --log-file="$work/munged.log" --seed-file="$work/munged.seed" \
-  >>"$work/munged.log" 2>&1 &
+  >"$work/munged.stderr" 2>&1 &
 pids+=($!)
 
 host="$(hostname -s)"
@@ -99,9 +100,9 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$work/slurm.conf"
-slurmctld -D -i -f "$SLURM_CONF" >>"$work/slurmctld.log" 2>&1 &
+slurmctld -D -i -f "$SLURM_CONF" >"$work/slurmctld.stderr" 2>&1 &
 pids+=($!)
-slurmd -D -f "$SLURM_CONF" -N "$host" >>"$work/slurmd.log" 2>&1 &
+slurmd -D -f "$SLURM_CONF" -N "$host" >"$work/slurmd.stderr" 2>&1 &
 pids+=($!)
 
 wait_for() {  # wait_for SECONDS DESCRIPTION COMMAND...: until COMMAND succeeds
