@@ -24,7 +24,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 
-usage() { sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -ge 2 ] || usage
 config="$1"; count="$2"; shift 2
 [[ "$count" =~ ^[1-9][0-9]*$ ]] || { echo "submit.sh: N must be a positive integer, got '$count'" >&2; exit 2; }
