@@ -8,12 +8,15 @@
 //   OneMainJobRunPerShard  the same study with seeds 1–17 (102 runs) in 100
 //                       shards: 98 shards of one main-job run, 2 of two
 //
-// The shard folders are made once by running the shards (about 20 s and
-// 70 s of CPU) under $TMPDIR/dsc_bench_merge/ and kept (each shard is run
-// with --resume, so an interrupted preparation continues); delete that
-// folder to make them again, e.g. after changing the run.
+// Wall time (Time) depends on the machine's load; merge_cpu_s is the merge
+// process's own CPU time (user + system) per merge. The shard folders are
+// made once by running the shards (about 20 s and 70 s of CPU) under
+// $TMPDIR/dsc_bench_merge/ and kept (each shard is run with --resume, so an
+// interrupted preparation continues); delete that folder to make them again,
+// e.g. after changing the run.
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
+#include <sys/resource.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -70,12 +73,22 @@ void merge(benchmark::State& state, const std::string& name, const std::string& 
     state.SkipWithError("preparing the shards failed");
     return;
   }
+  // The merge's own CPU time (user + system of the child processes), which a
+  // busy machine does not inflate as it does the wall time.
+  const auto children_cpu = [] {
+    rusage u{};
+    getrusage(RUSAGE_CHILDREN, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
+  const double cpu0 = children_cpu();
   for (auto _ : state) {
     if (sh(cmd) != 0) {
       state.SkipWithError("merge failed");
       return;
     }
   }
+  state.counters["merge_cpu_s"] = benchmark::Counter(children_cpu() - cpu0, benchmark::Counter::kAvgIterations);
 }
 
 void BM_MergeMainJobIn100Shards(benchmark::State& state) {

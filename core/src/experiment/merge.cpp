@@ -3,8 +3,10 @@
 // whole run's (write_samples_csv, write_analysis, write_run_best_maps) from
 // the same table, so they are the same bytes.
 #include <fmt/core.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -293,20 +295,32 @@ WrittenResults merge_shards(const fs::path& out, const std::vector<fs::path>& pa
   write_samples_csv(out / "samples.csv", w.table, w.analysis.degraded);
   write_analysis(out, w.table, w.analysis);
 
-  for (std::size_t r = 0; r < where.size(); ++r) {
-    const Part& p = parts[where[r].first];
-    const TableRun& run = w.table.runs[r];
-    const fs::path from = p.dir / "runs" / run.name;
-    if (!fs::is_directory(from, ec)) continue;
-    const fs::path to = out / "runs" / run.name;
-    copy_run_folder(from, to);
-    const fs::path cells_file = from / kFinalCellsFile;
-    if (!fs::exists(cells_file, ec)) continue;
-    const FinalCells cells = read_final_cells(cells_file);
-    check_final_cells(cells, w.table, run, cells_file);
-    const std::optional<LabelMap> truth = cells.truth_background();
-    write_run_best_maps(to, cells.geometry, cells.suspect, truth ? &*truth : nullptr, w.table,
-                        w.analysis);
+  // Each run's folder, in parallel: every run writes only its own folder, so
+  // the files do not depend on the number of threads (half of a merge's time
+  // is drawing the best-point maps' PNGs).
+  std::vector<std::exception_ptr> errors(where.size());
+  tbb::parallel_for(std::size_t{0}, where.size(), [&](std::size_t r) {
+    try {
+      const Part& p = parts[where[r].first];
+      const TableRun& run = w.table.runs[r];
+      std::error_code dir_ec;
+      const fs::path from = p.dir / "runs" / run.name;
+      if (!fs::is_directory(from, dir_ec)) return;
+      const fs::path to = out / "runs" / run.name;
+      copy_run_folder(from, to);
+      const fs::path cells_file = from / kFinalCellsFile;
+      if (!fs::exists(cells_file, dir_ec)) return;
+      const FinalCells cells = read_final_cells(cells_file);
+      check_final_cells(cells, w.table, run, cells_file);
+      const std::optional<LabelMap> truth = cells.truth_background();
+      write_run_best_maps(to, cells.geometry, cells.suspect, truth ? &*truth : nullptr, w.table,
+                          w.analysis);
+    } catch (...) {
+      errors[r] = std::current_exception();
+    }
+  });
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);  // the first failing run, in plan order
   }
   return w;
 }

@@ -215,16 +215,22 @@ RgbImage render_mask(const GridGeometry& g, std::span<const std::uint8_t> mask, 
     throw Error("render_mask: background geometry does not match the grid");
   }
   RgbImage img(g.width(), g.height());
+  // Row y of the grid (row 0 at the bottom) is image row height − 1 − y.
+  const auto w = static_cast<std::size_t>(g.width());
   for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) {
-      const std::uint32_t i = g.index(CellCoord{x, y});
+    const std::size_t cell0 = static_cast<std::size_t>(y) * w;
+    std::uint8_t* px = img.rgb.data() + static_cast<std::size_t>(g.height() - 1 - y) * w * 3U;
+    for (std::size_t x = 0; x < w; ++x, px += 3) {
+      const std::size_t i = cell0 + x;
       Rgb c = off;
       if (mask[i] != 0) {
         c = on;
       } else if (background != nullptr && background->labels[i] == CellLabel::occupied) {
         c = Rgb{200, 200, 200};
       }
-      img.set(x, g.height() - 1 - y, c);
+      px[0] = c[0];
+      px[1] = c[1];
+      px[2] = c[2];
     }
   }
   return img;
