@@ -8,7 +8,8 @@
 # linuxproc, task none), starts munged, slurmctld and slurmd directly, submits
 # a small config with tools/slurm/submit.sh as an array of 3 shards plus the
 # merge job, and checks that the merged folder equals an unsharded run's
-# (tests/slurm/compare_results.sh). Every daemon it started is stopped by its
+# (tests/slurm/compare_results.sh); then submits again and checks that no
+# shard ran again (--resume) and the new merge is the same. Every daemon it started is stopped by its
 # pid on exit, also on failure. Needs root (the daemons run as root). Exit 0:
 # passed; 1: failed (the daemons' logs are printed); 77: cannot run here (not
 # root), with the reason on stderr.
@@ -129,8 +130,10 @@ sampling: {first_m: 1.0, every_m: 0.5, count: 3}
 YAML
 "$dsc" run --quiet "$work/small.yaml" --out "$work/whole"
 
-"$src/tools/slurm/submit.sh" "$work/small.yaml" 3 --results "$work/shards" --out "$work/merged" \
-  --dsconflict "$dsc" | tee "$work/submit.out"
+# Resources per shard and options for both jobs as docs/cluster.md shows them.
+DSC_SHARD_SBATCH="--cpus-per-task=1 --time=00:05:00" DSC_MERGE_SBATCH="--time=00:05:00" \
+  "$src/tools/slurm/submit.sh" "$work/small.yaml" 3 --results "$work/shards" --out "$work/merged" \
+  --dsconflict "$dsc" -- --partition=test | tee "$work/submit.out"
 merge_id="$(sed -n 's/^merge: *job \([0-9]*\).*/\1/p' "$work/submit.out")"
 merge_done() { [ -z "$(squeue -h -j "$merge_id" 2>/dev/null)" ]; }
 wait_for 120 "the merge job $merge_id finishing" merge_done
@@ -140,4 +143,21 @@ if [ "$state" != "COMPLETED" ]; then
   exit 1
 fi
 "$src/tests/slurm/compare_results.sh" "$work/whole" "$work/merged"
-echo "slurm test: passed in $((SECONDS - started)) s: 3 shards + merge on Slurm $(sinfo -V | cut -d' ' -f2) equal the unsharded run"
+
+# Resume: the same submission again reruns no shard (their folders are
+# complete: each log says so, the manifests are untouched) and merges again.
+before="$(sha256sum "$work"/shards/shard-*/manifest.json)"
+"$src/tools/slurm/submit.sh" "$work/small.yaml" 3 --results "$work/shards" --out "$work/merged" \
+  --dsconflict "$dsc" | tee "$work/submit.out"
+merge_id="$(sed -n 's/^merge: *job \([0-9]*\).*/\1/p' "$work/submit.out")"
+wait_for 120 "the second merge job $merge_id finishing" merge_done
+state="$(scontrol show job "$merge_id" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')"
+[ "$state" = "COMPLETED" ] || { echo "slurm test: FAILED: merge job $merge_id ended $state" >&2; exit 1; }
+for i in 0 1 2; do
+  grep -q "already complete for this shard $i/3; not run again" "$work/shards/logs/shard-$i.out" ||
+    { echo "slurm test: FAILED: shard $i ran again on resubmission" >&2; exit 1; }
+done
+[ "$before" = "$(sha256sum "$work"/shards/shard-*/manifest.json)" ] ||
+  { echo "slurm test: FAILED: a shard folder changed on resubmission" >&2; exit 1; }
+"$src/tests/slurm/compare_results.sh" "$work/whole" "$work/merged"
+echo "slurm test: passed in $((SECONDS - started)) s: 3 shards + merge on Slurm $(sinfo -V | cut -d' ' -f2) equal the unsharded run; resubmitted, no shard ran again"

@@ -8,4 +8,4 @@ set -euo pipefail
 program="$1"; out="$2"; results="$3"; count="$4"
 parts=()
 for ((i = 0; i < count; i++)); do parts+=("$(printf '%s/shard-%04d' "$results" "$i")"); done
-exec "$program" merge --quiet "$out" "${parts[@]}"
+exec "$program" merge "$out" "${parts[@]}"

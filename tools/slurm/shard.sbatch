@@ -9,6 +9,6 @@ set -euo pipefail
 program="$1"; config="$2"; count="$3"; results="$4"; data_dir="${5:-}"
 index="${SLURM_ARRAY_TASK_ID:?not run as a Slurm array task}"
 args=(run "$config" --shard "$index/$count" --out "$(printf '%s/shard-%04d' "$results" "$index")"
-      --resume --quiet --jobs "${SLURM_CPUS_PER_TASK:-1}")
+      --resume --jobs "${SLURM_CPUS_PER_TASK:-1}")
 [ -n "$data_dir" ] && args+=(--data-dir "$data_dir")
 exec "$program" "${args[@]}"
