@@ -124,11 +124,12 @@ TEST_F(CliShard, MergedShardsEqualTheWholeRunInAnyOrder) {
     ASSERT_EQ(r.status, 0) << r.output;
     expect_same_folder(path() / "whole", path() / out);
     // The merged manifest carries each run's seconds from its shard.
+    const nlohmann::json merged = manifest(path() / out);
     for (const std::size_t i : order) {
-      const fs::path p = path() / cat("s", std::to_string(n), "_", std::to_string(i));
-      for (const auto& run : manifest(p)["runs"]) {
+      const nlohmann::json part = manifest(path() / cat("s", std::to_string(n), "_", std::to_string(i)));
+      for (const auto& run : part["runs"]) {
         bool found = false;
-        for (const auto& m : manifest(path() / out)["runs"]) {
+        for (const auto& m : merged["runs"]) {
           if (m["name"] == run["name"]) {
             found = true;
             EXPECT_EQ(m["seconds"], run["seconds"]) << run["name"];

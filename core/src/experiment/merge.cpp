@@ -75,7 +75,11 @@ Part read_part(const fs::path& dir) {
         p.runs.size() != p.held.size()) {
       throw DataError(Location{file}, "'shard' or 'runs' is malformed");
     }
-    for (const auto& j : p.plan) (void)j.at("work").get<double>();
+    for (const auto& j : p.plan) {
+      (void)j.at("name").get<std::string>();
+      (void)j.at("work").get<double>();
+    }
+    for (const auto& j : p.runs) (void)j.at("name").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw DataError(Location{file}, std::string("'shard' or 'runs' is malformed: ") + e.what());
   }
