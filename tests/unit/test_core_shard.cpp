@@ -64,7 +64,8 @@ TEST(Shard, BalancesByWorkNotCount) {
   EXPECT_EQ(dsc::shard_jobs(a, 1), (std::vector<std::size_t>{0, 1, 2, 4, 5, 6}));
 }
 
-// Work = expected scans (capped by max_scans; 1 if unknown) × sensors.
+// Work = expected scans (a study run's piece of its log exactly; capped by
+// max_scans; 1 if unknown) × sensors.
 TEST(Shard, ExpectedWorkIsScansTimesSensors) {
   dsc::Config config;
   config.runs.resize(3);
@@ -79,14 +80,24 @@ TEST(Shard, ExpectedWorkIsScansTimesSensors) {
     if (e.name == "unknown") return 0.0;
     return 100.0 + static_cast<double>(seed);
   };
-  std::vector<dsc::RunJob> jobs = {{0, "a-s1-x", 1, {0}},    {0, "a-s1-y", 1, {1}},
-                                   {0, "a-s2-x+y", 2, {0, 1}}, {1, "b-x", 0, {0}},
-                                   {2, "u-x", 0, {0}}};
+  const auto job = [](std::size_t entry, std::uint64_t seed, std::vector<std::size_t> sensors) {
+    dsc::RunJob j;
+    j.entry = entry;
+    j.seed = seed;
+    j.sensors = std::move(sensors);
+    return j;
+  };
+  std::vector<dsc::RunJob> jobs = {job(0, 1, {0}), job(0, 1, {1}), job(0, 2, {0, 1}), job(1, 0, {0}),
+                                   job(2, 0, {0}), job(0, 0, {0, 1})};
+  // The last: a study run of scans [10, 35) of entry a's log, two sensors.
+  jobs.back().variant.active = true;
+  jobs.back().variant.first_scan = 10;
+  jobs.back().variant.end_scan = 35;
   const std::vector<double> w = dsc::expected_work(config, inputs, jobs);
-  EXPECT_EQ(w, (std::vector<double>{101, 101, 2 * 102, 40, 1}));
-  EXPECT_EQ(calls, 4);  // a seed 1 once for both sensors
+  EXPECT_EQ(w, (std::vector<double>{101, 101, 2 * 102, 40, 1, 2 * 25}));
+  EXPECT_EQ(calls, 5);  // a seed 1 once for both sensors
   inputs.expected_scans = nullptr;
-  EXPECT_EQ(dsc::expected_work(config, inputs, jobs), (std::vector<double>{1, 1, 2, 1, 1}));
+  EXPECT_EQ(dsc::expected_work(config, inputs, jobs), (std::vector<double>{1, 1, 2, 1, 1, 50}));
 }
 
 fs::path temp_file(const std::string& name) {

@@ -36,9 +36,11 @@ inline constexpr std::size_t kMaxShards = 100000;
 [[nodiscard]] std::string to_string(const ShardSpec& shard);
 
 // The expected work of each job, in expected scans × sensors: the scans the
-// job's source is expected to deliver (RunInputs::expected_scans, capped by
-// the entry's max_scans; 1 when the inputs give no estimate) times the number
-// of sensors the job replays (1, or all of a fused run). Parallel to `jobs`.
+// job's source is expected to deliver (a study run's piece of its log,
+// RunVariant [first_scan, end_scan), exactly; else RunInputs::expected_scans;
+// capped by the entry's max_scans; 1 when the inputs give no estimate) times
+// the number of sensors the job replays (1, or all of a fused run).
+// Parallel to `jobs`.
 [[nodiscard]] std::vector<double> expected_work(const Config& config, const RunInputs& inputs,
                                                 const std::vector<RunJob>& jobs);
 

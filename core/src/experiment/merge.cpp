@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <exception>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -242,6 +243,46 @@ void copy_run_folder(const fs::path& from, const fs::path& to) {
   }
 }
 
+// The files under `dir`, relative, sorted; empty if it does not exist.
+std::vector<fs::path> files_under(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string file_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Copies the first part's reference/ folder (the reference maps of study
+// entries, which every shard writes) to out/reference after checking that
+// every part holds the same files with the same bytes.
+void copy_reference_maps(const std::vector<Part>& parts, const fs::path& out) {
+  const fs::path first = parts.front().dir / "reference";
+  const std::vector<fs::path> files = files_under(first);
+  for (const Part& p : parts) {
+    const fs::path dir = p.dir / "reference";
+    bool same = files_under(dir) == files;
+    for (std::size_t i = 0; same && i < files.size(); ++i) {
+      same = file_bytes(first / files[i]) == file_bytes(dir / files[i]);
+    }
+    if (!same) {
+      throw DataError(Location{dir.string()},
+                      fmt::format("the reference maps differ from those of {} (the shards of "
+                                  "one config build the same ones)",
+                                  quoted(parts.front().dir)));
+    }
+  }
+  if (files.empty()) return;
+  fs::copy(first, out / "reference", fs::copy_options::recursive);
+}
+
 // Checks that a shard's final cells fit the merged table's run.
 void check_final_cells(const FinalCells& c, const SampleTable& t, const TableRun& run,
                        const fs::path& file) {
@@ -298,6 +339,9 @@ WrittenResults merge_shards(const fs::path& out, const std::vector<fs::path>& pa
   w.analysis = analyze(w.table, options);
   write_samples_csv(out / "samples.csv", w.table, w.analysis.degraded);
   write_analysis(out, w.table, w.analysis);
+
+  // The reference maps (reference_map.hpp): every shard built the same ones.
+  copy_reference_maps(parts, out);
 
   // Each run's folder, in parallel: every run writes only its own folder, so
   // the files do not depend on the number of threads (half of a merge's time

@@ -52,7 +52,11 @@ std::vector<double> expected_work(const Config& config, const RunInputs& inputs,
       it = estimated.emplace(key, inputs.expected_scans ? inputs.expected_scans(entry, job.seed) : 0.0)
                .first;
     }
+    // A study run's piece of its log is known exactly (RunVariant).
     double scans = it->second;
+    if (job.variant.active && job.variant.end_scan > job.variant.first_scan) {
+      scans = static_cast<double>(job.variant.end_scan - job.variant.first_scan);
+    }
     if (!(scans > 0.0)) scans = 1.0;  // unknown (or NaN): every run alike
     if (entry.max_scans) scans = std::min(scans, static_cast<double>(*entry.max_scans));
     work.push_back(std::max(scans, 1.0) * static_cast<double>(job.sensors.size()));
