@@ -63,13 +63,11 @@ std::string without_wall_times(const std::string& file, std::string text) {
   return text;
 }
 
-void expect_same_folder(const fs::path& whole, const fs::path& merged) {
+// The same files, the same bytes but for the wall times; `files` of them.
+void expect_same_folder(const fs::path& whole, const fs::path& merged, std::size_t count) {
   const std::set<std::string> files = files_of(whole);
   EXPECT_EQ(files, files_of(merged));
-  // 7 files, and per run: grid, grid_gray, truth, error, 2 conflict maps,
-  // 2 best-point maps, grid.yaml + .pgm.
-  EXPECT_EQ(files.size(), 7U + 6U * 10U);
-  EXPECT_EQ(files.count("runs/window-s1-laser/conflict_gambino_best.png"), 1U);
+  EXPECT_EQ(files.size(), count);
   for (const std::string& f : files) {
     EXPECT_TRUE(without_wall_times(f, slurp(whole / f)) == without_wall_times(f, slurp(merged / f)))
         << f << " differs between " << whole << " and " << merged;
@@ -122,7 +120,10 @@ TEST_F(CliShard, MergedShardsEqualTheWholeRunInAnyOrder) {
     const std::string out = cat("merged", std::to_string(n));
     const auto r = run_cli(cat("merge --quiet ", out, parts), path());
     ASSERT_EQ(r.status, 0) << r.output;
-    expect_same_folder(path() / "whole", path() / out);
+    // 7 files, and per run: grid, grid_gray, truth, error, 2 conflict maps,
+    // 2 best-point maps, grid.yaml + .pgm.
+    expect_same_folder(path() / "whole", path() / out, 7U + 6U * 10U);
+    EXPECT_TRUE(fs::exists(path() / out / "runs/window-s1-laser/conflict_gambino_best.png"));
     // The merged manifest carries each run's seconds from its shard.
     const nlohmann::json merged = manifest(path() / out);
     for (const std::size_t i : order) {
@@ -239,6 +240,49 @@ TEST_F(CliShard, ResumeSkipsACompleteShardOnly) {
   r = run_cli(cat("run '", config_.string(), "' --out whole --resume"), path());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("already complete for this config"), std::string::npos) << r.output;
+}
+
+// A real-data study (docs/real-data.md): MIT CSAIL's first and last 6 m
+// segments with corrected and raw-odometry poses (four runs), truth the
+// reference map built from the corrected scans. Its shards each write the
+// reference maps; the merged folder holds them and equals the whole run.
+TEST(CliShardStudy, RealStudyShardsMergeToTheWholeRun) {
+  const fs::path data = DSC_SHARED_DATA_DIR;
+  if (!fs::exists(data / "mit-csail" / "mit-csail.clf")) {
+    GTEST_SKIP() << "the shared robot logs are absent: no " << (data / "mit-csail" / "mit-csail.clf")
+                 << " (docs/real-data.md)";
+  }
+  TempFolder t("shard_study");
+  t.write("c.yaml",
+          cat("name: csail_shards\n"
+              "grid: {size_m: 20.0, resolution_m: 0.1016}\n"
+              "sensors: [{name: laser, plugin: laser_beam, params: {max_range: 32.0, no_echo: "
+              "ignore, max_used_range: 15.0}}]\n"
+              "indicators: [{plugin: gambino, params: {threshold: [1.0, 2.0]}}]\n"
+              "runs:\n"
+              "  - {name: csail, log: '",
+              (data / "mit-csail/mit-csail.clf").string(), "', corrected: '",
+              (data / "mit-csail/csail-corrected.log.gz").string(),
+              "', truth: reference, segments: {length_m: 6.0, count: 2}, poses: [corrected, "
+              "odometry]}\n"
+              "sampling: {first_m: 1.0, every_m: 0.5, count: 4}\n"));
+  ASSERT_EQ(run_cli("run --quiet c.yaml --out whole", t.path()).status, 0);
+  for (const char* s : {"0/2", "1/2"}) {
+    const auto r = run_cli(cat("run --quiet c.yaml --shard ", s, " --out part", std::string(1, s[0])), t.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  EXPECT_TRUE(fs::exists(t.path() / "part1/reference/csail.yaml"));
+  // Each run's work is its segment's scans: four positive whole numbers.
+  for (const auto& p : manifest(t.path() / "part0")["shard"]["plan"]) {
+    const double w = p["work"].get<double>();
+    EXPECT_GT(w, 10.0);
+    EXPECT_EQ(w, static_cast<double>(static_cast<long long>(w)));
+  }
+  const auto r = run_cli("merge --quiet merged part1 part0", t.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  // 7 files, reference .yaml/.pgm/.png, and per run: grid, grid_gray,
+  // truth, error, 1 conflict map, 1 best-point map, grid.yaml + .pgm.
+  expect_same_folder(t.path() / "whole", t.path() / "merged", 7U + 3U + 4U * 8U);
 }
 
 }  // namespace
