@@ -143,18 +143,19 @@ TEST_F(CliShard, MergedShardsEqualTheWholeRunInAnyOrder) {
 }
 
 // The shard folder: its runs (the assignment by expected work: the six runs'
-// estimates are 163.82, 163.82, 163.10, 163.10, 163.82, 163.82 scans, so
-// longest first into 3 shards gives {0, 5}, {1, 2}, {3, 4}), the config's
-// hash, the plan, no analysis files, and the final cells of each run.
+// estimates are 163.82, 163.82, 163.10, 163.10, 163.82, 163.82 scans; the
+// sonar runs first, longest first: 0→A, 4→B, 2→C (163.10); then the laser
+// runs: 1→C (least loaded), 5→A, 3→B: B = {3, 4}), the config's hash, the
+// plan, no analysis files, and the final cells of each run.
 TEST_F(CliShard, AShardFolderHoldsItsRunsAndThePlan) {
   const fs::path s = shard(1, 3, "one_of_three");
   const nlohmann::json m = manifest(s);
   EXPECT_EQ(m["shard"]["index"], 1);
   EXPECT_EQ(m["shard"]["count"], 3);
-  EXPECT_EQ(m["shard"]["runs"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(m["shard"]["runs"], nlohmann::json::array({3, 4}));
   ASSERT_EQ(m["runs"].size(), 2U);
-  EXPECT_EQ(m["runs"][0]["name"], "narrow-s1-laser");
-  EXPECT_EQ(m["runs"][1]["name"], "narrow-s2-sonar");
+  EXPECT_EQ(m["runs"][0]["name"], "narrow-s2-laser");
+  EXPECT_EQ(m["runs"][1]["name"], "window-s1-sonar");
   ASSERT_EQ(m["shard"]["plan"].size(), 6U);
   EXPECT_EQ(m["shard"]["plan"][5]["name"], "window-s1-laser");
   EXPECT_EQ(m["config_sha256"].get<std::string>().size(), 64U);
@@ -162,8 +163,9 @@ TEST_F(CliShard, AShardFolderHoldsItsRunsAndThePlan) {
   for (const char* f : {"points.csv", "summary.csv", "summary.md", "report.html"}) {
     EXPECT_FALSE(fs::exists(s / f)) << f;
   }
-  EXPECT_TRUE(fs::exists(s / "runs/narrow-s1-laser/final_cells.bin"));
-  EXPECT_FALSE(fs::exists(s / "runs/narrow-s1-laser/conflict_total_best.png"));
+  EXPECT_EQ(m["shard"]["plan"][1]["sensors"], "laser");
+  EXPECT_TRUE(fs::exists(s / "runs/window-s1-sonar/final_cells.bin"));
+  EXPECT_FALSE(fs::exists(s / "runs/window-s1-sonar/conflict_total_best.png"));
   // samples.csv: 2 runs × 3 samples × 22 points, degraded empty.
   const std::string csv = slurp(s / "samples.csv");
   EXPECT_EQ(dsc::test::lines(csv), 1U + 2U * 3U * 22U);

@@ -46,6 +46,21 @@ TEST(Shard, AssignsLongestFirstToTheLeastLoaded) {
   EXPECT_EQ(dsc::assign_shards({1, 4, 4, 1}, 2), (std::vector<std::size_t>{0, 0, 1, 1}));
 }
 
+// Groups one after another (a sonar and a laser run of each source,
+// alternating in plan order) into 2 shards: group a first, a0→A, a2→B,
+// a4→A (2, 1), then b1→B, b3→A, b5→B — each shard gets runs of both groups,
+// where round robin in plan order would give A every a and B every b.
+TEST(Shard, EqualWorkIsSharedOutGroupByGroup) {
+  const std::vector<std::size_t> a =
+      dsc::assign_shards({1, 1, 1, 1, 1, 1}, {"a", "b", "a", "b", "a", "b"}, 2);
+  EXPECT_EQ(a, (std::vector<std::size_t>{0, 1, 1, 0, 0, 1}));
+  // Within a group longest first: a: 0 (2)→A, 3 (2)→B; b: 1 (3)→A (5),
+  // 2 (2)→B (4).
+  EXPECT_EQ(dsc::assign_shards({2, 3, 2, 2}, {"a", "b", "b", "a"}, 2),
+            (std::vector<std::size_t>{0, 0, 1, 1}));
+  EXPECT_THROW((void)dsc::assign_shards({1, 1}, {"a"}, 2), dsc::Error);
+}
+
 TEST(Shard, EqualWorkIsRoundRobinAndMoreShardsThanJobsLeavesSomeEmpty) {
   EXPECT_EQ(dsc::assign_shards({2, 2, 2, 2, 2, 2, 2}, 3),
             (std::vector<std::size_t>{0, 1, 2, 0, 1, 2, 0}));

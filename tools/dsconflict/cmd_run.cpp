@@ -76,6 +76,7 @@ std::string complete_result_folder(const Config& config, const std::vector<RunJo
     for (std::size_t j = 0; j < shard->plan_names.size(); ++j) {
       plan_json.push_back({{"name", shard->plan_names[j]},
                            {"source", shard->plan_sources[j]},
+                           {"sensors", shard->plan_sensors[j]},
                            {"work", shard->plan_work[j]}});
     }
     if (s.value("plan", nlohmann::json()) != plan_json) return "planned from other data";

@@ -44,10 +44,18 @@ inline constexpr std::size_t kMaxShards = 100000;
 [[nodiscard]] std::vector<double> expected_work(const Config& config, const RunInputs& inputs,
                                                 const std::vector<RunJob>& jobs);
 
-// The shard of each job: longest expected work first (ties: plan order), each
-// to the shard with the least work assigned so far (ties: the lowest shard
-// index). Deterministic; every shard's total is within the largest job's
-// work of the least loaded one. With equal work this is job j → shard j mod N.
+// The shard of each job. Jobs are taken group by group (`group` labels jobs
+// alike in cost per scan: the sensors they replay, which the estimate does
+// not weigh; groups in order of first appearance), within a group longest
+// expected work first (ties: plan order), each to the shard with the least
+// work assigned so far (ties: the lowest shard index). Deterministic; each
+// shard gets a like share of every group, and every shard's total is within
+// the largest job's work of the least loaded one. In one group with equal
+// work this is job j → shard j mod N.
+[[nodiscard]] std::vector<std::size_t> assign_shards(const std::vector<double>& work,
+                                                     const std::vector<std::string>& group,
+                                                     std::size_t count);
+// The same with every job in one group.
 [[nodiscard]] std::vector<std::size_t> assign_shards(const std::vector<double>& work,
                                                      std::size_t count);
 
@@ -57,11 +65,13 @@ inline constexpr std::size_t kMaxShards = 100000;
 
 // What a shard's manifest records besides what every manifest holds
 // (manifest.json key "shard"): which shard, the whole plan (every job's name,
-// source and expected work, in plan order) and the plan indices it holds.
+// source, sensors and expected work, in plan order) and the plan indices it
+// holds.
 struct ShardInfo {
   ShardSpec spec;
   std::vector<std::string> plan_names;
   std::vector<std::string> plan_sources;
+  std::vector<std::string> plan_sensors;  // "laser", "sonar+laser": the assignment's groups
   std::vector<double> plan_work;
   std::vector<std::size_t> runs;  // plan indices held, ascending
 };

@@ -78,6 +78,7 @@ Part read_part(const fs::path& dir) {
     }
     for (const auto& j : p.plan) {
       (void)j.at("name").get<std::string>();
+      (void)j.at("sensors").get<std::string>();
       (void)j.at("work").get<double>();
     }
     for (const auto& j : p.runs) (void)j.at("name").get<std::string>();
@@ -165,8 +166,12 @@ std::vector<std::pair<std::size_t, std::size_t>> check_complete(const std::vecto
   }
   const nlohmann::json& plan = parts.front().plan;
   std::vector<double> work;
-  for (const auto& j : plan) work.push_back(j.at("work").get<double>());
-  const std::vector<std::size_t> assignment = assign_shards(work, n);
+  std::vector<std::string> sensors;
+  for (const auto& j : plan) {
+    work.push_back(j.at("work").get<double>());
+    sensors.push_back(j.at("sensors").get<std::string>());
+  }
+  const std::vector<std::size_t> assignment = assign_shards(work, sensors, n);
   std::vector<std::pair<std::size_t, std::size_t>> where(plan.size());
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const Part& p = parts[k];

@@ -135,6 +135,7 @@ void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlu
     for (std::size_t j = 0; j < shard->plan_names.size(); ++j) {
       plan.push_back({{"name", shard->plan_names[j]},
                       {"source", shard->plan_sources[j]},
+                      {"sensors", shard->plan_sensors[j]},
                       {"work", shard->plan_work[j]}});
     }
     m["shard"] = {{"index", shard->spec.index},

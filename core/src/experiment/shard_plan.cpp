@@ -64,13 +64,23 @@ std::vector<double> expected_work(const Config& config, const RunInputs& inputs,
   return work;
 }
 
-std::vector<std::size_t> assign_shards(const std::vector<double>& work, std::size_t count) {
+std::vector<std::size_t> assign_shards(const std::vector<double>& work,
+                                       const std::vector<std::string>& group, std::size_t count) {
   if (count == 0) throw Error("assign_shards: no shards");
+  if (group.size() != work.size()) throw Error("assign_shards: one group per job");
+  // Each group's rank: the order of its first appearance.
+  std::map<std::string, std::size_t> first_seen;
+  std::vector<std::size_t> rank(work.size());
+  for (std::size_t j = 0; j < work.size(); ++j) {
+    rank[j] = first_seen.emplace(group[j], first_seen.size()).first->second;
+  }
   std::vector<std::size_t> order(work.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  // Longest first; equal work keeps plan order (stable sort).
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
+  // Group by group; within a group longest first, then plan order (stable).
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (rank[a] != rank[b]) return rank[a] < rank[b];
+    return work[a] > work[b];
+  });
   std::vector<double> load(count, 0.0);
   std::vector<std::size_t> shard(work.size(), 0);
   for (const std::size_t j : order) {
@@ -81,6 +91,10 @@ std::vector<std::size_t> assign_shards(const std::vector<double>& work, std::siz
     load[s] += work[j];
   }
   return shard;
+}
+
+std::vector<std::size_t> assign_shards(const std::vector<double>& work, std::size_t count) {
+  return assign_shards(work, std::vector<std::string>(work.size()), count);
 }
 
 std::vector<std::size_t> shard_jobs(const std::vector<std::size_t>& assignment, std::size_t shard) {
@@ -98,9 +112,15 @@ ShardInfo make_shard_info(const Config& config, const std::vector<RunJob>& jobs,
   for (const RunJob& job : jobs) {
     info.plan_names.push_back(job.name);
     info.plan_sources.push_back(config.runs[job.entry].path.string());
+    std::string sensors;
+    for (const std::size_t k : job.sensors) {
+      if (!sensors.empty()) sensors += '+';
+      sensors += config.sensors[k].model.name;
+    }
+    info.plan_sensors.push_back(std::move(sensors));
   }
   info.plan_work = work;
-  info.runs = shard_jobs(assign_shards(work, shard.count), shard.index);
+  info.runs = shard_jobs(assign_shards(work, info.plan_sensors, shard.count), shard.index);
   return info;
 }
 
