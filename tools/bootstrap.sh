@@ -14,26 +14,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev
-          libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libtbb-dev libgtest-dev
-          libbenchmark-dev)
-# The test command also opens the HTML report in a headless browser.
-TEST_PACKAGES=(chromium)
-# The benchmarks also compare with MRPT's occupancy grid (bench_mrpt).
-BENCH_PACKAGES=(libmrpt-maps-dev libmrpt-obs-dev)
-
-install_packages() {  # install_packages [EXTRA_PACKAGE...]
-  local missing=()
-  for p in "${PACKAGES[@]}" "$@"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  echo "bootstrap: installing ${missing[*]}"
-  local sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-}
+source tools/packages.sh  # PACKAGES, TEST_/BENCH_/FUZZ_PACKAGES, install_packages
 
 build() {  # build PRESET
   cmake --preset "$1" >/dev/null

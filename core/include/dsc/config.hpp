@@ -172,6 +172,11 @@ struct LoadOptions {
 
 // Reads and structurally validates a config. Throws ConfigError.
 [[nodiscard]] Config load_config(const std::filesystem::path& file, const LoadOptions& options = {});
+// The same from the config's text: `file` names it in messages and anchors
+// its relative paths; it is not read (the file size limit is load_config's).
+// Throws ConfigError.
+[[nodiscard]] Config parse_config(const std::string& text, const std::filesystem::path& file,
+                                  const LoadOptions& options = {});
 
 // A plugin use checked against its plugin's schema.
 struct ResolvedPlugin {

@@ -23,6 +23,9 @@ struct CellCoord {
 struct Point2 {
   double x = 0.0;
   double y = 0.0;
+  // Declared here, before GridGeometry's defaulted == uses it (clang needs it
+  // visible there).
+  friend bool operator==(const Point2&, const Point2&) = default;
 };
 
 // A planar pose: position in metres, heading in radians (counter-clockwise
@@ -103,9 +106,5 @@ class GridGeometry {
   double resolution_ = 1.0;
   Point2 origin_{};
 };
-
-inline bool operator==(const Point2& a, const Point2& b) noexcept {
-  return a.x == b.x && a.y == b.y;
-}
 
 }  // namespace dsc

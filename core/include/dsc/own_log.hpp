@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <iosfwd>
+#include <istream>
 #include <memory>
 #include <string>
 #include <utility>
@@ -56,6 +56,9 @@ class OwnLogWriter {
 class OwnLogReader final : public ScanSource {
  public:
   explicit OwnLogReader(const std::filesystem::path& path);
+  // The same from a stream (e.g. text in memory); `name` stands for the file
+  // in messages and description().
+  OwnLogReader(std::unique_ptr<std::istream> in, const std::string& name);
   ~OwnLogReader() override;
 
   [[nodiscard]] const std::vector<Device>& devices() const override { return devices_; }
@@ -69,10 +72,10 @@ class OwnLogReader final : public ScanSource {
 
  private:
   bool read_line();
-  void parse_scan(Scan& out);
+  void read_header();
 
   std::filesystem::path path_;
-  std::ifstream in_;
+  std::unique_ptr<std::istream> in_;
   std::string line_;
   std::int64_t line_no_ = 0;
   bool pending_ = false;  // line_ holds a scan line not yet returned

@@ -233,11 +233,16 @@ const char* to_string(PoseMode mode) noexcept {
 }
 
 Config load_config(const fs::path& file, const LoadOptions& options) {
+  return parse_config(yaml::read_regular_file(file, yaml::kMaxYamlFileBytes, "YAML"), file,
+                      options);
+}
+
+Config parse_config(const std::string& text, const fs::path& file, const LoadOptions& options) {
   Config c;
   c.file = fs::absolute(file).lexically_normal();
   const fs::path dir = c.file.parent_path();
   const std::string fname = file.string();
-  const YAML::Node root = yaml::load_file(file);
+  const YAML::Node root = yaml::load_string(text, fname);
   if (!root.IsDefined() || root.IsNull()) throw ConfigError(Location{fname}, "the config is empty");
   yaml::MapReader top(root, fname);
 

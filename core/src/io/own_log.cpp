@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <ostream>
 #include <string_view>
 
@@ -192,8 +193,20 @@ const std::filesystem::path& require_regular_file(const std::filesystem::path& p
 }  // namespace
 
 OwnLogReader::OwnLogReader(const std::filesystem::path& path)
-    : path_(path), in_(require_regular_file(path)) {
-  if (!in_) throw DataError(Location{path.string()}, "cannot open log file");
+    : path_(path), in_(std::make_unique<std::ifstream>(require_regular_file(path))) {
+  if (!*in_) throw DataError(Location{path.string()}, "cannot open log file");
+  read_header();
+}
+
+OwnLogReader::OwnLogReader(std::unique_ptr<std::istream> in, const std::string& name)
+    : path_(name), in_(std::move(in)) {
+  if (!in_ || !*in_) throw DataError(Location{name}, "cannot read log stream");
+  read_header();
+}
+
+// Everything up to the first scan line (left in line_, pending_ set).
+void OwnLogReader::read_header() {
+  const std::filesystem::path& path = path_;
   std::vector<Token> toks;
   std::vector<std::size_t> beams_declared;  // per device
   bool have_magic = false;
@@ -296,8 +309,8 @@ OwnLogReader::OwnLogReader(const std::filesystem::path& path)
 OwnLogReader::~OwnLogReader() = default;
 
 bool OwnLogReader::read_line() {
-  if (!std::getline(in_, line_)) {
-    if (in_.bad()) throw DataError(Location{path_.string()}, "read error");
+  if (!std::getline(*in_, line_)) {
+    if (in_->bad()) throw DataError(Location{path_.string()}, "read error");
     return false;
   }
   ++line_no_;
