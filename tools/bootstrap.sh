@@ -8,9 +8,12 @@
 # Both install the Debian packages the project needs (apt-get; nothing else is
 # downloaded), configure with the CMake presets and build. `run` then runs
 # CONFIG (default: configs/examples/hallways.yaml, the simulated hallways,
-# which needs nothing outside the repository). `test` runs the whole suite in
-# the release build, then the core and sensor-model tests again under
-# ASan/UBSan (preset asan-core: labels core and sensor).
+# which needs nothing outside the repository). `test` runs (docs/testing.md):
+#   1. the whole suite in the release build (preset release);
+#   2. the whole suite again under ASan/UBSan (preset asan; not built there:
+#      the benchmarks and the plugin SDK test);
+#   3. the parallel-run tests under ThreadSanitizer (preset tsan);
+#   4. every libFuzzer target for 30 s (tools/fuzz.sh 30; clang 14).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -37,7 +40,10 @@ case "$cmd" in
     build release
     ctest --preset release -j "$(nproc)"
     build asan
-    ctest --preset asan-core -j "$(nproc)"
+    ctest --preset asan -j "$(nproc)"
+    build tsan
+    ctest --preset tsan -j "$(nproc)"
+    tools/fuzz.sh 30
     ;;
   bench)
     # Every Google Benchmark program of the release build, one after the

@@ -44,16 +44,24 @@ class CliLearn : public ::testing::Test {
     folder_ = new TempFolder("learn");
     const fs::path cfg = folder_->write("small.yaml", config_text(true));
     const auto r = run_cli("run --quiet --out out '" + cfg.string() + "'", folder_->path());
-    ASSERT_EQ(r.status, 0) << r.output;
+    run_status_ = r.status;
+    run_output_ = r.output;
   }
   static void TearDownTestSuite() {
     delete folder_;
     folder_ = nullptr;
   }
+  // A failed suite run fails every test (an ASSERT in SetUpTestSuite would
+  // only mark them skipped).
+  void SetUp() override { ASSERT_EQ(run_status_, 0) << run_output_; }
   static fs::path out() { return folder_->path() / "out"; }
   static TempFolder* folder_;
+  static int run_status_;
+  static std::string run_output_;
 };
 TempFolder* CliLearn::folder_ = nullptr;
+int CliLearn::run_status_ = -1;
+std::string CliLearn::run_output_;
 
 TEST_F(CliLearn, WritesLearnedFilesAndNothingElse) {
   const char* files[] = {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json"};

@@ -57,7 +57,9 @@ TEST(CliRun, ResultsAreIdenticalForAnyThreadCount) {
   TempFolder t("run_jobs");
   const fs::path cfg = t.write("small.yaml", config_text("out"));
   ASSERT_EQ(run_cli("run --quiet --jobs 1 --out one '" + cfg.string() + "'", t.path()).status, 0);
-  ASSERT_EQ(run_cli("run --quiet --jobs 2 --out two '" + cfg.string() + "'", t.path()).status, 0);
+  // Not quiet: the progress lines of two workers go through the CLI's lock
+  // (the ThreadSanitizer run checks it).
+  ASSERT_EQ(run_cli("run --jobs 2 --out two '" + cfg.string() + "'", t.path()).status, 0);
   const std::string a = slurp(t.path() / "one" / "samples.csv");
   EXPECT_GT(a.size(), 1000U);
   EXPECT_EQ(a, slurp(t.path() / "two" / "samples.csv"));

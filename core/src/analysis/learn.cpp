@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "dsc/error.hpp"
+#include "fork_join_annotation.hpp"
 
 namespace dsc {
 
@@ -318,22 +319,33 @@ Learning learn(const SampleTable& table, const LearnOptions& options) {
   l.choices.resize(n_folds * n_scores * n_ind * n_tests);
   const int threads = options.jobs > 0 ? options.jobs : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
+  // The bodies are named before fork(), so that building them is part of
+  // what happens before the workers run (for ThreadSanitizer).
+  using Annotation = detail::ForkJoinAnnotation;
+  const auto point_stats = [&](std::size_t t) {
+    const Annotation::Body annotated;
+    const Fold& f = l.folds[t / (2 * n_scores)];
+    const std::size_t k = l.scores[(t / 2) % n_scores];
+    stats[t] = point_statistics(table, t % 2 == 0 ? f.train : f.test, l.in_sample.degraded, k,
+                                alpha, bonferroni);
+  };
+  const auto choice = [&](std::size_t c) {
+    const Annotation::Body annotated;
+    const std::size_t test = c % n_tests;
+    const std::size_t i = (c / n_tests) % n_ind;
+    const std::size_t kk = (c / (n_tests * n_ind)) % n_scores;
+    const std::size_t fold = c / (n_tests * n_ind * n_scores);
+    const std::size_t base = (fold * n_scores + kk) * 2;
+    l.choices[c] = choose(table, l, fold, stats[base], stats[base + 1], i, l.scores[kk],
+                          options.tests[test]);
+  };
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, stats.size(), [&](std::size_t t) {
-      const Fold& f = l.folds[t / (2 * n_scores)];
-      const std::size_t k = l.scores[(t / 2) % n_scores];
-      stats[t] = point_statistics(table, t % 2 == 0 ? f.train : f.test, l.in_sample.degraded, k,
-                                  alpha, bonferroni);
-    });
-    tbb::parallel_for(std::size_t{0}, l.choices.size(), [&](std::size_t c) {
-      const std::size_t test = c % n_tests;
-      const std::size_t i = (c / n_tests) % n_ind;
-      const std::size_t kk = (c / (n_tests * n_ind)) % n_scores;
-      const std::size_t fold = c / (n_tests * n_ind * n_scores);
-      const std::size_t base = (fold * n_scores + kk) * 2;
-      l.choices[c] = choose(table, l, fold, stats[base], stats[base + 1], i, l.scores[kk],
-                            options.tests[test]);
-    });
+    Annotation::fork();
+    tbb::parallel_for(std::size_t{0}, stats.size(), point_stats);
+    Annotation::join();
+    Annotation::fork();
+    tbb::parallel_for(std::size_t{0}, l.choices.size(), choice);
+    Annotation::join();
   });
 
   for (std::size_t kk = 0; kk < n_scores; ++kk) {
