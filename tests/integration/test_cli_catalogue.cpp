@@ -305,6 +305,20 @@ std::vector<Row> rows() {
   add("analyze-not-results", [](auto& t) { fs::create_directories(t.path() / "A"); return std::string("analyze A"); }, 2, {"A"});
   add("simulate-missing-world", [](auto&) { return std::string("simulate nope.yaml --out o"); }, 2, {"nope.yaml", "no such file"});
   add("rig-bad", [](auto& t) { t.write("r.yaml", "devices: [{name: laser}]\n"); t.write("a.log", flaser("0")); return cfg(t, config("[{log: a.log, rig: r.yaml}]")); }, 2, {"r.yaml:1:"});
+  // ---- found by fuzzing (tools/fuzz.sh, docs/testing.md) --------------------
+  // fuzz_world: a wall end at 1e105 m overflowed the truth map's cell walk.
+  add("world-point-far", [](auto& t) {
+        std::string w = world_with_walls(1);
+        w.replace(w.find("from: [0, 1]"), 12, "from: [0, 1.8e105]");
+        t.write("w.yaml", w);
+        return cfg(t, config("[{world: w.yaml}]"), "run --quiet");
+      }, 2, {"w.yaml:5:", "walls[0].from", "outside", "10000 m"});
+  // The same class in the dsclog reader (as CARMEN row 15): travel was inf.
+  add("dsclog-pose-far", [](auto& t) {
+        t.write("a.dsclog", "dsclog 1\ndevice laser laser 1 0.01 8\nbeam laser 0 0 0\n"
+                            "scan 0 laser 0 0 0 - - - 1\nscan 1 laser 1e300 0 0 - - - 1\n");
+        return cfg(t, config("[{log: a.dsclog}]"), "run --quiet");
+      }, 2, {"a.dsclog:5:14", "X = 1e300", "outside"});
   return r;
 }
 

@@ -132,6 +132,40 @@ TEST(OwnLog, MalformedInputNamesFileAndLine) {
                "declared 2 beams but has 1");
   expect_error("dsclog 1\ndevice s sonar x 0.15 6.5\n", 2, "BEAMS must be an integer");
   expect_error("dsclog 1\nfrobnicate\n", 2, "unknown line type 'frobnicate'");
+  // Bounded numbers (docs/data.md, Limits): a pose at 1e300 m gave travel inf.
+  expect_error(kHeader + "scan 0.0 s 1e300 0 0 - - - 1 1\n", 6, "X = 1e300 is outside ±1e7 m");
+  expect_error(kHeader + "scan 0.0 s 0 0 0 0 -1.5e7 0 1 1\n", 6, "TY = -1.5e7 is outside");
+  expect_error(kHeader + "scan 0.0 s 0 0 2e6 - - - 1 1\n", 6, "THETA = 2e6 is outside ±1e6 rad");
+  expect_error(kHeader + "scan 0.0 s 0 0 0 - - - 1 1e30\n", 6, "range = 1e30 is outside ±1e6 m");
+  expect_error("dsclog 1\ndevice s sonar 1 0.15 1e9\n", 2, "MAX_RANGE = 1e9 is outside");
+  expect_error("dsclog 1\ndevice s sonar 1 0.15 6.5\nbeam s 1e8 0 0\n", 3, "X = 1e8 is outside");
+  dsc::OwnLogReader at_limit(
+      temp_file("limit.dsclog", kHeader + "scan 0.0 s 1e7 -1e7 1e6 - - - 1e6 0\n"));
+  dsc::Scan s;
+  ASSERT_TRUE(at_limit.next(s));
+  EXPECT_EQ(s.robot.x, 1e7);
+  EXPECT_EQ(s.robot.theta, 1e6);
+  EXPECT_EQ(s.ranges[0], 1e6F);
+}
+
+// The stream constructor (in-memory logs, fuzz_dsclog) reads the same as a file.
+TEST(OwnLog, StreamConstructorNamesItsSource) {
+  dsc::OwnLogReader r(std::make_unique<std::istringstream>(kHeader + "scan 0.5 s 1 2 0.5 - - - 1 2\n"),
+                      "mem.dsclog");
+  EXPECT_EQ(r.description(), "mem.dsclog");
+  ASSERT_EQ(r.devices().size(), 1U);
+  dsc::Scan s;
+  ASSERT_TRUE(r.next(s));
+  EXPECT_EQ(s.robot.y, 2.0);
+  EXPECT_EQ(s.ranges[1], 2.0F);
+  EXPECT_EQ(s.source_line, 6);
+  EXPECT_FALSE(r.next(s));
+  try {
+    dsc::OwnLogReader bad(std::make_unique<std::istringstream>("dsclog 1\nbeam\n"), "mem.dsclog");
+    FAIL() << "no error";
+  } catch (const dsc::DataError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("mem.dsclog:2:", 0), 0U) << e.what();
+  }
 }
 
 TEST(OwnLog, EmptyAndMissingFilesAreErrors) {

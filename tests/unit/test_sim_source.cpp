@@ -189,6 +189,16 @@ TEST(SimWorld, StrictYamlErrorsNameTheLine) {
   bad.replace(bad.find("{type: opaque}"), 14, "{type: paper}");
   fails_at(bad, 6, "paper");
   fails_at(good + "colour: red\n", 11, "colour");
+  // Points are bounded (found by fuzz_world: 1e105 overflowed the cell walk).
+  bad = good;
+  bad.replace(bad.find("to: [1, 0]"), 10, "to: [1, -1e105]");
+  fails_at(bad, 8, "outside ±10000 m");
+  bad = good;
+  bad.replace(bad.find("start: [0, 0]"), 13, "start: [10000.5, 0]");
+  fails_at(bad, 10, "coordinate 10000.5 is outside");
+  bad = good;
+  bad.replace(bad.find("start: [0, 0]"), 13, "start: [10000, -10000]");
+  EXPECT_EQ(parse_world(bad, "w.yaml").trajectory.start.y, -10000.0);  // the limit itself is fine
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 // Units: metres, radians, seconds. (X, Y, THETA) is the odometry pose,
 // (TX, TY, TTHETA) the true pose or "- - -" if unknown. A range ≥ MAX_RANGE
 // means "no echo". All device and beam lines come before the first scan line.
+// Positions are bounded by ±1e7 m, headings by ±1e6 rad, ranges by 1e6 m.
 // Every malformed line -> dsc::DataError "file:line:col: what".
 #pragma once
 

@@ -38,6 +38,13 @@ bool blank_or_comment(const std::vector<Token>& toks) {
   return toks.empty() || toks.front().text.front() == '#';
 }
 
+// Limits of the numbers of a dsclog (docs/data.md, Limits): positions as the
+// CARMEN reader's, headings unwrapped but finite in meaning, ranges (and
+// MIN/MAX_RANGE) far beyond any sensor and still finite as a float.
+constexpr double kMaxPosition = 1e7;  // m
+constexpr double kMaxHeading = 1e6;   // rad
+constexpr double kMaxRange = 1e6;     // m
+
 class LineContext {
  public:
   LineContext(const std::filesystem::path& file, std::int64_t line) : file_(file), line_(line) {}
@@ -58,6 +65,24 @@ class LineContext {
     if (!std::isfinite(v))
       fail(t, std::string(what) + " must be finite, got '" + std::string(t.text) + "'");
     return v;
+  }
+  // A number within ±limit; `limit_text` states the limit in the message.
+  double bounded(const Token& t, const char* what, double limit, const char* limit_text) const {
+    const double v = number(t, what);
+    if (std::fabs(v) > limit) {
+      fail(t, fmt::format("{} = {} is outside {} (docs/data.md, Limits)", what, t.text,
+                          limit_text));
+    }
+    return v;
+  }
+  double position(const Token& t, const char* what) const {
+    return bounded(t, what, kMaxPosition, "±1e7 m");
+  }
+  double heading(const Token& t, const char* what) const {
+    return bounded(t, what, kMaxHeading, "±1e6 rad");
+  }
+  double range(const Token& t, const char* what) const {
+    return bounded(t, what, kMaxRange, "±1e6 m");
   }
   long integer(const Token& t, const char* what, long lo, long hi) const {
     long v = 0;
@@ -246,8 +271,8 @@ void OwnLogReader::read_header() {
       d.name = std::string(toks[1].text);
       d.kind = std::string(toks[2].text);
       const long n = ctx.integer(toks[3], "BEAMS", 1, 100000);
-      d.min_range_m = ctx.number(toks[4], "MIN_RANGE");
-      d.max_range_m = ctx.number(toks[5], "MAX_RANGE");
+      d.min_range_m = ctx.range(toks[4], "MIN_RANGE");
+      d.max_range_m = ctx.range(toks[5], "MAX_RANGE");
       if (d.min_range_m < 0.0 || d.max_range_m <= d.min_range_m) {
         ctx.fail(toks[4], "need 0 <= MIN_RANGE < MAX_RANGE");
       }
@@ -262,13 +287,13 @@ void OwnLogReader::read_header() {
       if (di < 0) ctx.fail(toks[1], "unknown device '" + std::string(toks[1].text) + "'");
       Device& d = devices_[static_cast<std::size_t>(di)];
       const std::size_t want = beams_declared[static_cast<std::size_t>(di)];
-      const double x = ctx.number(toks[2], "X");
-      const double y = ctx.number(toks[3], "Y");
-      const double th = ctx.number(toks[4], "THETA");
+      const double x = ctx.position(toks[2], "X");
+      const double y = ctx.position(toks[3], "Y");
+      const double th = ctx.heading(toks[4], "THETA");
       if (fan) {
         if (!d.beams.empty())
           ctx.fail(toks[0], "fan for device '" + d.name + "' that already has beams");
-        const double step = ctx.number(toks[5], "THETA_STEP");
+        const double step = ctx.heading(toks[5], "THETA_STEP");
         for (std::size_t i = 0; i < want; ++i) {
           d.beams.push_back(Pose2{x, y, th + static_cast<double>(i) * step});
         }
@@ -345,7 +370,7 @@ bool OwnLogReader::next(Scan& out) {
     out.time = ctx.number(toks[1], "TIME");
     out.device = static_cast<std::uint16_t>(di);
     out.robot =
-        Pose2{ctx.number(toks[3], "X"), ctx.number(toks[4], "Y"), ctx.number(toks[5], "THETA")};
+        Pose2{ctx.position(toks[3], "X"), ctx.position(toks[4], "Y"), ctx.heading(toks[5], "THETA")};
     const bool t0 = toks[6].text == "-";
     const bool t1 = toks[7].text == "-";
     const bool t2 = toks[8].text == "-";
@@ -354,13 +379,13 @@ bool OwnLogReader::next(Scan& out) {
     } else if (t0 || t1 || t2) {
       ctx.fail(toks[6], "true pose must be three numbers or '- - -'");
     } else {
-      out.robot_true = Pose2{ctx.number(toks[6], "TX"), ctx.number(toks[7], "TY"),
-                             ctx.number(toks[8], "TTHETA")};
+      out.robot_true = Pose2{ctx.position(toks[6], "TX"), ctx.position(toks[7], "TY"),
+                             ctx.heading(toks[8], "TTHETA")};
     }
     out.ranges.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Token& t = toks[9 + i];
-      const double r = ctx.number(t, "range");
+      const double r = ctx.range(t, "range");
       if (r < 0.0) ctx.fail(t, "negative range '" + std::string(t.text) + "'");
       out.ranges[i] = static_cast<float>(r);
     }

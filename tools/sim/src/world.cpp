@@ -2,6 +2,8 @@
 // dsc::sim::SimOptions (schemas in docs/simulator.md).
 #include "dsc/sim/world.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -22,9 +24,20 @@ constexpr std::size_t kMaxWalls = 10000;
 constexpr double kSmoothCriticalDeg = 3.0;
 constexpr double kRoughCriticalDeg = 80.0;
 
+// The largest |x| or |y| of a point of a world, metres (docs/simulator.md,
+// Limits): far beyond any hallway, and small enough that cell indices and
+// the cell walk of a wall stay in range (found by fuzz_world: a wall end at
+// 1e105 m overflowed the truth map's cell walk).
+constexpr double kMaxCoordinate = 1e4;
+
 Point2 point_of(const yaml::Value& v) {
   const std::vector<double> xy = v.as_double_list();
   if (xy.size() != 2) v.fail("expected a point [x, y] in metres");
+  for (const double c : xy) {
+    if (std::fabs(c) > kMaxCoordinate) {
+      v.fail(fmt::format("coordinate {} is outside ±10000 m (docs/simulator.md, Limits)", c));
+    }
+  }
   return Point2{xy[0], xy[1]};
 }
 
@@ -229,6 +242,9 @@ SimOptions read_sim_options(const yaml::Value& value) {
     if (auto m = l.optional("mount")) {
       const std::vector<double> p = m->as_double_list();
       if (p.size() != 3) m->fail("expected [x, y, theta_deg]");
+      if (std::fabs(p[0]) > 10.0 || std::fabs(p[1]) > 10.0 || std::fabs(p[2]) > 360.0) {
+        m->fail("the mount must be within 10 m of the robot centre, theta within ±360 deg");
+      }
       lo.mount = Pose2{p[0], p[1], p[2] * kDeg};
     }
     lo.physics.max_range = l.get_double("max_range_m", lo.physics.max_range, 0.1, 1000.0);
