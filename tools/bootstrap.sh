@@ -8,34 +8,18 @@
 # Both install the Debian packages the project needs (apt-get; nothing else is
 # downloaded), configure with the CMake presets and build. `run` then runs
 # CONFIG (default: configs/examples/hallways.yaml, the simulated hallways,
-# which needs nothing outside the repository). `test` runs the whole suite in
-# the release build, the sharded run on a one-node Slurm started for the test
-# (tests/slurm/run_slurm_test.sh: root only, installs slurm-wlm and munge),
-# then the core and sensor-model tests again under ASan/UBSan (preset
-# asan-core: labels core and sensor).
+# which needs nothing outside the repository). `test` runs (docs/testing.md):
+#   1. the whole suite in the release build (preset release);
+#   2. the whole suite again under ASan/UBSan (preset asan; not built there:
+#      the benchmarks and the plugin SDK test);
+#   3. the parallel-run tests under ThreadSanitizer (preset tsan);
+#   4. every libFuzzer target for 30 s (tools/fuzz.sh 30; clang 14);
+#   and, after step 1, sharded runs on a one-node Slurm started for the test
+#   (tests/slurm/run_slurm_test.sh: root only, installs slurm-wlm and munge).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev
-          libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libssl-dev libtbb-dev libgtest-dev
-          libbenchmark-dev)
-# The test command also opens the HTML report in a headless browser.
-TEST_PACKAGES=(chromium)
-# The benchmarks also compare with MRPT's occupancy grid (bench_mrpt).
-BENCH_PACKAGES=(libmrpt-maps-dev libmrpt-obs-dev)
-
-install_packages() {  # install_packages [EXTRA_PACKAGE...]
-  local missing=()
-  for p in "${PACKAGES[@]}" "$@"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  echo "bootstrap: installing ${missing[*]}"
-  local sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-}
+source tools/packages.sh  # PACKAGES, TEST_/BENCH_/FUZZ_PACKAGES, install_packages
 
 build() {  # build PRESET
   cmake --preset "$1" >/dev/null
@@ -67,7 +51,10 @@ case "$cmd" in
       exit "$slurm_rc"
     fi
     build asan
-    ctest --preset asan-core -j "$(nproc)"
+    ctest --preset asan -j "$(nproc)"
+    build tsan
+    ctest --preset tsan -j "$(nproc)"
+    tools/fuzz.sh 30
     ;;
   bench)
     # Every Google Benchmark program of the release build, one after the

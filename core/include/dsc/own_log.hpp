@@ -14,13 +14,14 @@
 // Units: metres, radians, seconds. (X, Y, THETA) is the odometry pose,
 // (TX, TY, TTHETA) the true pose or "- - -" if unknown. A range ≥ MAX_RANGE
 // means "no echo". All device and beam lines come before the first scan line.
+// Positions are bounded by ±1e7 m, headings by ±1e6 rad, ranges by 1e6 m.
 // Every malformed line -> dsc::DataError "file:line:col: what".
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <iosfwd>
+#include <istream>
 #include <memory>
 #include <string>
 #include <utility>
@@ -56,6 +57,9 @@ class OwnLogWriter {
 class OwnLogReader final : public ScanSource {
  public:
   explicit OwnLogReader(const std::filesystem::path& path);
+  // The same from a stream (e.g. text in memory); `name` stands for the file
+  // in messages and description().
+  OwnLogReader(std::unique_ptr<std::istream> in, const std::string& name);
   ~OwnLogReader() override;
 
   [[nodiscard]] const std::vector<Device>& devices() const override { return devices_; }
@@ -69,10 +73,10 @@ class OwnLogReader final : public ScanSource {
 
  private:
   bool read_line();
-  void parse_scan(Scan& out);
+  void read_header();
 
   std::filesystem::path path_;
-  std::ifstream in_;
+  std::unique_ptr<std::istream> in_;
   std::string line_;
   std::int64_t line_no_ = 0;
   bool pending_ = false;  // line_ holds a scan line not yet returned
