@@ -19,9 +19,10 @@ namespace {
 
 // What a run (and `analyze`, `learn`) writes into a result folder: nothing
 // else may be in a folder that is replaced.
-constexpr std::array<const char*, 11> kResultEntries = {
-    "config.yaml", "manifest.json", "samples.csv", "points.csv",  "summary.csv", "summary.md",
-    "report.html", "runs",          "reference",   "learned.csv", "learned.md"};
+constexpr std::array<const char*, 13> kResultEntries = {
+    "config.yaml", "manifest.json", "samples.csv", "points.csv",  "summary.csv",
+    "summary.md",  "report.html",   "runs",        "reference",   "learned.csv",
+    "learned.md",  "attribution.csv", "attribution.md"};
 
 }  // namespace
 

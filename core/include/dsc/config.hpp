@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "dsc/attribution.hpp"
 #include "dsc/eval/baddeley.hpp"
 #include "dsc/odometry_noise.hpp"
 #include "dsc/params.hpp"
@@ -76,6 +77,13 @@ struct MapAt {
   std::string indicator;  // an indicator's name in this config
   std::vector<std::pair<std::string, double>> values;
   Location where;
+};
+
+// Conflict attribution in fused runs (docs/attribution.md, docs/config.md
+// `attribution`): off unless asked for, so runs that do not ask pay nothing.
+struct AttributionConfig {
+  bool enabled = false;
+  AttributionRule rule;
 };
 
 struct OutputConfig {
@@ -161,6 +169,7 @@ struct Config {
   std::vector<RunConfig> runs;
   SamplingConfig sampling;
   EvaluationConfig evaluation;
+  AttributionConfig attribution;
   OutputConfig output;
   std::uint64_t seed = 0;  // base seed for anything random in the experiment
 };

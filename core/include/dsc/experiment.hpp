@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "dsc/analysis.hpp"
+#include "dsc/attribution.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/map_io.hpp"
@@ -98,6 +99,18 @@ struct IndicatorSample {
   std::vector<double> delta2;
 };
 
+// What attribution (docs/attribution.md) says of one sample of a run with
+// at least two sensors: per sensor of the run (RunJob::sensors order).
+struct SampleAttribution {
+  std::vector<double> self;                // Σ_c S_s(c), self-conflict
+  std::vector<double> score;               // attribution score, Σ = 1 (0s: no conflict)
+  std::vector<std::uint64_t> blamed;       // cells of regions blaming s
+  double cross = 0.0;                      // Σ_c X(c), cross-conflict
+  std::uint64_t undecided = 0;             // cells of undecided regions
+  std::vector<std::size_t> advice;         // the sensors to map with from here on
+  std::optional<double> advice_error;      // Error of that map (Eq. 2), with a truth map
+};
+
 struct Sample {
   int index = 0;
   double distance_m = 0.0;  // travel when the sample was taken
@@ -108,6 +121,7 @@ struct Sample {
   std::optional<double> error;       // Eq. 2, if the run has a truth map
   std::uint64_t truth_cells = 0;     // cells counted by Error
   std::vector<IndicatorSample> indicators;  // parallel to ResolvedPlugins::indicators
+  std::optional<SampleAttribution> attribution;  // config.attribution on, ≥ 2 sensors
 };
 
 struct RunResult {
@@ -128,6 +142,9 @@ struct RunResult {
   // the analysis' best points (write_best_maps).
   std::vector<std::vector<std::vector<std::uint32_t>>> final_maps;
   double seconds = 0.0;  // wall time of the run (informational, not in results)
+  // Attribution's final state against the truth (attribution on, ≥ 2
+  // sensors, a truth map): attribution.csv and attribution.md.
+  std::optional<AttributionOutcome> attribution;
 };
 
 // Where a run is, for progress displays.
@@ -198,6 +215,17 @@ void write_run_best_maps(const std::filesystem::path& dir, const GridGeometry& g
 // The sample table of a finished experiment (sample_table.hpp).
 [[nodiscard]] SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugins,
                                             const std::vector<RunResult>& results);
+
+// Attribution on: attribution.csv (one row per run with a truth map and per
+// region of its final state: own-map Errors, which sensor the truth blames,
+// the rule, the baselines; per-cell counts) and attribution.md (how often the
+// rule and the baselines are right, per environment and overall; per-cell
+// precision and recall). docs/attribution.md.
+void write_attribution_files(const std::filesystem::path& dir, const Config& config,
+                             const std::vector<RunResult>& results);
+// attribution.md's text.
+[[nodiscard]] std::string format_attribution_accuracy(const Config& config,
+                                                      const std::vector<RunResult>& results);
 
 // Writes the result folder: config.yaml (copy), manifest.json, samples.csv,
 // and the analysis (points.csv, summary.csv, summary.md: write_analysis());

@@ -61,6 +61,19 @@ struct TableRun {
   std::vector<std::uint32_t> final_suspect;
 };
 
+// The attribution columns of one sample (docs/attribution.md), one value per
+// SampleTable::attribution_sensors entry; NaN where the sensor is not in the
+// run or the run has no attribution (one sensor), written as empty fields.
+struct TableAttribution {
+  std::vector<double> self;    // self-conflict Σ S_s
+  std::vector<double> score;   // attribution score (Σ over the run's sensors = 1)
+  std::vector<double> blamed;  // cells of regions that blame the sensor
+  double cross = std::nan("");      // cross-conflict Σ X
+  double undecided = std::nan("");  // cells of undecided regions
+  std::string advice;               // "laser", "sonar+laser": the sensors to map with; empty: none
+  double advice_error = std::nan("");  // Error of the advised map
+};
+
 struct TableSample {
   std::size_t run = 0;  // index into SampleTable::runs
   int index = 0;        // sample index within the run
@@ -71,6 +84,7 @@ struct TableSample {
   std::uint64_t observed_cells = 0;
   std::uint64_t truth_cells = 0;
   std::optional<double> error;  // Eq. 2; none without a truth map
+  TableAttribution attribution;  // when SampleTable::attribution_sensors is not empty
 };
 
 class SampleTable {
@@ -80,6 +94,9 @@ class SampleTable {
   std::vector<TableRun> runs;
   std::vector<TableIndicator> indicators;
   std::vector<TableSample> samples;
+  // Attribution on (config `attribution`): the config's sensors, in order,
+  // each with its columns in samples.csv; empty: attribution off, no columns.
+  std::vector<std::string> attribution_sensors;
 
   // Sizes the value arrays for the current samples, indicators and scores
   // (scores 0, suspect 0, Δ² none). Call after filling those three.
@@ -137,12 +154,15 @@ class SampleTable {
 
 // samples.csv: one row per run × sample × indicator × point × aggregation,
 // in table order, with the `degraded` flag of each sample (1/0, empty without
-// Error). Doubles are written as the shortest text that reads back to the same
+// Error) and, when attribution is on, the sample's attribution columns after
+// it (self_conflict_<s>, attribution_<s>, blamed_cells_<s> per sensor, then
+// cross_conflict, undecided_cells, advice, advice_error). Doubles are written as the shortest text that reads back to the same
 // value, so a table read back is identical. Throws DataError naming the file.
 void write_samples_csv(const std::filesystem::path& file, const SampleTable& table,
                        const std::vector<std::optional<bool>>& degraded);
 
-// Reads a result folder's manifest.json and samples.csv back into a table.
+// Reads a result folder's manifest.json and samples.csv back into a table
+// (with the attribution columns when manifest.json has `attribution`).
 // Throws DataError naming the file (and line) when the folder is not a
 // dsconflict result folder or its files do not match.
 [[nodiscard]] SampleTable read_sample_table(const std::filesystem::path& dir);

@@ -84,7 +84,7 @@ void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
                             const SensorModel& model,
                     std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
                     BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
-                    RunResult& result) {
+                    RunResult& result, ShadowStates* shadows) {
   updates.clear();
   ends.compute(scan.robot, device, scan.ranges);
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
@@ -102,7 +102,11 @@ void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
     r.index = reading_index++;
     ends.fill(b, r);
     const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
-    grid.apply(r.sensor, r.index, std::span<const CellEvidence>(evidence).first(n), updates);
+    const std::span<const CellEvidence> cells = std::span<const CellEvidence>(evidence).first(n);
+    const std::size_t made = grid.apply(r.sensor, r.index, cells, updates);
+    if (shadows != nullptr) {
+      shadows->apply(r.sensor, cells, std::span<const CellUpdate>(updates).last(made));
+    }
     ++result.readings;
   }
   result.cell_updates += updates.size();
@@ -127,6 +131,11 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   result.geometry = setup.geometry;
   result.has_truth = setup.truth.has_value();
   FusionGrid grid(setup.geometry);
+  // Attribution: one shadow state per sensor, only when asked for and fused.
+  const bool attributing = config.attribution.enabled && job.sensors.size() >= 2;
+  ShadowStates shadows =
+      attributing ? ShadowStates(job.sensors.size(), setup.geometry.cell_count()) : ShadowStates();
+  ShadowStates* const shadow_ptr = attributing ? &shadows : nullptr;
   detail::Sampler sampler(config.evaluation, setup.geometry,
                           setup.truth ? &*setup.truth : nullptr);
 
@@ -143,6 +152,11 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     s.scans = result.scans;
     s.readings = result.readings;
     s.cell_updates = result.cell_updates;
+    if (attributing) {
+      s.attribution = detail::sample_attribution(
+          attribute(shadows, setup.geometry, config.attribution.rule), shadows,
+          setup.truth ? &*setup.truth : nullptr, s.error);
+    }
     result.samples.push_back(std::move(s));
   };
   const auto report = [&](bool finished) {
@@ -199,7 +213,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
                             " beams");
       }
       detail::integrate_scan(scan, device, sensor, *setup.models[static_cast<std::size_t>(sensor)],
-                     reading_index, evidence, beam_ends, grid, updates, result);
+                     reading_index, evidence, beam_ends, grid, updates, result, shadow_ptr);
       for (detail::IndicatorState& st : setup.indicators) st.indicator->observe(updates);
     }
     if (options.progress && Clock::now() - last_report > std::chrono::seconds(1)) {
@@ -218,6 +232,16 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     detail::write_final_images(options.image_dir / job.name, options, config.output, grid,
                                setup.truth, setup.indicators);
     if (options.images) result.final_maps = detail::final_maps(setup.indicators);
+  }
+  if (attributing) {
+    const AttributionResult final_state = attribute(shadows, setup.geometry, config.attribution.rule);
+    if (setup.truth) result.attribution = attribution_outcome(shadows, final_state, *setup.truth);
+    if (!options.image_dir.empty() && options.images) {
+      std::vector<std::string> names;
+      for (const std::size_t k : job.sensors) names.push_back(config.sensors[k].model.name);
+      detail::write_attribution_images(options.image_dir / job.name, setup.geometry, final_state,
+                                       names, setup.truth);
+    }
   }
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;

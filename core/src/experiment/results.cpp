@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 #include <fmt/os.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -143,10 +144,45 @@ void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlu
                   {"plan", plan},
                   {"runs", shard->runs}};
   }
+  if (config.attribution.enabled) {
+    const AttributionRule& rule = config.attribution.rule;
+    std::vector<std::string> names;
+    for (const SensorConfig& sc : config.sensors) names.push_back(sc.model.name);
+    m["attribution"] = {{"sensors", names},
+                        {"threshold", rule.threshold},
+                        {"ratio", rule.ratio},
+                        {"min_region_cells", rule.min_region_cells},
+                        {"connectivity", rule.connectivity}};
+  }
   m["analysis"] = {{"error_threshold", threshold_json(config.evaluation.error_threshold)}};
   std::ofstream out(dir / "manifest.json");
   out << m.dump(2) << '\n';
   if (!out) throw DataError(Location{(dir / "manifest.json").string()}, "cannot write");
+}
+
+// A sample's attribution as table columns: the run's sensors put in the
+// config's sensor order; NaN for the others (and for runs without one).
+void fill_attribution(const Config& config, const RunJob& job, const Sample& s,
+                      TableAttribution& out) {
+  const std::size_t n = config.sensors.size();
+  out.self.assign(n, std::nan(""));
+  out.score.assign(n, std::nan(""));
+  out.blamed.assign(n, std::nan(""));
+  if (!s.attribution) return;
+  const SampleAttribution& a = *s.attribution;
+  for (std::size_t k = 0; k < job.sensors.size(); ++k) {
+    const std::size_t c = job.sensors[k];
+    out.self[c] = a.self[k];
+    out.score[c] = a.score[k];
+    out.blamed[c] = static_cast<double>(a.blamed[k]);
+  }
+  out.cross = a.cross;
+  out.undecided = static_cast<double>(a.undecided);
+  for (const std::size_t k : a.advice) {
+    if (!out.advice.empty()) out.advice += '+';
+    out.advice += config.sensors[job.sensors[k]].model.name;
+  }
+  out.advice_error = a.advice_error ? *a.advice_error : std::nan("");
 }
 
 }  // namespace
@@ -156,6 +192,9 @@ SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugi
   SampleTable t;
   t.name = config.name;
   t.scores = config.evaluation.scores;
+  if (config.attribution.enabled) {
+    for (const SensorConfig& sc : config.sensors) t.attribution_sensors.push_back(sc.model.name);
+  }
   for (const ResolvedPlugin& p : plugins.indicators) {
     TableIndicator ind;
     ind.name = p.name;
@@ -194,6 +233,7 @@ SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugi
       ts.observed_cells = s.observed_cells;
       ts.truth_cells = s.truth_cells;
       ts.error = s.error;
+      if (config.attribution.enabled) fill_attribution(config, r.job, s, ts.attribution);
       t.samples.push_back(ts);
     }
     t.runs.push_back(std::move(run));
@@ -232,6 +272,7 @@ WrittenResults write_results(const fs::path& dir, const Config& config, const Re
   w.analysis = analyze(w.table, options);
   write_samples_csv(dir / "samples.csv", w.table, w.analysis.degraded);
   write_analysis(dir, w.table, w.analysis);
+  if (config.attribution.enabled) write_attribution_files(dir, config, results);
   return w;
 }
 

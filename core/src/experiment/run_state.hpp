@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "dsc/attribution.hpp"
 #include "dsc/resolved_plugins.hpp"
 #include "dsc/beam_neighbours.hpp"
 #include "dsc/config.hpp"
@@ -60,11 +61,27 @@ class Sampler {
 // the updates of the scan in `updates` (cleared first); counts readings,
 // skipped readings and cell updates in `result`. The neighbouring returns of
 // each beam (Reading::prev_end/next_end) come from `ends`, computed once per
-// scan. Used by the replay and by the reference maps.
+// scan. With `shadows`, each reading's evidence also goes into its sensor's
+// shadow state (attribution, docs/attribution.md): one branch per reading.
+// Used by the replay and by the reference maps.
 void integrate_scan(const Scan& scan, const Device& device, int sensor, const SensorModel& model,
                     std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
                     BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
-                    RunResult& result);
+                    RunResult& result, ShadowStates* shadows = nullptr);
+
+// The attribution of a sample (Sample::attribution): the rule on the shadow
+// states, the advice, and the Error of the advised map (`fused_error`, the
+// fused map's, when the advice is every sensor).
+[[nodiscard]] SampleAttribution sample_attribution(const AttributionResult& result,
+                                                   const ShadowStates& shadows,
+                                                   const LabelMap* truth,
+                                                   std::optional<double> fused_error);
+
+// blame_<sensor>.png per sensor and cross_conflict.png (docs/maps.md).
+void write_attribution_images(const std::filesystem::path& dir, const GridGeometry& geometry,
+                              const AttributionResult& result,
+                              const std::vector<std::string>& sensor_names,
+                              const std::optional<LabelMap>& truth);
 
 // Writes the pictures and maps of a run's final state into `dir`: the grid,
 // truth, error image, each indicator's conflict map at its default point and

@@ -87,6 +87,7 @@ SampleTable select_samples(const SampleTable& t, const std::vector<std::size_t>&
   out.name = t.name;
   out.scores = t.scores;
   out.indicators = t.indicators;
+  out.attribution_sensors = t.attribution_sensors;
   std::vector<std::size_t> run_map(t.runs.size(), static_cast<std::size_t>(-1));
   for (const std::size_t s : keep) {
     TableSample smp = t.samples.at(s);
@@ -114,6 +115,35 @@ namespace {
 constexpr std::string_view kHeader =
     "run,entry,sensors,seed,sample,distance_m,scans,readings,cell_updates,observed_cells,"
     "truth_cells,error,indicator,point,score,conflict_score,suspect_cells,delta2,degraded";
+
+// The header: kHeader, then the attribution columns of `sensors`.
+std::string header(const std::vector<std::string>& sensors) {
+  std::string h(kHeader);
+  if (sensors.empty()) return h;
+  for (const std::string& s : sensors) {
+    h += fmt::format(",{},{},{}", csv_field(fmt::format("self_conflict_{}", s)),
+                     csv_field(fmt::format("attribution_{}", s)),
+                     csv_field(fmt::format("blamed_cells_{}", s)));
+  }
+  h += ",cross_conflict,undecided_cells,advice,advice_error";
+  return h;
+}
+
+std::string nan_empty(double v) { return std::isnan(v) ? std::string() : fmt::format("{}", v); }
+
+// The attribution fields of a sample, each preceded by a comma.
+std::string attribution_fields(const TableAttribution& a, std::size_t sensors) {
+  std::string out;
+  for (std::size_t s = 0; s < sensors; ++s) {
+    const auto at = [&](const std::vector<double>& v) {
+      return s < v.size() ? nan_empty(v[s]) : std::string();
+    };
+    out += fmt::format(",{},{},{}", at(a.self), at(a.score), at(a.blamed));
+  }
+  out += fmt::format(",{},{},{},{}", nan_empty(a.cross), nan_empty(a.undecided),
+                     csv_field(a.advice), nan_empty(a.advice_error));
+  return out;
+}
 
 // Splits one CSV line into fields (RFC 4180 quotes, no embedded newlines).
 // Returns false on an unterminated quote.
@@ -153,14 +183,16 @@ void write_samples_csv(const fs::path& file, const SampleTable& table,
                        const std::vector<std::optional<bool>>& degraded) {
   try {
     auto out = fmt::output_file(file.string());
-    out.print("{}\n", kHeader);
+    out.print("{}\n", header(table.attribution_sensors));
+    const std::size_t n_attr = table.attribution_sensors.size();
     std::vector<std::string> labels;
     for (std::size_t s = 0; s < table.samples.size(); ++s) {
       const TableSample& smp = table.samples[s];
       const TableRun& run = table.runs[smp.run];
       const std::string error = smp.error ? fmt::format("{}", *smp.error) : std::string();
-      const std::string flag =
+      std::string flag =
           (s < degraded.size() && degraded[s]) ? (*degraded[s] ? "1" : "0") : "";
+      if (n_attr > 0) flag += attribution_fields(smp.attribution, n_attr);
       const std::string head = fmt::format(
           "{},{},{},{},{},{:.6f},{},{},{},{},{},{}", csv_field(run.name), csv_field(run.entry),
           csv_field(run.sensors), run.seed, smp.index, smp.distance_m, smp.scans, smp.readings,
@@ -279,6 +311,19 @@ void read_manifest(const fs::path& file, SampleTable& t) {
     }
     t.runs.push_back(std::move(r));
   }
+  if (m.contains("attribution")) {
+    const auto a = json_get<nlohmann::json>(m, "attribution", file, "");
+    t.attribution_sensors = json_get<std::vector<std::string>>(a, "sensors", file, "attribution.");
+  }
+}
+
+// A number field that may be empty (NaN).
+bool parse_or_nan(const std::string& s, double& out) {
+  if (s.empty()) {
+    out = std::nan("");
+    return true;
+  }
+  return parse_number(s, out);
 }
 
 }  // namespace
@@ -295,10 +340,13 @@ SampleTable read_sample_table(const fs::path& dir) {
   std::ifstream in(file);
   std::string line;
   int line_no = 1;
-  if (!std::getline(in, line) || line != kHeader) {
+  const std::string expected = header(t.attribution_sensors);
+  const std::size_t n_attr = t.attribution_sensors.size();
+  const std::size_t n_fields = 19 + (n_attr > 0 ? 3 * n_attr + 4 : 0);
+  if (!std::getline(in, line) || line != expected) {
     throw DataError(Location{file.string(), 1},
                     "not the samples.csv header of this dsconflict version: expected '" +
-                        std::string(kHeader) + "'");
+                        expected + "'");
   }
   std::vector<std::string> f;
   const auto fail = [&](const std::string& what) {
@@ -316,7 +364,9 @@ SampleTable read_sample_table(const fs::path& dir) {
         for (std::size_t k = 0; k < t.scores.size(); ++k) {
           ++line_no;
           if (!std::getline(in, line)) fail("the file ends early (manifest.json lists more samples)");
-          if (!split_csv(line, f) || f.size() != 19) fail("expected 19 fields");
+          if (!split_csv(line, f) || f.size() != n_fields) {
+            fail(fmt::format("expected {} fields", n_fields));
+          }
           if (f[0] != run.name || f[12] != ind.name || f[13] != label ||
               f[14] != to_string(t.scores[k]) || f[4] != std::to_string(smp.index)) {
             fail("expected the row of run '" + run.name + "', sample " +
@@ -332,6 +382,21 @@ SampleTable read_sample_table(const fs::path& dir) {
               double e = 0.0;
               ok = ok && parse_number(f[11], e);
               smp.error = e;
+            }
+            if (n_attr > 0) {
+              TableAttribution& a = smp.attribution;
+              a.self.assign(n_attr, 0.0);
+              a.score.assign(n_attr, 0.0);
+              a.blamed.assign(n_attr, 0.0);
+              for (std::size_t q = 0; q < n_attr; ++q) {
+                ok = ok && parse_or_nan(f[19 + 3 * q], a.self[q]) &&
+                     parse_or_nan(f[20 + 3 * q], a.score[q]) &&
+                     parse_or_nan(f[21 + 3 * q], a.blamed[q]);
+              }
+              const std::size_t b = 19 + 3 * n_attr;
+              ok = ok && parse_or_nan(f[b], a.cross) && parse_or_nan(f[b + 1], a.undecided) &&
+                   parse_or_nan(f[b + 3], a.advice_error);
+              a.advice = f[b + 2];
             }
             if (!ok) fail("a sample field is not a number");
           }
