@@ -91,7 +91,8 @@ class ShadowStates {
 void blame_shares(std::span<const double> self, double cross, std::span<double> out) noexcept;
 
 // The verdict over shares b (one cell's, or a region's sums): the sensor s
-// with b_s > 0 and b_s ≥ ratio · b_t for every other t; kUndecided otherwise.
+// with b_s > 0 and b_s ≥ ratio · b_t and b_s > b_t for every other t;
+// kUndecided otherwise.
 inline constexpr int kUndecided = -1;
 [[nodiscard]] int judge(std::span<const double> shares, double ratio) noexcept;
 

@@ -59,7 +59,7 @@ int judge(std::span<const double> shares, double ratio) noexcept {
     if (!(shares[s] > 0.0)) continue;
     bool dominates = true;
     for (std::size_t t = 0; t < shares.size(); ++t) {
-      if (t != s && !(shares[s] >= ratio * shares[t])) dominates = false;
+      if (t != s && !(shares[s] >= ratio * shares[t] && shares[s] > shares[t])) dominates = false;
     }
     if (dominates) return static_cast<int>(s);
   }
