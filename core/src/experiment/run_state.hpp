@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "dsc/attribution.hpp"
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/beam_neighbours.hpp"
 #include "dsc/config.hpp"
 #include "dsc/eval/baddeley.hpp"
@@ -15,6 +14,7 @@
 #include "dsc/fusion_grid.hpp"
 #include "dsc/indicator.hpp"
 #include "dsc/map_io.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/sensor_model.hpp"
 
 namespace dsc::detail {
