@@ -1,6 +1,6 @@
 # Conflict attribution (docs/attribution.md, issue 17): the paper's three
-# hallways, sonar ring and laser fused into one grid per run, five seeds
-# each. Beside the fused grid every run keeps one shadow state per sensor;
+# hallways and two held-out worlds (mixed, glass_doors), sonar ring and
+# laser fused into one grid per run, five seeds each. Beside the fused grid every run keeps one shadow state per sensor;
 # each sample records self- and cross-conflict, the attribution score per
 # sensor and the source-switch advice (samples.csv); every run draws
 # runs/<run>/blame_<sensor>.png and cross_conflict.png; attribution.md scores
@@ -36,6 +36,11 @@ runs:
     sim: &sick_8m_mode {laser: {max_range_m: 8.0, quantum_m: 0.001}}
   - {name: wide, world: ../worlds/wide.yaml, seeds: [1, 2, 3, 4, 5], fuse: true, sim: *sick_8m_mode}
   - {name: window, world: ../worlds/window.yaml, seeds: [1, 2, 3, 4, 5], fuse: true,
+     sim: *sick_8m_mode}
+  # Held-out worlds (issue 17, item 5; docs/simulator.md): the rule's
+  # defaults were not chosen on them.
+  - {name: mixed, world: ../worlds/mixed.yaml, seeds: [1, 2, 3, 4, 5], fuse: true, sim: *sick_8m_mode}
+  - {name: glass_doors, world: ../worlds/glass_doors.yaml, seeds: [1, 2, 3, 4, 5], fuse: true,
      sim: *sick_8m_mode}
 
 sampling: {first_m: 1.0, every_m: 0.5, count: 10}
