@@ -11,6 +11,7 @@ function(dsc_add_benchmark name)
 endfunction()
 
 dsc_add_benchmark(bench_fusion)
+dsc_add_benchmark(bench_attribution)
 dsc_add_benchmark(bench_sensors)
 dsc_add_benchmark(bench_sim)
 target_link_libraries(bench_sim PRIVATE dsconflict_sim)
