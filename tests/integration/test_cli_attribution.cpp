@@ -17,18 +17,20 @@ using dsc::test::TempFolder;
 namespace {
 
 std::string config_text(bool attribution) {
-  return std::string("name: attr\n"
-                     "sensors:\n"
-                     "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
-                     "  - {name: laser, plugin: laser_beam, params: {max_range: 8.0, "
-                     "max_used_range: 8.0}}\n"
-                     "indicators:\n"
-                     "  - {plugin: total, params: {threshold: [1, 2]}}\n"
-                     "runs:\n"
-                     "  - {name: narrow, fuse: true, sim: {laser: {max_range_m: 8.0}}, world: '") +
+  return std::string(
+             "name: attr\n"
+             "sensors:\n"
+             "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
+             "  - {name: laser, plugin: laser_beam, params: {max_range: 8.0, "
+             "max_used_range: 8.0}}\n"
+             "indicators:\n"
+             "  - {plugin: total, params: {threshold: [1, 2]}}\n"
+             "runs:\n"
+             "  - {name: narrow, fuse: true, sim: {laser: {max_range_m: 8.0}}, world: '") +
          DSC_SOURCE_DIR + "/configs/worlds/narrow.yaml', seeds: [1]}\n" +
          "sampling: {first_m: 1.0, every_m: 1.0, count: 3}\n" +
-         (attribution ? "attribution: {threshold: 1.0, ratio: 2.0}\n" : "") + "output: {dir: out}\n";
+         (attribution ? "attribution: {threshold: 1.0, ratio: 2.0}\n" : "") +
+         "output: {dir: out}\n";
 }
 
 std::vector<std::string> split(const std::string& line) {

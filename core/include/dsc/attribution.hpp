@@ -36,8 +36,8 @@ namespace dsc {
 
 // The rule's parameters (config key `attribution`, docs/config.md).
 struct AttributionRule {
-  double threshold = 1.0;  // a cell is *conflicted* when its fused Σ Con ≥ this
-  double ratio = 2.0;      // s is blamed when its share ≥ ratio × every other share
+  double threshold = 1.0;            // a cell is *conflicted* when its fused Σ Con ≥ this
+  double ratio = 2.0;                // s is blamed when its share ≥ ratio × every other share
   std::size_t min_region_cells = 5;  // smaller connected regions are not judged
   int connectivity = 8;              // of the regions: 4 or 8
 };
@@ -97,8 +97,8 @@ inline constexpr int kUndecided = -1;
 [[nodiscard]] int judge(std::span<const double> shares, double ratio) noexcept;
 
 // Cell labels of the blame maps.
-inline constexpr std::uint8_t kBlameNone = 0;        // not conflicted (or a small region)
-inline constexpr std::uint8_t kBlameUndecided = 255; // conflicted, no sensor dominates
+inline constexpr std::uint8_t kBlameNone = 0;         // not conflicted (or a small region)
+inline constexpr std::uint8_t kBlameUndecided = 255;  // conflicted, no sensor dominates
 // else 1 + sensor index
 
 // One connected region of conflicted cells and what the rule says of it.
@@ -111,17 +111,17 @@ struct BlameRegion {
 
 // What attribution says of the state at one moment.
 struct AttributionResult {
-  std::vector<double> self;      // per sensor: Σ_c S_s(c)
-  std::vector<double> fused;     // per sensor: Σ_c F_s(c)
-  double cross = 0.0;            // Σ_c X(c)
-  std::vector<double> score;     // per sensor: Σ_c b_s(c) / Σ_c Σ_t b_t(c) (0 if no conflict)
-  int verdict = kUndecided;      // judge(score, ratio): the sensor to blame for the whole map
-  std::vector<std::uint8_t> cell_blame;    // per cell, the cell rule (kBlame*)
-  std::vector<std::uint8_t> region_blame;  // per cell, its region's verdict (kBlame*)
-  std::vector<float> cross_map;            // per cell X(c)
-  std::vector<BlameRegion> regions;        // regions of ≥ min_region_cells cells, by first cell
+  std::vector<double> self;   // per sensor: Σ_c S_s(c)
+  std::vector<double> fused;  // per sensor: Σ_c F_s(c)
+  double cross = 0.0;         // Σ_c X(c)
+  std::vector<double> score;  // per sensor: Σ_c b_s(c) / Σ_c Σ_t b_t(c) (0 if no conflict)
+  int verdict = kUndecided;   // judge(score, ratio): the sensor to blame for the whole map
+  std::vector<std::uint8_t> cell_blame;     // per cell, the cell rule (kBlame*)
+  std::vector<std::uint8_t> region_blame;   // per cell, its region's verdict (kBlame*)
+  std::vector<float> cross_map;             // per cell X(c)
+  std::vector<BlameRegion> regions;         // regions of ≥ min_region_cells cells, by first cell
   std::vector<std::uint64_t> blamed_cells;  // per sensor: cells whose region blames it
-  std::uint64_t undecided_cells = 0;       // cells of undecided regions
+  std::uint64_t undecided_cells = 0;        // cells of undecided regions
 };
 
 // "blame_<sensor>.png"; cross_conflict.png draws X ≥ kCrossFull as full blue
@@ -143,8 +143,7 @@ inline constexpr double kCrossFull = 5.0;
 // truth labels the cell and at least one of them updated it. Cells listed in
 // `only` (ascending) only, when given.
 [[nodiscard]] double shadow_error(const ShadowStates& shadows, std::span<const std::size_t> use,
-                                  const LabelMap& truth,
-                                  std::span<const std::uint32_t> only = {});
+                                  const LabelMap& truth, std::span<const std::uint32_t> only = {});
 
 // Advice (item 3 of issue 17): map with every sensor but the blamed one; with
 // no verdict, with all. Returns the sensor indices to map with.
@@ -154,9 +153,9 @@ inline constexpr double kCrossFull = 5.0;
 // baselines say of one run's final state.
 struct RegionOutcome {
   std::size_t cells = 0;
-  std::vector<double> error;  // per sensor: own-map Error over the region (shadow_error)
-  int truth = kUndecided;     // the sensor with the larger Error; kUndecided on a tie
-  int rule = kUndecided;      // the region's verdict
+  std::vector<double> error;    // per sensor: own-map Error over the region (shadow_error)
+  int truth = kUndecided;       // the sensor with the larger Error; kUndecided on a tie
+  int rule = kUndecided;        // the region's verdict
   int larger_con = kUndecided;  // the sensor with the larger Σ F over the region
 };
 
@@ -165,9 +164,9 @@ struct CellCounts {  // per sensor, blamed cells against cells its own map has w
 };
 
 struct AttributionOutcome {
-  std::vector<double> error;  // per sensor: own-map Error, whole map
-  int truth = kUndecided;     // the sensor whose own map has the larger Error
-  int rule = kUndecided;      // AttributionResult::verdict
+  std::vector<double> error;    // per sensor: own-map Error, whole map
+  int truth = kUndecided;       // the sensor whose own map has the larger Error
+  int rule = kUndecided;        // AttributionResult::verdict
   int larger_con = kUndecided;  // the sensor with the larger Σ_c F_s(c)
   std::vector<RegionOutcome> regions;
   std::vector<CellCounts> cells;  // per sensor

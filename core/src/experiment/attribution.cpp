@@ -225,8 +225,8 @@ std::vector<std::size_t> advise(int verdict, std::size_t sensors) {
   return use;
 }
 
-AttributionOutcome attribution_outcome(const ShadowStates& shadows,
-                                       const AttributionResult& result, const LabelMap& truth) {
+AttributionOutcome attribution_outcome(const ShadowStates& shadows, const AttributionResult& result,
+                                       const LabelMap& truth) {
   const std::size_t n = shadows.sensors();
   AttributionOutcome o;
   o.rule = result.verdict;

@@ -56,7 +56,8 @@ std::string ratio_text(std::uint64_t n, std::uint64_t of) {
 
 }  // namespace
 
-std::string format_attribution_accuracy(const Config& config, const std::vector<RunResult>& results) {
+std::string format_attribution_accuracy(const Config& config,
+                                        const std::vector<RunResult>& results) {
   std::vector<std::string> envs;
   std::map<std::string, Tally> runs, regions;
   std::map<std::string, std::map<std::string, CellCounts>> cells;  // env -> sensor -> counts
@@ -109,10 +110,11 @@ std::string format_attribution_accuracy(const Config& config, const std::vector<
   };
   table("Per run (final map)", runs);
   table("Per region (final map)", regions);
-  md += "\n## Per cell (final map)\n\nBlamed: cells whose region blames the sensor. Wrong: cells "
-        "the sensor updated, labelled by the truth, whose own-map cell error > 0.5.\n\n"
-        "| environment | sensor | blamed | wrong | both | precision | recall |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "\n## Per cell (final map)\n\nBlamed: cells whose region blames the sensor. Wrong: cells "
+      "the sensor updated, labelled by the truth, whose own-map cell error > 0.5.\n\n"
+      "| environment | sensor | blamed | wrong | both | precision | recall |\n"
+      "|---|---|---|---|---|---|---|\n";
   std::map<std::string, CellCounts> overall;
   for (const std::string& e : envs) {
     for (const std::string& n : names) {
