@@ -102,13 +102,13 @@ struct IndicatorSample {
 // What attribution (docs/attribution.md) says of one sample of a run with
 // at least two sensors: per sensor of the run (RunJob::sensors order).
 struct SampleAttribution {
-  std::vector<double> self;                // Σ_c S_s(c), self-conflict
-  std::vector<double> score;               // attribution score, Σ = 1 (0s: no conflict)
-  std::vector<std::uint64_t> blamed;       // cells of regions blaming s
-  double cross = 0.0;                      // Σ_c X(c), cross-conflict
-  std::uint64_t undecided = 0;             // cells of undecided regions
-  std::vector<std::size_t> advice;         // the sensors to map with from here on
-  std::optional<double> advice_error;      // Error of that map (Eq. 2), with a truth map
+  std::vector<double> self;            // Σ_c S_s(c), self-conflict
+  std::vector<double> score;           // attribution score, Σ = 1 (0s: no conflict)
+  std::vector<std::uint64_t> blamed;   // cells of regions blaming s
+  double cross = 0.0;                  // Σ_c X(c), cross-conflict
+  std::uint64_t undecided = 0;         // cells of undecided regions
+  std::vector<std::size_t> advice;     // the sensors to map with from here on
+  std::optional<double> advice_error;  // Error of that map (Eq. 2), with a truth map
 };
 
 struct Sample {

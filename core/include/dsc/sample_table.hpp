@@ -65,9 +65,9 @@ struct TableRun {
 // SampleTable::attribution_sensors entry; NaN where the sensor is not in the
 // run or the run has no attribution (one sensor), written as empty fields.
 struct TableAttribution {
-  std::vector<double> self;    // self-conflict Σ S_s
-  std::vector<double> score;   // attribution score (Σ over the run's sensors = 1)
-  std::vector<double> blamed;  // cells of regions that blame the sensor
+  std::vector<double> self;         // self-conflict Σ S_s
+  std::vector<double> score;        // attribution score (Σ over the run's sensors = 1)
+  std::vector<double> blamed;       // cells of regions that blame the sensor
   double cross = std::nan("");      // cross-conflict Σ X
   double undecided = std::nan("");  // cells of undecided regions
   std::string advice;               // "laser", "sonar+laser": the sensors to map with; empty: none
@@ -156,8 +156,9 @@ class SampleTable {
 // in table order, with the `degraded` flag of each sample (1/0, empty without
 // Error) and, when attribution is on, the sample's attribution columns after
 // it (self_conflict_<s>, attribution_<s>, blamed_cells_<s> per sensor, then
-// cross_conflict, undecided_cells, advice, advice_error). Doubles are written as the shortest text that reads back to the same
-// value, so a table read back is identical. Throws DataError naming the file.
+// cross_conflict, undecided_cells, advice, advice_error). Doubles are written as the shortest text
+// that reads back to the same value, so a table read back is identical. Throws DataError naming the
+// file.
 void write_samples_csv(const std::filesystem::path& file, const SampleTable& table,
                        const std::vector<std::optional<bool>>& degraded);
 

@@ -473,8 +473,8 @@ Config parse_config(const std::string& text, const fs::path& file, const LoadOpt
       c.attribution.enabled = am.get_bool("enabled", true);
       rule.threshold = am.get_double("threshold", rule.threshold, 1e-9, 1e6);
       rule.ratio = am.get_double("ratio", rule.ratio, 1.0, 1e6);
-      rule.min_region_cells = static_cast<std::size_t>(
-          am.get_int("min_region_cells", static_cast<long long>(rule.min_region_cells), 1, 1LL << 30));
+      rule.min_region_cells = static_cast<std::size_t>(am.get_int(
+          "min_region_cells", static_cast<long long>(rule.min_region_cells), 1, 1LL << 30));
       if (auto k = am.optional("connectivity")) {
         rule.connectivity = static_cast<int>(k->as_int_in(4, 8));
         if (rule.connectivity != 4 && rule.connectivity != 8) k->fail("expected 4 or 8");

@@ -81,10 +81,10 @@ RunSetup set_up(const Config& config, const ResolvedPlugins& plugins, const RunI
 
 // run_state.hpp has the contract.
 void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
-                            const SensorModel& model,
-                    std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
-                    BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
-                    RunResult& result, ShadowStates* shadows) {
+                            const SensorModel& model, std::uint32_t& reading_index,
+                            std::vector<CellEvidence>& evidence, BeamEnds& ends, FusionGrid& grid,
+                            std::vector<CellUpdate>& updates, RunResult& result,
+                            ShadowStates* shadows) {
   updates.clear();
   ends.compute(scan.robot, device, scan.ranges);
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
@@ -153,9 +153,9 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     s.readings = result.readings;
     s.cell_updates = result.cell_updates;
     if (attributing) {
-      s.attribution = detail::sample_attribution(
-          attribute(shadows, setup.geometry, config.attribution.rule), shadows,
-          setup.truth ? &*setup.truth : nullptr, s.error);
+      s.attribution =
+          detail::sample_attribution(attribute(shadows, setup.geometry, config.attribution.rule),
+                                     shadows, setup.truth ? &*setup.truth : nullptr, s.error);
     }
     result.samples.push_back(std::move(s));
   };
@@ -213,7 +213,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
                             " beams");
       }
       detail::integrate_scan(scan, device, sensor, *setup.models[static_cast<std::size_t>(sensor)],
-                     reading_index, evidence, beam_ends, grid, updates, result, shadow_ptr);
+                             reading_index, evidence, beam_ends, grid, updates, result, shadow_ptr);
       for (detail::IndicatorState& st : setup.indicators) st.indicator->observe(updates);
     }
     if (options.progress && Clock::now() - last_report > std::chrono::seconds(1)) {
@@ -234,7 +234,8 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     if (options.images) result.final_maps = detail::final_maps(setup.indicators);
   }
   if (attributing) {
-    const AttributionResult final_state = attribute(shadows, setup.geometry, config.attribution.rule);
+    const AttributionResult final_state =
+        attribute(shadows, setup.geometry, config.attribution.rule);
     if (setup.truth) result.attribution = attribution_outcome(shadows, final_state, *setup.truth);
     if (!options.image_dir.empty() && options.images) {
       std::vector<std::string> names;

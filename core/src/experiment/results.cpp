@@ -6,7 +6,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
 #include "dsc/file_hash.hpp"

@@ -190,8 +190,7 @@ void write_samples_csv(const fs::path& file, const SampleTable& table,
       const TableSample& smp = table.samples[s];
       const TableRun& run = table.runs[smp.run];
       const std::string error = smp.error ? fmt::format("{}", *smp.error) : std::string();
-      std::string flag =
-          (s < degraded.size() && degraded[s]) ? (*degraded[s] ? "1" : "0") : "";
+      std::string flag = (s < degraded.size() && degraded[s]) ? (*degraded[s] ? "1" : "0") : "";
       if (n_attr > 0) flag += attribution_fields(smp.attribution, n_attr);
       const std::string head = fmt::format(
           "{},{},{},{},{},{:.6f},{},{},{},{},{},{}", csv_field(run.name), csv_field(run.entry),
@@ -344,9 +343,9 @@ SampleTable read_sample_table(const fs::path& dir) {
   const std::size_t n_attr = t.attribution_sensors.size();
   const std::size_t n_fields = 19 + (n_attr > 0 ? 3 * n_attr + 4 : 0);
   if (!std::getline(in, line) || line != expected) {
-    throw DataError(Location{file.string(), 1},
-                    "not the samples.csv header of this dsconflict version: expected '" +
-                        expected + "'");
+    throw DataError(
+        Location{file.string(), 1},
+        "not the samples.csv header of this dsconflict version: expected '" + expected + "'");
   }
   std::vector<std::string> f;
   const auto fail = [&](const std::string& what) {
