@@ -10,6 +10,7 @@
 #include "dsc/experiment.hpp"
 #include "dsc/file_hash.hpp"
 #include "dsc/final_cells.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "dsc/shard.hpp"
 
 namespace fs = std::filesystem;
