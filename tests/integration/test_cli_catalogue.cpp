@@ -218,6 +218,8 @@ std::vector<Row> rows() {
   add("out-root", [](auto& t) { return "run --quiet --out / " + cfg(t, config(kWorldRun), ""); }, 2, {"root folder"});
   // ---- 13: duplicate keys ----------------------------------------------------
   add("duplicate-grid-key", [](auto& t) { return cfg(t, config(kWorldRun, "grid: {size_m: 28, size_m: 30}\n")); }, 2, {"c.yaml:7:20", "duplicate key 'size_m'", "line 7:8"});
+  add("attribution-connectivity", [](auto& t) { return cfg(t, config(kWorldRun, "attribution: {connectivity: 6}\n")); }, 2, {"c.yaml:7:29", "attribution.connectivity", "expected 4 or 8"});
+  add("attribution-ratio", [](auto& t) { return cfg(t, config(kWorldRun, "attribution: {ratio: 0.5}\n")); }, 2, {"c.yaml:7:22", "attribution.ratio", "out of range"});
   add("duplicate-top-key", [](auto& t) { return cfg(t, config(kWorldRun, "name: again\n")); }, 2, {"c.yaml:7:1", "duplicate key 'name'", "line 1:1"});
   add("duplicate-world-key", [](auto& t) {
         std::string w = world_with_walls(1);
