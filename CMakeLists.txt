@@ -12,7 +12,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(DSC_WERROR "Treat warnings as errors" ON)
+# Warnings are errors in the presets (CMakePresets.json: every one sets it
+# ON, and CI builds through them); OFF otherwise, so that a user building with
+# another compiler or a newer release does not fail on a warning it adds.
+option(DSC_WERROR "Treat warnings as errors" OFF)
 option(DSC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DSC_BUILD_TESTS "Build the test suite" ON)
 option(DSC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
