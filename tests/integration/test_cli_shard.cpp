@@ -275,7 +275,8 @@ TEST(CliShardStudy, RealStudyShardsMergeToTheWholeRun) {
   }
   EXPECT_TRUE(fs::exists(t.path() / "part1/reference/csail.yaml"));
   // Each run's work is its segment's scans: four positive whole numbers.
-  for (const auto& p : manifest(t.path() / "part0")["shard"]["plan"]) {
+  const auto part0 = manifest(t.path() / "part0");  // kept: the loop reads into it
+  for (const auto& p : part0["shard"]["plan"]) {
     const double w = p["work"].get<double>();
     EXPECT_GT(w, 10.0);
     EXPECT_EQ(w, static_cast<double>(static_cast<long long>(w)));
