@@ -37,7 +37,6 @@ set(DSC_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/plugins")
 include(cmake/dsc_flags.cmake)
 include(cmake/dsc_add_plugin.cmake)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)

@@ -22,7 +22,7 @@ target_compile_definitions(dsconflict_core PUBLIC BOOST_DLL_USE_STD_FS
           DSC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dsconflict_core PRIVATE TBB::tbb)
 target_link_libraries(dsconflict_core
-  PUBLIC Boost::headers Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS}
+  PUBLIC Boost::headers yaml-cpp ${CMAKE_DL_LIBS}
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB TBB::tbb OpenSSL::Crypto)
 dsc_target_flags(dsconflict_core)
 

@@ -1,4 +1,4 @@
-# Indicator plugins: one folder and one line each (DESIGN §4, docs/indicators.md).
+# Indicator plugins: one folder and one line each (docs/design.md §4, docs/indicators.md).
 dsc_add_plugin(NAME total SOURCES total/total.cpp)
 dsc_add_plugin(NAME angular_resolution SOURCES angular_resolution/angular_resolution.cpp)
 dsc_add_plugin(NAME range_resolution SOURCES range_resolution/range_resolution.cpp)

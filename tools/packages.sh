@@ -2,7 +2,7 @@
 # project needs and install_packages, which installs the missing ones with
 # apt-get (as root or through sudo; nothing else is downloaded).
 
-PACKAGES=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev
+PACKAGES=(cmake ninja-build g++ libyaml-cpp-dev libboost-dev libcli11-dev
           libfmt-dev nlohmann-json3-dev libpng-dev zlib1g-dev libssl-dev libtbb-dev libgtest-dev
           libbenchmark-dev)
 # The test command also opens the HTML report in a headless browser.

@@ -91,7 +91,7 @@ struct CellResult {
 // Both rules for one cell and one piece of sensor evidence b (b.∅ = 0,
 // b.Θ = 1 − b.O − b.E as CellEvidence::mass()). Shafer: Dempster's rule;
 // Smets: the same products, unnormalized, and m∅' = c.∅ + c.O·b.E + c.E·b.O
-// (DESIGN §2). Con is not computed here (see apply()).
+// (docs/design.md §2). Con is not computed here (see apply()).
 //
 // Contract: bit-identical to c.shafer = dempster_without_con(c.shafer,
 // ev.mass()).mass and c.smets = smets(c.smets, ev.mass()) for O, E, Θ

@@ -1,5 +1,5 @@
 // Out-of-line virtual destructors of the plugin interfaces: their vtables and
-// type info live in dsconflict::core, in one place (DESIGN §9).
+// type info live in dsconflict::core, in one place (docs/design.md §9).
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>

@@ -273,13 +273,14 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
   const fs::path own = ec ? fs::path() : exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR;
   const std::string build_tree = DSC_BUILD_TREE_DIR;
   std::error_code ec2;
-  if (!own.empty() && fs::is_directory(own, ec2)) {
-    out.push_back(own);
-  } else if (!ec && !build_tree.empty() && exe.string().rfind(build_tree + "/", 0) == 0 &&
-             std::string(DSC_BUILD_PLUGIN_DIR).size() > 0) {
+  const bool own_exists = !own.empty() && fs::is_directory(own, ec2);
+  const bool in_build_tree = !ec && !build_tree.empty() &&
+                             exe.string().rfind(build_tree + "/", 0) == 0 &&
+                             std::string(DSC_BUILD_PLUGIN_DIR).size() > 0;
+  if (in_build_tree && !own_exists) {
     out.emplace_back(DSC_BUILD_PLUGIN_DIR);
   } else if (!own.empty()) {
-    out.push_back(own);  // reported as missing by scan()
+    out.push_back(own);  // when missing, reported as such by scan()
   } else if (std::string(DSC_INSTALL_PLUGIN_DIR).size() > 0) {
     out.emplace_back(DSC_INSTALL_PLUGIN_DIR);
   }

@@ -1,4 +1,4 @@
-// laser_beam — a beam model for laser range finders (DESIGN §3).
+// laser_beam — a beam model for laser range finders (docs/design.md §3).
 //
 // For one beam from the sensor position p along direction u with range s:
 //  * the exact cell walk (Amanatides & Woo) of the segment p + t·u,

@@ -9,7 +9,7 @@
 
 namespace dsc::sonar {
 
-// Murphy's (2000) Dempster-Shafer sonar model (DESIGN §3), as a function of
+// Murphy's (2000) Dempster-Shafer sonar model (docs/design.md §3), as a function of
 // the reading s, the cell's distance r from the transducer and its off-axis
 // angle α (radians), for a cone of radius R and half-angle β:
 //   Region I   (|r − s| ≤ tolerance): mO = ((R−r)/R + (β−α)/β)/2 · max_occupied, mE = 0

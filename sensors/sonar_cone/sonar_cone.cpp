@@ -1,5 +1,5 @@
 // sonar_cone — Murphy's (2000) Dempster-Shafer sonar model over a cone
-// (DESIGN §3; Murphy, "Introduction to AI Robotics", §11.4).
+// (docs/design.md §3; Murphy, "Introduction to AI Robotics", §11.4).
 //
 // One reading (one ping, range s) spreads evidence over the cells whose
 // centres lie in the cone of half-angle β and radius min(R, s + tolerance)

@@ -1,4 +1,4 @@
-# Google Benchmark programs (DESIGN §10: timing lives here, never in tests).
+# Google Benchmark programs (docs/design.md §10: timing lives here, never in tests).
 # dsc_add_benchmark(<name>) builds tests/bench/<name>.cpp into the executable
 # <name>, linked to dsconflict_core and benchmark_main with the project flags.
 # Run one with e.g. `<build>/tests/bench/bench_fusion`; build in Release.

@@ -33,7 +33,7 @@ dsc::SampleTable main_job_table() {
     ind.name = ind.plugin = k.name;
     ind.bounded = k.bounded;
     for (std::size_t j = 0; j < k.sizes.size(); ++j) {
-      ind.swept.push_back(j == 0 ? "threshold" : "size");
+      ind.swept.emplace_back(j == 0 ? "threshold" : "size");
       std::vector<double> v(k.sizes[j]);
       for (std::size_t i = 0; i < v.size(); ++i) v[i] = 0.25 * static_cast<double>(i + 1);
       ind.sweep.push_back(v);
@@ -62,7 +62,7 @@ dsc::SampleTable main_job_table() {
   for (std::size_t s = 0; s < t.samples.size(); ++s) {
     for (std::size_t p = 0; p < t.point_count(); ++p) {
       for (std::size_t k = 0; k < 2; ++k) {
-        t.score(s, p, k) = std::max(0.0, *t.samples[s].error / 100.0 + noise(rng) - 0.01 * p);
+        t.score(s, p, k) = std::max(0.0, *t.samples[s].error / 100.0 + noise(rng) - 0.01 * static_cast<double>(p));
       }
       t.delta2(s, p) = 10.0 + noise(rng);
       t.suspect(s, p) = static_cast<std::uint32_t>(p);

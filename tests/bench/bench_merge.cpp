@@ -48,7 +48,7 @@ fs::path write_config(const fs::path& dir, const std::string& seeds) {
     at += seeds.size();
   }
   fs::create_directories(dir);
-  const fs::path file = dir / "config.yaml";
+  fs::path file = dir / "config.yaml";
   std::ofstream(file) << text;
   return file;
 }
@@ -64,7 +64,7 @@ std::string prepare(const std::string& name, const std::string& seeds) {
   if (sh(run) != 0) return "";
   std::string parts;
   for (int i = 0; i < kShards; ++i) parts += fmt::format(" \"{}/shard-{:04d}\"", dir.string(), i);
-  return fmt::format("\"{}\" merge --quiet \"{}/merged\"{}", DSC_CLI, dir.string(), parts);
+  return fmt::format(R"("{}" merge --quiet "{}/merged"{})", DSC_CLI, dir.string(), parts);
 }
 
 void merge(benchmark::State& state, const std::string& name, const std::string& seeds) {

@@ -51,7 +51,7 @@ inline double corridor_range(Point2 p, double a, double max_range) {
   return r;
 }
 
-// Murphy's sonar cone over the cells whose centres lie in it (DESIGN §3).
+// Murphy's sonar cone over the cells whose centres lie in it (docs/design.md §3).
 inline std::vector<CellEvidence> sonar_cone(const GridGeometry& g, Point2 p, double axis,
                                             double s) {
   constexpr double kR = 10.0;

@@ -205,7 +205,7 @@ std::vector<Row> rows() {
       }, 2, {"not a dsconflict result folder", "manifest.json"});
   add("out-valid-manifest-plus-thesis", [](auto& t) {
         fs::create_directories(t.path() / "D");
-        t.write("D/manifest.json", "{\"dsconflict_version\": \"0.1\"}");
+        t.write("D/manifest.json", R"({"dsconflict_version": "0.1"})");
         t.write("D/thesis.tex", "precious");
         return "run --quiet --out D " + cfg(t, config(kWorldRun), "");
       }, 2, {"not a dsconflict result folder", "thesis.tex"});

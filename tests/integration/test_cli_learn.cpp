@@ -173,7 +173,7 @@ TEST_F(CliLearn, FolderWithoutTruth) {
       std::stringstream ss(line);
       std::string cell;
       while (std::getline(ss, cell, ',')) f.push_back(cell);
-      if (line.back() == ',') f.push_back("");
+      if (line.back() == ',') f.emplace_back("");
       f[11].clear();
       f.back().clear();
       line.clear();

@@ -33,7 +33,7 @@ int run_and_signal(const fs::path& dir, const std::string& args, const char* sig
                    const char* delay) {
   const std::string cmd = "cd '" + dir.string() + "' && sh -c \"'" + std::string(DSC_CLI) +
                           "' " + args + " & p=\\$!; sleep " + delay + "; kill -" + sig +
-                          " \\$p; wait \\$p\" >/dev/null 2>&1";
+                          R"( \$p; wait \$p" >/dev/null 2>&1)";
   const int st = std::system(cmd.c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }

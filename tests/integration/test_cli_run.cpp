@@ -156,7 +156,7 @@ TEST(CliRun, InterruptLeavesNoResultFolder) {
   cfg.replace(cfg.find(seeds), seeds.size(), many + "]");
   const fs::path file = t.write("long.yaml", cfg);
   const std::string cmd = "sh -c \"'" + std::string(DSC_CLI) + "' run --quiet --jobs 1 '" +
-                          file.string() + "' & p=\\$!; sleep 0.5; kill -INT \\$p; wait \\$p\"";
+                          file.string() + R"(' & p=\$!; sleep 0.5; kill -INT \$p; wait \$p")";
   const int st = std::system(("cd '" + t.path().string() + "' && " + cmd + " >/dev/null 2>&1").c_str());
   const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   if (code == 0) GTEST_SKIP() << "the run finished within 0.5 s; nothing to interrupt";

@@ -1,4 +1,4 @@
-# The plugin SDK test (DESIGN §9, docs/writing-an-indicator.md): installs this
+# The plugin SDK test (docs/design.md §9, docs/writing-an-indicator.md): installs this
 # build to a temporary prefix, scaffolds a plugin with the installed
 # `dsconflict new-indicator`, builds it out of tree with find_package(dsconflict)
 # + dsc_add_plugin, checks `dsconflict plugins` lists it (DSC_PLUGIN_PATH, then

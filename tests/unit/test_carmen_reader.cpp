@@ -30,7 +30,7 @@ class CarmenTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
+    fs::path p = dir_ / name;
     std::ofstream(p) << text;
     return p;
   }
@@ -58,7 +58,7 @@ class CarmenTest : public ::testing::Test {
     out += text;
     put32(crc);
     put32(static_cast<std::uint32_t>(text.size()));
-    const fs::path p = dir_ / name;
+    fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << out;
     return p;
   }
@@ -191,7 +191,7 @@ TEST_F(CarmenTest, LongLogsAreStreamed) {
     text += line + " " + std::to_string(0.01 * static_cast<double>(i)) + " 0 0 0 0 0 1 h 1\n";
   }
   text += "FLASER 181 1 2 3\n";  // truncated: line n + 1
-  const fs::path p = write("long.log", text);
+  fs::path p = write("long.log", text);
   {
     dsc::CarmenReader r(p);
     EXPECT_TRUE(r.streamed());
@@ -356,7 +356,7 @@ TEST_F(CarmenTest, MutatedInputOnlyEverThrowsDataError) {
         }
       }
     }
-    const fs::path p = write(std::string("m").append(std::to_string(i)).append(".log"), t);
+    fs::path p = write(std::string("m").append(std::to_string(i)).append(".log"), t);
     try {
       dsc::CarmenReader r(p);
       ++loaded;

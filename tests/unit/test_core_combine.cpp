@@ -1,4 +1,4 @@
-// Belief masses and combination rules (DESIGN §2, paper Eq. 1).
+// Belief masses and combination rules (docs/design.md §2, paper Eq. 1).
 //
 // Values are worked out by hand in the comments. Tolerances: a combination is
 // a handful of products and sums of non-negative numbers (no cancellation) and
@@ -79,7 +79,7 @@ TEST(CellEvidence, MassHasThetaFromFloatsAndNoEmptySet) {
   EXPECT_EQ(ev2.mass().empty_set, 0.0);
 }
 
-// --- Murphy's book vectors (DESIGN §3) ------------------------------------
+// --- Murphy's book vectors (docs/design.md §3) ------------------------------------
 
 TEST(Dempster, MurphyAgreeingOccupied) {
   // {O .4, Θ .6} ⊕ {O .6, Θ .4}: k = 0;
@@ -295,7 +295,7 @@ TEST(Smets, NormalizedEqualsDempsterForOneCombination) {
   }
 }
 
-// The identity of DESIGN §2 over a long sequence into one cell: the Shafer
+// The identity of docs/design.md §2 over a long sequence into one cell: the Shafer
 // state (Dempster after every update) equals the normalized Smets state.
 //
 // Evidence: a cell that is mostly seen occupied — 90% {O u·0.98}, 10%

@@ -26,7 +26,7 @@ class ConfigTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   fs::path write(const std::string& text) {
-    const fs::path p = dir_ / "x.yaml";
+    fs::path p = dir_ / "x.yaml";
     std::ofstream(p) << text;
     return p;
   }

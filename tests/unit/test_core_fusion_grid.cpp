@@ -1,5 +1,5 @@
 // The fusion grid: Shafer and Smets state per cell, CellUpdate records
-// (DESIGN §2), counts, reset, and no allocation per reading.
+// (docs/design.md §2), counts, reset, and no allocation per reading.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -283,7 +283,7 @@ TEST(FusionGrid, NoAllocationPerReadingOnceTheBufferHasCapacity) {
   EXPECT_GT(g_allocations.load(), before);
 }
 
-// The identity of DESIGN §2 through the fusion grid: many readings of several
+// The identity of docs/design.md §2 through the fusion grid: many readings of several
 // cells each into an 8 × 8 grid. Every cell's Shafer state must equal an
 // independent chain of dempster() over that cell's evidence (bit for bit: the
 // grid must route each evidence to its cell, in order, with no other
@@ -372,8 +372,13 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
     EXPECT_EQ(s.shafer, shafer[c]) << c;
     EXPECT_EQ(no_records.cell(c).shafer, s.shafer) << c;  // both paths, same bits
     EXPECT_EQ(no_records.cell(c).smets, s.smets) << c;
+    // Bit-identity (a −0 against a +0 must fail), hence memcmp.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     EXPECT_EQ(std::memcmp(&no_records.cell(c), &s, sizeof s), 0) << c;
-    for (const FusionGrid& n : narrow) EXPECT_EQ(std::memcmp(&n.cell(c), &s, sizeof s), 0) << c;
+    for (const FusionGrid& n : narrow) {
+      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+      EXPECT_EQ(std::memcmp(&n.cell(c), &s, sizeof s), 0) << c;
+    }
     EXPECT_NEAR(s.smets.o, sm[c].o, 1e-12) << c;
     EXPECT_NEAR(s.smets.e, sm[c].e, 1e-12) << c;
     EXPECT_NEAR(s.smets.theta, sm[c].theta, 1e-12) << c;

@@ -57,7 +57,7 @@ TEST(SweepValues, TenthsAndFortiethsAreTheirDecimals) {
 }
 
 TEST(SweepValues, PaperTable1Has355ParameterPoints) {
-  // DESIGN §4: total, angular_resolution, range_resolution, update_rate,
+  // docs/design.md §4: total, angular_resolution, range_resolution, update_rate,
   // maximum_increase, average, average_sequence, frequency,
   // increase_frequency (× magnitude), gambino, area (× size) = 355 points.
   const auto n = [](double lo, double hi, double step) { return sweep_values(lo, hi, step).size(); };

@@ -1,4 +1,4 @@
-// The plugin registry (DESIGN §9): loading real plugins and the test
+// The plugin registry (docs/design.md §9): loading real plugins and the test
 // fixtures, refusals with messages naming the file, the unknown-name message,
 // search path, and lifetime of plugin objects up to process exit.
 //
@@ -302,7 +302,7 @@ TEST(PluginSearchPath, WithoutTheVariableStartsWithExtraThenTheBuildTree) {
   EXPECT_EQ(p[1], kPlugins);
 }
 
-// Lifetime (DESIGN §9): plugin objects may be destroyed at any time,
+// Lifetime (docs/design.md §9): plugin objects may be destroyed at any time,
 // including by static destructors at exit, because the registry never unloads
 // a library. Each death test runs the statement in a child process and
 // requires a clean exit (status 0) — a crash during static destruction (an

@@ -1,4 +1,4 @@
-// Conflict score aggregation (DESIGN §4): hand-computed on a 4-cell map.
+// Conflict score aggregation (docs/design.md §4): hand-computed on a 4-cell map.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

@@ -188,7 +188,7 @@ TEST(Accumulators, LastRunAndAtLeastCounts) {
 // be > 0 — the cells with an update of Con > 0 (AtLeastCounts: Con ≥ its
 // smallest level; EventCount: an event). Quiet updates do not widen it.
 TEST(Accumulators, ConflictedRangeHoldsTheCellsWithConflict) {
-  const auto batch = [](std::vector<std::pair<std::uint32_t, double>> cells_cons) {
+  const auto batch = [](const std::vector<std::pair<std::uint32_t, double>>& cells_cons) {
     std::vector<CellUpdate> us;
     for (const auto& [cell, con] : cells_cons) {
       CellUpdate u;

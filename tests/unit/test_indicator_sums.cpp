@@ -125,7 +125,7 @@ TEST_F(NormalizedTwoSensors, UpdateRateInHertz) {
 }
 
 TEST(IndicatorRangeResolution, EqualsTotalAtOneCentimetre) {
-  // DESIGN §4: with both sensors at 1 cm range resolution, range_resolution == total.
+  // docs/design.md §4: with both sensors at 1 cm range resolution, range_resolution == total.
   const IndicatorContext ctx = context(
       3, 1, {SensorTraits{15.0, 1.0, 2.0, 10.0, 0.0}, SensorTraits{0.5, 1.0, 37.5, 8.0, 0.0}});
   const std::vector<CellUpdate> u = {update(0, 0.3, 0), update(0, 0.7, 1), update(1, 2.5, 1),

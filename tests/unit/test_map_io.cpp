@@ -18,7 +18,7 @@ using dsc::CellCoord;
 using dsc::CellLabel;
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("dsc_test_map_io_" + std::to_string(::getpid()));
+  fs::path d = fs::temp_directory_path() / ("dsc_test_map_io_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -61,7 +61,7 @@ TEST(MapIo, LabelMapRoundTripThroughMapServerFiles) {
 }
 
 TEST(MapIo, AsciiPgmWithNegateThresholdsAndOrigin) {
-  const fs::path d = temp_dir();
+  fs::path d = temp_dir();
   // P2, maxval 100 (scaled to 8 bits: v·255/100), 3 × 2, top row first.
   // negate 1: p = v8/255 = v/100. Thresholds occupied 0.6, free 0.3:
   //   top row    10 -> p 0.10 free;  50 -> 0.50 unknown;  61 -> 0.61 occupied
@@ -97,7 +97,7 @@ TEST(MapIo, AsciiPgmWithNegateThresholdsAndOrigin) {
 }
 
 TEST(MapIo, RawModeReadsPercent) {
-  const fs::path d = temp_dir();
+  fs::path d = temp_dir();
   // Binary P5 1 × 3: values 0, 100, 255 (raw: 0 % free, 100 % occupied, >100 unknown).
   std::ofstream(d / "r.pgm", std::ios::binary) << "P5 1 3 255\n" << '\0' << char(100) << char(255);
   write_text(d / "r.yaml",
@@ -110,7 +110,7 @@ TEST(MapIo, RawModeReadsPercent) {
 }
 
 TEST(MapIo, PngImageMapsAreRead) {
-  const fs::path d = temp_dir();
+  fs::path d = temp_dir();
   // 2 × 1 RGB PNG: black (occupied) and white (free).
   dsc::RgbImage img(2, 1);
   img.set(1, 0, {255, 255, 255});
@@ -141,7 +141,7 @@ TEST(MapIo, ProbabilityMapsUseScaleMode) {
 }
 
 void expect_yaml_error(const std::string& yaml, int line, const std::string& what) {
-  const fs::path d = temp_dir();
+  fs::path d = temp_dir();
   write_text(d / "ok.pgm", "P2 1 1 255 0\n");
   write_text(d / "e.yaml", yaml);
   try {
@@ -167,7 +167,7 @@ TEST(MapIo, BadFilesAreErrorsWithLocation) {
       "unknown map_server key 'colour'");
   expect_yaml_error("image: ok.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 2\n" + ok_tail, 4,
                     "negate must be 0 or 1");
-  const fs::path d = temp_dir();
+  fs::path d = temp_dir();
   write_text(d / "t.pgm", "P5 4 4 255\nab");
   EXPECT_THROW((void)dsc::read_pgm(d / "t.pgm"), dsc::DataError);  // truncated raster
   write_text(d / "m.pgm", "P6 1 1 255\nabc");

@@ -18,7 +18,7 @@ fs::path temp_file(const std::string& name, const std::string& text) {
   const fs::path dir =
       fs::temp_directory_path() / ("dsc_test_own_log_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path p = dir / name;
+  fs::path p = dir / name;
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
@@ -100,7 +100,7 @@ const std::string kHeader =
 // Expects `text` to fail with a DataError whose message starts with
 // "<file>:<line>" and contains `what`.
 void expect_error(const std::string& text, int line, const std::string& what) {
-  const fs::path p = temp_file("bad.dsclog", text);
+  fs::path p = temp_file("bad.dsclog", text);
   try {
     dsc::OwnLogReader r(p);
     dsc::Scan s;

@@ -1,4 +1,4 @@
-// `dsconflict run CONFIG`: the main job (DESIGN §6, §8). Results are written to
+// `dsconflict run CONFIG`: the main job (docs/design.md §6, §8). Results are written to
 // a hidden temporary folder beside the output folder and renamed into place
 // only when everything succeeded, so no half-written result folder is left.
 #include <fmt/core.h>
@@ -179,7 +179,7 @@ void run_experiment(const RunArgs& args) {
       std::size_t taken = 0;
       for (const int n : samples_of) taken += static_cast<std::size_t>(n);
       const double elapsed = std::chrono::duration<double>(now - started).count();
-      const double frac = total_samples == 0 ? 0.0 : static_cast<double>(taken) / total_samples;
+      const double frac = total_samples == 0 ? 0.0 : static_cast<double>(taken) / static_cast<double>(total_samples);
       const std::string eta =
           frac > 0.02 ? fmt::format("ETA {:.0f} s", elapsed * (1.0 - frac) / frac) : "ETA —";
       fmt::print("\r\x1b[K[{}/{} runs] {}/{} samples  {:.1f} s  {}", done, jobs.size(), taken,

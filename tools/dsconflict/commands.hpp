@@ -41,7 +41,7 @@ std::string jobs_error(const std::string& s);
 // DSC_PLUGIN_PATH folders) as "warning: PATH: REASON" lines on stderr.
 void print_plugin_warnings();
 
-// Exit status for bad input (config, data, plugin): DESIGN §8.
+// Exit status for bad input (config, data, plugin): docs/design.md §8.
 inline constexpr int kExitBadInput = 2;
 
 // The status main() returns when a command finishes without an error: 0

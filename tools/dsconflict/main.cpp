@@ -1,4 +1,4 @@
-// dsconflict — the command-line front end (DESIGN §8).
+// dsconflict — the command-line front end (docs/design.md §8).
 #include <cstdio>
 #include <exception>
 #include <filesystem>

@@ -1,5 +1,5 @@
 // Reusable per-cell accumulators and evaluation helpers for indicator plugins
-// (DESIGN §4), so that each plugin is a few lines.
+// (docs/design.md §4), so that each plugin is a few lines.
 //
 // Accumulators are header-only and inline: a plugin's observe() loops over a
 // batch of CellUpdates inside the accumulator, with no call out of the plugin

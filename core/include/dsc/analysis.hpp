@@ -1,4 +1,4 @@
-// The paper's three tests over a sample table (paper §3.3 and §5, DESIGN §5,
+// The paper's three tests over a sample table (paper §3.3 and §5, docs/design.md §5,
 // docs/evaluation.md): per indicator and parameter point, estimation
 // (Pearson r of conflict score against Error, Meko-corrected significance),
 // classification (FLD of the scores of normal and degraded samples, false

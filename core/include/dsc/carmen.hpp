@@ -1,4 +1,4 @@
-// CARMEN log reader (DESIGN §7), as a dsc::ScanSource. Documented in
+// CARMEN log reader (docs/design.md §7), as a dsc::ScanSource. Documented in
 // docs/data.md.
 //
 // Reads old and new CARMEN logs, plain or gzip-compressed:

@@ -1,4 +1,4 @@
-// The record of one cell update (DESIGN §2): one reading's evidence combined
+// The record of one cell update (docs/design.md §2): one reading's evidence combined
 // into one cell. The fusion grid emits one per update; indicators consume them.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Combination rules over Θ = {O, E} and the conflict Con (DESIGN §2, paper Eq. 1).
+// Combination rules over Θ = {O, E} and the conflict Con (docs/design.md §2, paper Eq. 1).
 //
 // All functions are inline: they are the innermost loop of the fusion grid.
 #pragma once

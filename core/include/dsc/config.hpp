@@ -1,4 +1,4 @@
-// The experiment configuration: YAML -> typed config (DESIGN §6, docs/config.md).
+// The experiment configuration: YAML -> typed config (docs/design.md §6, docs/config.md).
 //
 // load_config() checks the structure (unknown keys, types, ranges, required
 // keys: every error names file:line:col and the key path). The config is data:
@@ -59,7 +59,7 @@ struct SamplingConfig {
   int count = 10;        // number of samples per run
 };
 
-// How samples are evaluated (DESIGN §5, docs/config.md `evaluation`, docs/evaluation.md).
+// How samples are evaluated (docs/design.md §5, docs/config.md `evaluation`, docs/evaluation.md).
 struct EvaluationConfig {
   // Conflict-score aggregations, in the order listed (at least one, no
   // duplicates); the first is the primary one.

@@ -1,4 +1,4 @@
-// Experiments (DESIGN §6): runs, the sampling schedule, sweeps and results.
+// Experiments (docs/design.md §6): runs, the sampling schedule, sweeps and results.
 //
 // A *run* (RunJob) is one scan source (a log, or a world + seed) replayed
 // with one sensor — or with several fused into one grid — into a fresh fusion

@@ -1,5 +1,5 @@
 // The fusion grid: per cell, a Shafer state (Dempster's rule) and a Smets
-// state (unnormalized conjunctive rule), updated together (DESIGN §2).
+// state (unnormalized conjunctive rule), updated together (docs/design.md §2).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// PNG images of grids, truth maps and masks, for people (DESIGN §7).
+// PNG images of grids, truth maps and masks, for people (docs/design.md §7).
 //
 // Every picture of a grid is drawn with the grid's row 0 (smallest y) at the
 // bottom of the image and column 0 at the left, so +x points right and +y up,

@@ -1,4 +1,4 @@
-// Interface of indicator plugins (DESIGN §4).
+// Interface of indicator plugins (docs/design.md §4).
 //
 // An indicator labels each cell *suspect* or *normal* from features of its
 // conflict history. Two phases:

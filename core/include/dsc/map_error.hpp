@@ -1,4 +1,4 @@
-// Map quality against a truth map (paper Eq. 2–4, DESIGN §5).
+// Map quality against a truth map (paper Eq. 2–4, docs/design.md §5).
 #pragma once
 
 #include <span>

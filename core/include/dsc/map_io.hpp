@@ -1,4 +1,4 @@
-// Label maps (truth maps) and the ROS map_server map format (DESIGN §7).
+// Label maps (truth maps) and the ROS map_server map format (docs/design.md §7).
 //
 // A LabelMap gives every cell of a GridGeometry one of three labels:
 // occupied, free or unknown. Truth maps are label maps; the evaluation counts

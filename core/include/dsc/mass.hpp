@@ -1,4 +1,4 @@
-// Belief masses over the frame Θ = {O, E} (DESIGN §2).
+// Belief masses over the frame Θ = {O, E} (docs/design.md §2).
 #pragma once
 
 #include <cstdint>

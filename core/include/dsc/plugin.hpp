@@ -1,4 +1,4 @@
-// What a plugin library exports, and the macros that export it (DESIGN §9).
+// What a plugin library exports, and the macros that export it (docs/design.md §9).
 //
 // A plugin is one .cpp with one `final` class and one macro:
 //

@@ -1,4 +1,4 @@
-// The plugin registry (DESIGN §9): finds plugin libraries on the search path,
+// The plugin registry (docs/design.md §9): finds plugin libraries on the search path,
 // checks their ABI, and creates plugin objects.
 //
 // Lifetime: the registry is a process-wide object that is never destroyed, so

@@ -5,7 +5,7 @@
 // place, one heading each; sonar ring: one pose per transducer). A *scan* is
 // one firing of a device: one range per beam, with the robot pose at that
 // time. The experiment turns each beam of a scan into one Reading for the
-// sensor model bound to that device (DESIGN §2: one laser beam or one sonar
+// sensor model bound to that device (docs/design.md §2: one laser beam or one sonar
 // ping is one reading).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The conflict score of a conflict map (DESIGN §4, paper §4.1): one number per
+// The conflict score of a conflict map (docs/design.md §4, paper §4.1): one number per
 // sample and parameter point, aggregated from the thresholded per-cell values
 // (IndicatorMap::value, which is 0 on cells that are not suspect).
 //

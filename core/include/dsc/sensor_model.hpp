@@ -1,4 +1,4 @@
-// Interface of sensor-model plugins (DESIGN §3).
+// Interface of sensor-model plugins (docs/design.md §3).
 //
 // A sensor model turns one reading (one sonar ping, one laser beam) into cell
 // evidence. It is bound once to the grid geometry (precompute footprints
@@ -19,7 +19,7 @@
 
 namespace dsc {
 
-// What the normalized indicators divide by (DESIGN §4), and the range limits.
+// What the normalized indicators divide by (docs/design.md §4), and the range limits.
 struct SensorTraits {
   double angular_resolution_deg = 0.0;  // beam width (sonar) or beam spacing (laser)
   double range_resolution_cm = 0.0;     // range quantization

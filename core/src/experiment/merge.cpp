@@ -307,7 +307,8 @@ void check_final_cells(const FinalCells& c, const SampleTable& t, const TableRun
 WrittenResults merge_shards(const fs::path& out, const std::vector<fs::path>& part_dirs) {
   if (part_dirs.empty()) throw ConfigError("merge: no shard folders given");
   std::vector<Part> parts;
-  for (const fs::path& d : part_dirs) parts.push_back(read_part(d));
+  parts.reserve(part_dirs.size());
+for (const fs::path& d : part_dirs) parts.push_back(read_part(d));
   check_same_origin(parts);
   const auto where = check_complete(parts);
   const std::string sha = parts.front().manifest.value("config_sha256", "");
@@ -319,7 +320,8 @@ WrittenResults merge_shards(const fs::path& out, const std::vector<fs::path>& pa
   }
 
   std::vector<SampleTable> tables;
-  for (const Part& p : parts) tables.push_back(read_sample_table(p.dir));
+  tables.reserve(parts.size());
+for (const Part& p : parts) tables.push_back(read_sample_table(p.dir));
   WrittenResults w{merged_table(tables, where), {}};
 
   // The manifest a whole run writes: every shared key, the runs in plan order.

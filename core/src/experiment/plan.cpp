@@ -1,4 +1,4 @@
-// Planning the runs of an experiment: entries × seeds × sensors (DESIGN §6);
+// Planning the runs of an experiment: entries × seeds × sensors (docs/design.md §6);
 // a real-data study entry: segments × pose modes × severities × sensors
 // (docs/real-data.md).
 #include <fmt/core.h>

@@ -135,7 +135,7 @@ std::vector<LogSegment> cut_segments(const PosedLog& log, double length_m, int c
   for (int i = 0; i < count; ++i) {
     const std::size_t idx =
         count == 1 ? 0
-                   : static_cast<std::size_t>(std::lround(static_cast<double>(i) * (n - 1) /
+                   : static_cast<std::size_t>(std::lround(static_cast<double>(i) * static_cast<double>(n - 1) /
                                                           static_cast<double>(count - 1)));
     kept.push_back(all[idx]);
   }

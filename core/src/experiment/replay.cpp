@@ -1,4 +1,4 @@
-// Replaying one run (DESIGN §6): set up the grid, sensor models and
+// Replaying one run (docs/design.md §6): set up the grid, sensor models and
 // indicators, feed every scan through the models into the fusion grid and
 // the indicators, and sample the state at the sampling schedule's distances.
 #include <algorithm>

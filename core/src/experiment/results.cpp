@@ -1,4 +1,4 @@
-// The result folder of an experiment (DESIGN §6, §7).
+// The result folder of an experiment (docs/design.md §6, §7).
 #include <fmt/core.h>
 #include <fmt/os.h>
 

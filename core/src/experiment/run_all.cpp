@@ -1,4 +1,4 @@
-// Running every job of an experiment in parallel (DESIGN §6).
+// Running every job of an experiment in parallel (docs/design.md §6).
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>

@@ -1,4 +1,4 @@
-// Sampling a run's state (DESIGN §5–6): Error (Eq. 2), the conflict scores
+// Sampling a run's state (docs/design.md §5–6): Error (Eq. 2), the conflict scores
 // and suspect cells of every indicator point, and Baddeley's Δ² (Eq. 6) of
 // each conflict map against the binarized error image.
 #include <algorithm>

@@ -278,8 +278,8 @@ std::string heat_map(const HeatMap& h) {
   const double lo = vals.empty() ? 0.0 : *std::min_element(vals.begin(), vals.end());
   const double hi = vals.empty() ? 1.0 : *std::max_element(vals.begin(), vals.end());
   const std::size_t nx = h.x.size(), ny = h.y.size();
-  const double cw = (h.width - left - right) / std::max<std::size_t>(1, nx);
-  const double ch = (h.height - top - bottom) / std::max<std::size_t>(1, ny);
+  const double cw = (h.width - left - right) / static_cast<double>(std::max<std::size_t>(1, nx));
+  const double ch = (h.height - top - bottom) / static_cast<double>(std::max<std::size_t>(1, ny));
   Svg svg(h.width, h.height);
   svg.text(left, 13, h.title, R"(font-weight="bold")");
   for (std::size_t r = 0; r < ny; ++r) {

@@ -152,7 +152,7 @@ std::vector<Row> rows_for(const std::vector<Folder>& fs_, ScoreAggregation score
       const auto it = std::find_if(f.table.indicators.begin(), f.table.indicators.end(),
                                    [&](const TableIndicator& i) { return i.name == name; });
       if (it == f.table.indicators.end()) {
-        r.values.push_back(std::nullopt);
+        r.values.emplace_back(std::nullopt);
         r.present.push_back(false);
         continue;
       }

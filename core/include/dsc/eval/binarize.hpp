@@ -1,4 +1,4 @@
-// Binarizing the error image (DESIGN §5, paper §4.2: "standard binarization
+// Binarizing the error image (docs/design.md §5, paper §4.2: "standard binarization
 // techniques" applied to the grayscale image of per-cell errors).
 //
 // The error image holds, per cell, max(|mO − tO|, |mE − tE|) ∈ [0, 1] where

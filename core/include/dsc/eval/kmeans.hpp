@@ -1,7 +1,7 @@
 // 1-D k-means of the Error scores and the degraded threshold it implies
 // (paper §3.3: k = 3 clusters, "the largest of which contained error values
 // ... [of] accurate occupancy grids, with the other two reflecting
-// inaccurate grids"; DESIGN §5).
+// inaccurate grids"; docs/design.md §5).
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // The statistics of the paper's estimation and classification tests
-// (DESIGN §5, paper §3.3 and §5). Pure functions of value series; sums are
+// (docs/design.md §5, paper §3.3 and §5). Pure functions of value series; sums are
 // taken in double in index order, so results are deterministic.
 #pragma once
 
