@@ -4,11 +4,13 @@
 #   tools/bootstrap.sh run [CONFIG] [-- run options]   install, build, run the main job
 #   tools/bootstrap.sh test                            install, build, run every test
 #   tools/bootstrap.sh bench [FILTER]                  install, build, run every benchmark
+#   tools/bootstrap.sh check                           install, build, check format and tidy
 #
 # Both install the Debian packages the project needs (apt-get; nothing else is
 # downloaded), configure with the CMake presets and build. `run` then runs
 # CONFIG (default: configs/examples/hallways.yaml, the simulated hallways,
 # which needs nothing outside the repository). `test` runs (docs/testing.md):
+#   0. the style checks (tools/check_style.sh: clang-format, clang-tidy);
 #   1. the whole suite in the release build (preset release);
 #   2. the whole suite again under ASan/UBSan (preset asan; not built there:
 #      the benchmarks and the plugin SDK test);
@@ -37,9 +39,15 @@ case "$cmd" in
     [ "${1:-}" = "--" ] && shift
     exec build/release/tools/dsconflict/dsconflict run "$config" "$@"
     ;;
-  test)
-    install_packages "${TEST_PACKAGES[@]}"
+  check)
+    install_packages "${CHECK_PACKAGES[@]}"
     build release
+    tools/check_style.sh build/release
+    ;;
+  test)
+    install_packages "${TEST_PACKAGES[@]}" "${CHECK_PACKAGES[@]}"
+    build release
+    tools/check_style.sh build/release
     ctest --preset release -j "$(nproc)"
     # Sharded runs on a real one-node Slurm (installs slurm-wlm and munge;
     # needs root; exit 77 = cannot run here, the reason printed).
@@ -69,7 +77,7 @@ case "$cmd" in
     done
     ;;
   *)
-    echo "usage: tools/bootstrap.sh run [CONFIG] [-- run options] | tools/bootstrap.sh test | tools/bootstrap.sh bench [FILTER]" >&2
+    echo "usage: tools/bootstrap.sh run [CONFIG] [-- run options] | test | bench [FILTER] | check" >&2
     exit 2
     ;;
 esac

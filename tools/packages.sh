@@ -7,6 +7,8 @@ PACKAGES=(cmake ninja-build g++ libyaml-cpp-dev libboost-dev libcli11-dev
           libbenchmark-dev)
 # The test command also opens the HTML report in a headless browser.
 TEST_PACKAGES=(chromium)
+# The style checks (tools/check_style.sh, part of the test command).
+CHECK_PACKAGES=(clang-format clang-tidy)
 # The benchmarks also compare with MRPT's occupancy grid (bench_mrpt).
 BENCH_PACKAGES=(libmrpt-maps-dev libmrpt-obs-dev)
 # The libFuzzer targets (tools/fuzz.sh) are built with Debian's clang 14 and

@@ -67,6 +67,29 @@ ParamSpec real_param(RealSpec spec) {
                     std::move(spec.description));
 }
 
+std::vector<ParamSpec> trait_params(TraitParamSpec spec) {
+  return {
+      real_param({.name = "angular_resolution",
+                  .value = spec.angular_resolution,
+                  .min = spec.angular_min,
+                  .max = 360.0,
+                  .unit = "deg",
+                  .description = std::move(spec.angular_note)}),
+      real_param({.name = "range_resolution",
+                  .value = spec.range_resolution,
+                  .min = 0.001,
+                  .max = 1000.0,
+                  .unit = "cm",
+                  .description = "range quantization (trait for the range_resolution indicator)"}),
+      real_param({.name = "update_rate",
+                  .value = spec.update_rate,
+                  .min = 0.001,
+                  .max = 10000.0,
+                  .unit = "Hz",
+                  .description = std::move(spec.update_rate_note)}),
+  };
+}
+
 ParamSpec integer_param(IntegerSpec spec) {
   return integer_param(std::move(spec.name), spec.value, spec.min, spec.max,
                        std::move(spec.description));

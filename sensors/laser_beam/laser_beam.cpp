@@ -133,21 +133,38 @@ class LaserBeam final : public SensorModel {
              .unit = "deg",
              .description =
                  "0: the beam is a line; > 0: also the cells whose centres lie in this cone"}),
-        choice_param(
-            {.name = "empty_until",
-             .choices = {"surface", "tolerance"},
-             .value = 0,
-             .description = "surface: the empty part ends where the beam comes within one cell of "
-                            "the surface it hit (direction from the neighbouring returns); "
-                            "tolerance: at range - tolerance (the model before 1.1)"}),
-        real_param(
-            {.name = "surface_agreement",
-             .value = 10.0,
-             .min = 0.0,
-             .max = 90.0,
-             .unit = "deg",
-             .description = "surface rule: the directions to the previous and to the next return "
-                            "must agree within this, else the tolerance rule applies"}),
+    };
+    append(s.params, surface_rule_params());
+    append(s.params, trait_params({.angular_resolution = 0.5,
+                                   .angular_min = 0.001,
+                                   .angular_note =
+                                       "beam spacing (trait for the angular_resolution indicator)",
+                                   .range_resolution = 1.0,
+                                   .update_rate = 5.0,
+                                   .update_rate_note = "mean scans per second (trait for the "
+                                                       "update_rate indicator)"}));
+    return s;
+  }
+
+  // The surface rule's parameters (version 1.1): where the empty part of a
+  // beam ends, from the directions to the neighbouring returns.
+  static std::vector<ParamSpec> surface_rule_params() {
+    return {
+        choice_param({.name = "empty_until",
+                      .choices = {"surface", "tolerance"},
+                      .value = 0,
+                      .description =
+                          "surface: the empty part ends where the beam comes within one cell of "
+                          "the surface it hit (direction from the neighbouring returns); "
+                          "tolerance: at range - tolerance (the model before 1.1)"}),
+        real_param({.name = "surface_agreement",
+                    .value = 10.0,
+                    .min = 0.0,
+                    .max = 90.0,
+                    .unit = "deg",
+                    .description =
+                        "surface rule: the directions to the previous and to the next return "
+                        "must agree within this, else the tolerance rule applies"}),
         real_param({.name = "surface_margin",
                     .value = 0.05,
                     .min = 0.0,
@@ -162,27 +179,11 @@ class LaserBeam final : public SensorModel {
                     .unit = "m",
                     .description =
                         "surface rule: no-echo beams clear up to this much less than their range"}),
-        real_param({.name = "angular_resolution",
-                    .value = 0.5,
-                    .min = 0.001,
-                    .max = 360.0,
-                    .unit = "deg",
-                    .description = "beam spacing (trait for the angular_resolution indicator)"}),
-        real_param(
-            {.name = "range_resolution",
-             .value = 1.0,
-             .min = 0.001,
-             .max = 1000.0,
-             .unit = "cm",
-             .description = "range quantization (trait for the range_resolution indicator)"}),
-        real_param({.name = "update_rate",
-                    .value = 5.0,
-                    .min = 0.001,
-                    .max = 10000.0,
-                    .unit = "Hz",
-                    .description = "mean scans per second (trait for the update_rate indicator)"}),
     };
-    return s;
+  }
+
+  static void append(std::vector<ParamSpec>& to, std::vector<ParamSpec> more) {
+    for (ParamSpec& p : more) to.push_back(std::move(p));
   }
 
   SensorTraits traits() const override {
@@ -245,30 +246,43 @@ class LaserBeam final : public SensorModel {
         return rasterize_line(before, reach, band, hit, a, out);
       }
     }
-    std::size_t n = 0;
-    if (!(cone_half_angle_ > 0.0)) {
-      // Copies of the masses and flags in locals: the closure then holds no
-      // reference that a store into `out` (floats) could alias, so they stay
-      // in registers along the walk. A cell is empty if the beam enters it
-      // before e (t_in < e: the segment [0, e] crosses it), unless occupied.
-      const float occupied = occupied_;
-      const float empty = empty_;
-      const bool list_occupied = hit && occupied > 0.0F;
-      const bool list_empty = empty > 0.0F;
-      raster::walk_segment(geometry_, p, ux, uy, t_end,
-                           [out, &n, hit, occupied_from, occupied, empty, list_occupied, list_empty,
-                            e](std::uint32_t cell, double t_in, double t_out) {
-                             if (hit && t_out >= occupied_from) {
-                               if (list_occupied) out[n++] = CellEvidence{cell, occupied, 0.0F};
-                             } else if (list_empty && t_in < e) {
-                               out[n++] = CellEvidence{cell, 0.0F, empty};
-                             }
-                           });
-      return n;
-    }
+    if (!(cone_half_angle_ > 0.0))
+      return rasterize_walk(p, ux, uy, hit, t_end, occupied_from, e, out);
+    return rasterize_cone(p, axis, ux, uy, s, hit, t_end, occupied_from, out);
+  }
 
-    // Cone mode: cone cells by centre distance, then the walk cells whose
-    // centres are not in the cone (same exact predicate, so no cell twice).
+ private:
+  // The line model by walk_segment (beams ending on the grid's edge, or a
+  // mass of 0): the cells the beam crosses up to t_end, occupied from
+  // occupied_from on when it hit, empty when entered before e.
+  std::size_t rasterize_walk(Point2 p, double ux, double uy, bool hit, double t_end,
+                             double occupied_from, double e, CellEvidence* out) const {
+    std::size_t n = 0;
+    // Copies of the masses and flags in locals: the closure then holds no
+    // reference that a store into `out` (floats) could alias, so they stay
+    // in registers along the walk. A cell is empty if the beam enters it
+    // before e (t_in < e: the segment [0, e] crosses it), unless occupied.
+    const float occupied = occupied_;
+    const float empty = empty_;
+    const bool list_occupied = hit && occupied > 0.0F;
+    const bool list_empty = empty > 0.0F;
+    raster::walk_segment(geometry_, p, ux, uy, t_end,
+                         [out, &n, hit, occupied_from, occupied, empty, list_occupied, list_empty,
+                          e](std::uint32_t cell, double t_in, double t_out) {
+                           if (hit && t_out >= occupied_from) {
+                             if (list_occupied) out[n++] = CellEvidence{cell, occupied, 0.0F};
+                           } else if (list_empty && t_in < e) {
+                             out[n++] = CellEvidence{cell, 0.0F, empty};
+                           }
+                         });
+    return n;
+  }
+
+  // Cone mode: cone cells by centre distance, then the walk cells whose
+  // centres are not in the cone (same exact predicate, so no cell twice).
+  std::size_t rasterize_cone(Point2 p, double axis, double ux, double uy, double s, bool hit,
+                             double t_end, double occupied_from, CellEvidence* out) const {
+    std::size_t n = 0;
     const double band = std::max(tolerance_, 0.5 * geometry_.resolution());
     raster::Sector sector;
     sector.apex = p;
@@ -299,7 +313,6 @@ class LaserBeam final : public SensorModel {
     return n;
   }
 
- private:
   // The end of the empty part by the surface rule (see the file comment):
   // e = max(0, s − W/|u × d|) with W = res·(|d_x| + |d_y|) + surface_margin
   // for the estimated surface direction d (unit). For any direction vector

@@ -73,28 +73,17 @@ class SonarCone final : public SensorModel {
                     .max = 10.0,
                     .unit = "m",
                     .description = "readings below this give no evidence"}),
-        real_param(
-            {.name = "range_resolution",
-             .value = 1.0,
-             .min = 0.001,
-             .max = 1000.0,
-             .unit = "cm",
-             .description = "range quantization (trait for the range_resolution indicator)"}),
-        real_param({.name = "update_rate",
-                    .value = 10.0,
-                    .min = 0.001,
-                    .max = 10000.0,
-                    .unit = "Hz",
-                    .description = "mean scans per second: firing cycles of the ring, every "
-                                   "transducer once (trait for the update_rate indicator)"}),
-        real_param({.name = "angular_resolution",
-                    .value = 0.0,
-                    .min = 0.0,
-                    .max = 360.0,
-                    .unit = "deg",
-                    .description =
-                        "trait for the angular_resolution indicator; 0 = the beam width 2 beta"}),
     };
+    for (ParamSpec& p :
+         trait_params({.angular_resolution = 0.0,
+         .angular_min = 0.0,
+         .angular_note = "trait for the angular_resolution indicator; 0 = the beam width 2 beta",
+         .range_resolution = 1.0,
+         .update_rate = 10.0,
+         .update_rate_note = "mean scans per second: firing cycles of the ring, every "
+                             "transducer once (trait for the update_rate indicator)"})) {
+      s.params.push_back(std::move(p));
+    }
     return s;
   }
 

@@ -92,6 +92,21 @@ ParamSpec real_param(RealSpec spec);
 ParamSpec integer_param(IntegerSpec spec);
 ParamSpec choice_param(ChoiceSpec spec);
 
+// The three sensor traits every sensor model declares as parameters, read by
+// the normalized indicators (docs/sensors.md): angular_resolution (degrees;
+// from angular_min up to 360), range_resolution (centimetres, 0.001–1000) and
+// update_rate (scans per second, 0.001–10000). The notes say what the value
+// means for the model; they end each parameter's description.
+struct TraitParamSpec {
+  double angular_resolution = 0.0;  // default, degrees
+  double angular_min = 0.001;
+  std::string angular_note;
+  double range_resolution = 1.0;  // default, centimetres
+  double update_rate = 1.0;       // default, Hz
+  std::string update_rate_note;
+};
+std::vector<ParamSpec> trait_params(TraitParamSpec spec);
+
 // The values min + i·step for i = 0..n with n = ⌊(max−min)/step⌋ (up to a
 // 1e-9 tolerance), so none exceeds max. Computed without accumulated
 // rounding: when min and step are decimals with at most 15 digits after the

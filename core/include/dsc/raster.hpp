@@ -1,4 +1,4 @@
-// Exact rasterization helpers shared by the sensor models (DESIGN §3).
+// Exact rasterization helpers shared by the sensor models (docs/design.md §3).
 //
 // Two primitives, both exact in the sense that they visit precisely the cells
 // of a mathematical set (up to double rounding of coordinates), each at most
@@ -112,6 +112,43 @@ struct SectorTest {
   double ax, ay, ux, uy, beta, rho2;
 };
 
+// The axis-aligned bounding box of a sector, in world coordinates (metres).
+struct SectorBox {
+  double xmin, xmax, ymin, ymax;
+};
+
+// The bounding box of sector s (s.half_angle ≥ 0, finite apex and radius):
+// the apex, both edge end points, and the extreme points of the arc in ±x,
+// ±y that lie within the sector; the disk's box when β ≥ π/2.
+[[nodiscard]] inline SectorBox sector_box(const Sector& s, const SectorTest& test) {
+  const double rho = s.radius;
+  const double beta = s.half_angle;
+  const double ax = s.apex.x;
+  const double ay = s.apex.y;
+  SectorBox b{ax, ax, ay, ay};
+  const auto extend = [&](double px, double py) {
+    b.xmin = std::min(b.xmin, px);
+    b.xmax = std::max(b.xmax, px);
+    b.ymin = std::min(b.ymin, py);
+    b.ymax = std::max(b.ymax, py);
+  };
+  if (beta >= std::numbers::pi / 2.0) {
+    extend(ax - rho, ay - rho);
+    extend(ax + rho, ay + rho);
+    return b;
+  }
+  extend(ax + rho * std::cos(s.axis - beta), ay + rho * std::sin(s.axis - beta));
+  extend(ax + rho * std::cos(s.axis + beta), ay + rho * std::sin(s.axis + beta));
+  // Arc extremes: direction (dx, dy) of unit length is inside iff its angle
+  // to the axis is ≤ β, i.e. its dot product with the axis is ≥ cos β.
+  const double cb = std::cos(beta);
+  if (test.ux >= cb) extend(ax + rho, ay);
+  if (-test.ux >= cb) extend(ax - rho, ay);
+  if (test.uy >= cb) extend(ax, ay + rho);
+  if (-test.uy >= cb) extend(ax, ay - rho);
+  return b;
+}
+
 // Calls f(index, r, alpha) for every grid cell whose centre c satisfies
 // r = |c − apex| ≤ radius and alpha = angle(c − apex, axis) ≤ half_angle, in
 // row-major order (rows bottom to top, columns left to right). alpha is in
@@ -125,35 +162,10 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
   const double res = g.resolution();
   const Point2 o = g.origin();
   const SectorTest test(s);
-  const double ux = test.ux;
-  const double uy = test.uy;
   const double ax = s.apex.x;
   const double ay = s.apex.y;
   const double rho2 = test.rho2;
-
-  // Bounding box of the sector: apex, both edge end points, and the extreme
-  // points of the arc in ±x, ±y that lie within the sector.
-  double xmin = ax, xmax = ax, ymin = ay, ymax = ay;
-  const auto extend = [&](double px, double py) {
-    xmin = std::min(xmin, px);
-    xmax = std::max(xmax, px);
-    ymin = std::min(ymin, py);
-    ymax = std::max(ymax, py);
-  };
-  if (beta >= std::numbers::pi / 2.0) {
-    extend(ax - rho, ay - rho);
-    extend(ax + rho, ay + rho);
-  } else {
-    extend(ax + rho * std::cos(s.axis - beta), ay + rho * std::sin(s.axis - beta));
-    extend(ax + rho * std::cos(s.axis + beta), ay + rho * std::sin(s.axis + beta));
-    // Arc extremes: direction (dx, dy) of unit length is inside iff its angle
-    // to the axis is ≤ β, i.e. its dot product with the axis is ≥ cos β.
-    const double cb = std::cos(beta);
-    if (ux >= cb) extend(ax + rho, ay);
-    if (-ux >= cb) extend(ax - rho, ay);
-    if (uy >= cb) extend(ax, ay + rho);
-    if (-uy >= cb) extend(ax, ay - rho);
-  }
+  const auto [xmin, xmax, ymin, ymax] = sector_box(s, test);
   // Cells whose centres can lie in [min, max], padded by one cell so that
   // rounding never loses a candidate (the exact test below filters).
   const auto lo_index = [res](double v, double origin) {
@@ -243,6 +255,13 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
   return t1 > t0;
 }
 
+// The cell column (row) of coordinate v on an axis starting at `origin` with
+// cells of `res` metres and `count` cells, clamped into [0, count − 1].
+[[nodiscard]] inline long clamped_cell(double v, double origin, double res, int count) noexcept {
+  const long c = static_cast<long>(std::floor((v - origin) / res));
+  return std::clamp(c, 0L, static_cast<long>(count) - 1);
+}
+
 // Calls f(index, t_in, t_out) for every grid cell that the segment
 // p0 + t·(ux, uy), t ∈ [0, t_end], crosses over a positive length, in order
 // of increasing t. (ux, uy) must be a unit vector, so t is a distance in
@@ -262,12 +281,8 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
   // Start cell: the one containing the (clipped) start point. If that point
   // lies exactly on a cell line and the segment moves towards smaller
   // indices, the first cell gets a zero-length interval and is skipped.
-  const double sx = p0.x + t0 * ux;
-  const double sy = p0.y + t0 * uy;
-  long cx = static_cast<long>(std::floor((sx - o.x) / res));
-  long cy = static_cast<long>(std::floor((sy - o.y) / res));
-  cx = std::clamp(cx, 0L, static_cast<long>(g.width()) - 1);
-  cy = std::clamp(cy, 0L, static_cast<long>(g.height()) - 1);
+  long cx = clamped_cell(p0.x + t0 * ux, o.x, res, g.width());
+  long cy = clamped_cell(p0.y + t0 * uy, o.y, res, g.height());
 
   const long step_x = ux > 0.0 ? 1 : (ux < 0.0 ? -1 : 0);
   const long step_y = uy > 0.0 ? 1 : (uy < 0.0 ? -1 : 0);

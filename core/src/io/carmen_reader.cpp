@@ -2,9 +2,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
-#include <map>
 #include <string_view>
 
 #include "dsc/carmen.hpp"
@@ -120,6 +120,78 @@ namespace {
 
 using Pending = CarmenReader::PendingScan;
 
+// An old-format FLASER / RLASER message into p: n ranges, then the laser
+// pose, the robot (odometry) pose and an optional timestamp.
+void parse_flaser(const Fields& f, const std::vector<Token>& tokens, std::string_view msg,
+                  bool use_odometry, Pending& p) {
+  p.family = kFlaser;
+  p.laser = msg == "FLASER" ? 1 : 2;
+  f.require(2, msg);
+  const long n = beam_count(f, 1, msg);
+  const std::size_t pose_i = 2 + static_cast<std::size_t>(n);
+  expect_fields(f, pose_i + 6, pose_i + 9, msg, n);
+  read_ranges(f, 2, n, p.scan.ranges);
+  const Pose2 laser = pose_at(f, pose_i);
+  const Pose2 robot = pose_at(f, pose_i + 3);
+  p.scan.robot = use_odometry ? robot : laser;
+  p.scan.time = optional_time(tokens, pose_i + 6);
+  p.config = BeamConfig{n, -kPi / 2.0, guess_increment(n), 0.0};
+}
+
+// A new-format ROBOTLASERn / RAWLASERn message into p: the beam
+// configuration, n ranges, m remissions, then (ROBOTLASER) the laser and
+// robot poses or (RAWLASER) nothing, the pose being the latest ODOM. Returns
+// false, counting it in `skipped`, for a laser id outside 1..kMaxLaser or a
+// RAWLASER before any ODOM.
+bool parse_new_laser(const Fields& f, const std::vector<Token>& tokens, std::string_view msg,
+                     const std::optional<Pose2>& odom, bool use_odometry, Pending& p,
+                     std::int64_t& skipped) {
+  const bool robot_msg = msg.starts_with("ROBOTLASER");
+  const std::string_view id = msg.substr(robot_msg ? 10 : 8);
+  if (id.size() != 1 || id[0] < '1' || id[0] > '0' + kMaxLaser) {
+    ++skipped;
+    return false;
+  }
+  p.family = robot_msg ? kRobotLaser : kRawLaser;
+  p.laser = id[0] - '0';
+  f.require(10, msg);
+  BeamConfig c;
+  c.start = f.finite(2, "start_angle");
+  c.increment = f.finite(4, "angular_resolution");
+  c.max_range = f.finite(5, "maximum_range");
+  if (std::fabs(c.start) > 4.0 * kPi) f.fail(2, "start_angle outside ±4π rad");
+  if (std::fabs(c.increment) > 2.0 * kPi) f.fail(4, "angular_resolution outside ±2π rad");
+  if (c.max_range < 0.0 || c.max_range > 1e4) {
+    f.fail(5, "maximum_range " + std::string(f.text(5)) + " is outside 0..10000 m");
+  }
+  const long n = beam_count(f, 8, msg);
+  c.beams = n;
+  const std::size_t rem_i = 9 + static_cast<std::size_t>(n);
+  f.require(rem_i + 1, msg);
+  const long m = f.integer(rem_i, "num_remissions");
+  if (m < 0 || m > kMaxBeams) f.fail(rem_i, "remission count out of range");
+  const std::size_t tail = rem_i + 1 + static_cast<std::size_t>(m);
+  if (robot_msg) {
+    expect_fields(f, tail + 11, tail + 14, msg, n);
+    read_ranges(f, 9, n, p.scan.ranges);
+    const Pose2 laser = pose_at(f, tail);
+    const Pose2 robot = pose_at(f, tail + 3);
+    p.scan.robot = use_odometry ? robot : laser;
+    p.scan.time = optional_time(tokens, tail + 11);
+  } else {
+    expect_fields(f, tail, tail + 3, msg, n);
+    read_ranges(f, 9, n, p.scan.ranges);
+    p.scan.time = optional_time(tokens, tail);
+    if (!odom) {
+      ++skipped;  // no pose yet
+      return false;
+    }
+    p.scan.robot = *odom;
+  }
+  p.config = c;
+  return true;
+}
+
 // One laser message of the log as a Pending scan, or nothing (a comment,
 // PARAM, ODOM or a message that carries no usable scan; `skipped` counts the
 // latter). `odom` is the latest ODOM pose (for RAWLASER).
@@ -148,62 +220,9 @@ std::optional<Pending> parse_line(const LineReader& reader, std::vector<Token>& 
   p.line = reader.line_no();
   p.scan.source_line = reader.line_no();
   if (msg == "FLASER" || msg == "RLASER") {
-    p.family = kFlaser;
-    p.laser = msg == "FLASER" ? 1 : 2;
-    f.require(2, msg);
-    const long n = beam_count(f, 1, msg);
-    const std::size_t pose_i = 2 + static_cast<std::size_t>(n);
-    expect_fields(f, pose_i + 6, pose_i + 9, msg, n);
-    read_ranges(f, 2, n, p.scan.ranges);
-    const Pose2 laser = pose_at(f, pose_i);
-    const Pose2 robot = pose_at(f, pose_i + 3);
-    p.scan.robot = use_odometry ? robot : laser;
-    p.scan.time = optional_time(tokens, pose_i + 6);
-    p.config = BeamConfig{n, -kPi / 2.0, guess_increment(n), 0.0};
+    parse_flaser(f, tokens, msg, use_odometry, p);
   } else if (msg.starts_with("ROBOTLASER") || msg.starts_with("RAWLASER")) {
-    const bool robot_msg = msg.starts_with("ROBOTLASER");
-    const std::string_view id = msg.substr(robot_msg ? 10 : 8);
-    if (id.size() != 1 || id[0] < '1' || id[0] > '0' + kMaxLaser) {
-      ++skipped;
-      return std::nullopt;
-    }
-    p.family = robot_msg ? kRobotLaser : kRawLaser;
-    p.laser = id[0] - '0';
-    f.require(10, msg);
-    BeamConfig c;
-    c.start = f.finite(2, "start_angle");
-    c.increment = f.finite(4, "angular_resolution");
-    c.max_range = f.finite(5, "maximum_range");
-    if (std::fabs(c.start) > 4.0 * kPi) f.fail(2, "start_angle outside ±4π rad");
-    if (std::fabs(c.increment) > 2.0 * kPi) f.fail(4, "angular_resolution outside ±2π rad");
-    if (c.max_range < 0.0 || c.max_range > 1e4) {
-      f.fail(5, "maximum_range " + std::string(f.text(5)) + " is outside 0..10000 m");
-    }
-    const long n = beam_count(f, 8, msg);
-    c.beams = n;
-    const std::size_t rem_i = 9 + static_cast<std::size_t>(n);
-    f.require(rem_i + 1, msg);
-    const long m = f.integer(rem_i, "num_remissions");
-    if (m < 0 || m > kMaxBeams) f.fail(rem_i, "remission count out of range");
-    const std::size_t tail = rem_i + 1 + static_cast<std::size_t>(m);
-    if (robot_msg) {
-      expect_fields(f, tail + 11, tail + 14, msg, n);
-      read_ranges(f, 9, n, p.scan.ranges);
-      const Pose2 laser = pose_at(f, tail);
-      const Pose2 robot = pose_at(f, tail + 3);
-      p.scan.robot = use_odometry ? robot : laser;
-      p.scan.time = optional_time(tokens, tail + 11);
-    } else {
-      expect_fields(f, tail, tail + 3, msg, n);
-      read_ranges(f, 9, n, p.scan.ranges);
-      p.scan.time = optional_time(tokens, tail);
-      if (!odom) {
-        ++skipped;  // no pose yet
-        return std::nullopt;
-      }
-      p.scan.robot = *odom;
-    }
-    p.config = c;
+    if (!parse_new_laser(f, tokens, msg, odom, use_odometry, p, skipped)) return std::nullopt;
   } else {
     ++skipped;  // NEFF, SYNC, TRUEPOS, SONAR, ... carry no laser scan
     return std::nullopt;
@@ -338,9 +357,8 @@ bool CarmenReader::accept(Pending& p, Scan* out) {
                           std::to_string(static_cast<long>(c[0])));
     }
     if (std::fabs(p.config.start - c[1]) > 1e-6 || std::fabs(p.config.increment - c[2]) > 1e-9) {
-      throw DataError(
-          Location{path_.string(), p.line, 0},
-          std::string(name) + ": start angle or resolution differs from earlier scans");
+      throw DataError(Location{path_.string(), p.line, 0},
+                      std::string(name) + ": start angle or resolution differs from earlier scans");
     }
   }
   p.scan.device = static_cast<std::uint16_t>(device_of_[k]);

@@ -131,10 +131,12 @@ std::uintmax_t regular_file_size(const fs::path& path, const char* what) {
   const Location where{path.string()};
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw DataError(where, std::string("cannot open ") + what + ": no such file");
+  if (ec || !fs::exists(st))
+    throw DataError(where, std::string("cannot open ") + what + ": no such file");
   if (fs::is_directory(st)) throw DataError(where, std::string("is a folder, expected a ") + what);
   if (!fs::is_regular_file(st)) {
-    throw DataError(where, std::string("is not a regular file (device, FIFO or socket); expected a ") + what);
+    throw DataError(
+        where, std::string("is not a regular file (device, FIFO or socket); expected a ") + what);
   }
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw DataError(where, std::string("cannot open ") + what + ": " + ec.message());
@@ -166,7 +168,8 @@ GrayImage read_pgm(const fs::path& path) {
   // The declared size is checked before anything is allocated: against the
   // limit, and against the bytes the file has (P5: n or 2n raster bytes;
   // P2: at least two characters per value).
-  check_map_pixels(path, static_cast<std::uint64_t>(img.width), static_cast<std::uint64_t>(img.height));
+  check_map_pixels(path, static_cast<std::uint64_t>(img.width),
+                   static_cast<std::uint64_t>(img.height));
   {
     const auto pos = static_cast<std::uintmax_t>(std::max<std::streamoff>(in.tellg(), 0));
     const std::uintmax_t left = file_size > pos ? file_size - pos : 0;
@@ -215,11 +218,22 @@ void write_pgm(const fs::path& path, const GrayImage& image) {
   require_writable(out, path);
 }
 
-MapServerMap read_map_server(const fs::path& yaml_path) {
+namespace {
+
+// The map_server YAML of `yaml_path`: every key known, the required ones
+// present and in range. Sets out.params and returns the image path as written
+// (relative to the YAML's folder unless absolute) and the geometry's
+// resolution (m) and origin (m).
+struct MapServerHeader {
+  fs::path image;
+  double resolution = 0.0;
+  Point2 origin;
+};
+MapServerHeader read_map_server_yaml(const fs::path& yaml_path, MapServerParams& p) {
   if (regular_file_size(yaml_path, "map YAML file") > yaml::kMaxYamlFileBytes) {
     throw DataError(Location{yaml_path.string()}, "map YAML file larger than " +
-                                                       std::to_string(yaml::kMaxYamlFileBytes) +
-                                                       " bytes (docs/data.md, Limits)");
+                                                      std::to_string(yaml::kMaxYamlFileBytes) +
+                                                      " bytes (docs/data.md, Limits)");
   }
   // Regular file, UTF-8, no duplicate keys (yaml::load_string's checks).
   const YAML::Node root = yaml::load_file(yaml_path);
@@ -241,26 +255,25 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
       throw DataError(at(yaml_path, root), std::string("missing map_server key '") + key + "'");
     return n;
   };
-  MapServerMap out;
+  MapServerHeader h;
   const YAML::Node image = need("image");
   if (!image.IsScalar() || image.Scalar().empty()) {
     throw DataError(at(yaml_path, image), "image must be a file name");
   }
-  const double resolution = as_number(yaml_path, need("resolution"), "resolution");
-  if (!(resolution > 0.0))
+  h.resolution = as_number(yaml_path, need("resolution"), "resolution");
+  if (!(h.resolution > 0.0))
     throw DataError(at(yaml_path, root["resolution"]), "resolution must be > 0");
   const YAML::Node origin = need("origin");
   if (!origin.IsSequence() || origin.size() != 3) {
     throw DataError(at(yaml_path, origin), "origin must be a list [x, y, yaw]");
   }
-  const double ox = as_number(yaml_path, origin[0], "origin x");
-  const double oy = as_number(yaml_path, origin[1], "origin y");
+  h.origin = Point2{as_number(yaml_path, origin[0], "origin x"),
+                    as_number(yaml_path, origin[1], "origin y")};
   const double yaw = as_number(yaml_path, origin[2], "origin yaw");
   if (yaw != 0.0) {
     throw DataError(at(yaml_path, origin[2]),
                     "origin yaw must be 0 (rotated maps are not supported)");
   }
-  MapServerParams& p = out.params;
   p.occupied_thresh = as_number(yaml_path, need("occupied_thresh"), "occupied_thresh");
   p.free_thresh = as_number(yaml_path, need("free_thresh"), "free_thresh");
   if (p.occupied_thresh < 0.0 || p.occupied_thresh > 1.0 || p.free_thresh < 0.0 ||
@@ -278,12 +291,16 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
       throw DataError(at(yaml_path, mode), "mode must be trinary, scale or raw");
     }
   }
+  h.image = image.Scalar();
+  if (h.image.is_relative()) h.image = yaml_path.parent_path() / h.image;
+  return h;
+}
 
-  fs::path img_path = image.Scalar();
-  if (img_path.is_relative()) img_path = yaml_path.parent_path() / img_path;
-  out.image_path = img_path;
+// The map image as map_server reads it: a PGM as it is, a PNG as the
+// integer mean of its colour channels, with its alpha channel in `alpha`
+// (empty when it has none).
+GrayImage read_map_image(const fs::path& img_path, std::vector<std::uint8_t>& alpha) {
   GrayImage gray;
-  std::vector<std::uint8_t> alpha;
   const std::string ext = img_path.extension().string();
   if (ext == ".png" || ext == ".PNG") {
     (void)regular_file_size(img_path, "PNG file");
@@ -299,35 +316,65 @@ MapServerMap read_map_server(const fs::path& yaml_path) {
   } else {
     gray = read_pgm(img_path);
   }
+  return gray;
+}
 
-  const GridGeometry g(gray.width, gray.height, resolution, Point2{ox, oy});
+// map_server's label of a pixel of value v (0–255) under params p:
+// raw: v ≤ 100 is an occupancy in percent; otherwise occupancy = (255 − v)/255
+// (v/255 when negated); occupied above occupied_thresh, free below free_thresh.
+CellLabel map_server_label(std::uint8_t v, bool transparent, const MapServerParams& p) {
+  if (transparent && p.mode != "raw") return CellLabel::unknown;
+  double occ = 0.0;
+  if (p.mode == "raw") {
+    if (v > 100) return CellLabel::unknown;
+    occ = v / 100.0;
+  } else {
+    occ = p.negate ? v / 255.0 : (255.0 - v) / 255.0;
+  }
+  return occ > p.occupied_thresh ? CellLabel::occupied
+         : occ < p.free_thresh   ? CellLabel::free
+                                 : CellLabel::unknown;
+}
+
+// The image row of grid row y: image row 0 is the top, grid row 0 the bottom.
+std::size_t image_offset(const GridGeometry& g, int x, int y) {
+  return static_cast<std::size_t>(g.height() - 1 - y) * static_cast<std::size_t>(g.width()) +
+         static_cast<std::size_t>(x);
+}
+
+// A width × height image of g whose pixel of cell (x, y) is value(index).
+template <class F>
+GrayImage grid_image(const GridGeometry& g, F&& value) {
+  GrayImage img;
+  img.width = g.width();
+  img.height = g.height();
+  img.pixels.resize(g.cell_count());
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      img.pixels[image_offset(g, x, y)] = value(g.index(CellCoord{x, y}));
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
+MapServerMap read_map_server(const fs::path& yaml_path) {
+  MapServerMap out;
+  const MapServerHeader h = read_map_server_yaml(yaml_path, out.params);
+  out.image_path = h.image;
+  std::vector<std::uint8_t> alpha;
+  const GrayImage gray = read_map_image(h.image, alpha);
+  const GridGeometry g(gray.width, gray.height, h.resolution, h.origin);
   out.map = LabelMap(g);
   out.pixels.resize(g.cell_count());
-  for (int row = 0; row < gray.height; ++row) {
-    const int y = gray.height - 1 - row;  // file row 0 is the top
-    for (int x = 0; x < gray.width; ++x) {
-      const std::size_t src = static_cast<std::size_t>(row) * static_cast<std::size_t>(gray.width) +
-                              static_cast<std::size_t>(x);
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const std::size_t src = image_offset(g, x, y);
       const std::uint32_t dst = g.index(CellCoord{x, y});
-      const std::uint8_t v = gray.pixels[src];
-      out.pixels[dst] = v;
-      CellLabel label = CellLabel::unknown;
-      if (!alpha.empty() && alpha[src] == 0 && p.mode != "raw") {
-        label = CellLabel::unknown;
-      } else if (p.mode == "raw") {
-        if (v <= 100) {
-          const double occ = v / 100.0;
-          label = occ > p.occupied_thresh ? CellLabel::occupied
-                  : occ < p.free_thresh   ? CellLabel::free
-                                          : CellLabel::unknown;
-        }
-      } else {
-        const double occ = p.negate ? v / 255.0 : (255.0 - v) / 255.0;
-        label = occ > p.occupied_thresh ? CellLabel::occupied
-                : occ < p.free_thresh   ? CellLabel::free
-                                        : CellLabel::unknown;
-      }
-      out.map.labels[dst] = label;
+      out.pixels[dst] = gray.pixels[src];
+      out.map.labels[dst] =
+          map_server_label(gray.pixels[src], !alpha.empty() && alpha[src] == 0, out.params);
     }
   }
   return out;
@@ -340,21 +387,10 @@ void write_map_server(const LabelMap& map, const fs::path& yaml_path) {
   }
   fs::path pgm = yaml_path;
   pgm.replace_extension(".pgm");
-  GrayImage img;
-  img.width = g.width();
-  img.height = g.height();
-  img.pixels.resize(g.cell_count());
-  for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) {
-      const CellLabel l = map.labels[g.index(CellCoord{x, y})];
-      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) *
-                     static_cast<std::size_t>(g.width()) +
-                 static_cast<std::size_t>(x)] = l == CellLabel::occupied ? 0
-                                                : l == CellLabel::free   ? 254
-                                                                         : 205;
-    }
-  }
-  write_pgm(pgm, img);
+  write_pgm(pgm, grid_image(g, [&](std::uint32_t i) -> std::uint8_t {
+              const CellLabel l = map.labels[i];
+              return l == CellLabel::occupied ? 0 : l == CellLabel::free ? 254 : 205;
+            }));
   write_yaml(yaml_path, pgm.filename(), g, "trinary");
 }
 
@@ -365,24 +401,12 @@ void write_map_server_probability(const GridGeometry& g, std::span<const float> 
   }
   fs::path pgm = yaml_path;
   pgm.replace_extension(".pgm");
-  GrayImage img;
-  img.width = g.width();
-  img.height = g.height();
-  img.pixels.resize(g.cell_count());
-  for (int y = 0; y < g.height(); ++y) {
-    for (int x = 0; x < g.width(); ++x) {
-      const float p = p_occupied[g.index(CellCoord{x, y})];
-      std::uint8_t v = 205;
-      if (!std::isnan(p)) {
-        const double c = std::clamp(static_cast<double>(p), 0.0, 1.0);
-        v = static_cast<std::uint8_t>(std::lround((1.0 - c) * 255.0));
-      }
-      img.pixels[static_cast<std::size_t>(g.height() - 1 - y) *
-                     static_cast<std::size_t>(g.width()) +
-                 static_cast<std::size_t>(x)] = v;
-    }
-  }
-  write_pgm(pgm, img);
+  write_pgm(pgm, grid_image(g, [&](std::uint32_t i) -> std::uint8_t {
+              const float p = p_occupied[i];
+              if (std::isnan(p)) return 205;
+              const double c = std::clamp(static_cast<double>(p), 0.0, 1.0);
+              return static_cast<std::uint8_t>(std::lround((1.0 - c) * 255.0));
+            }));
   write_yaml(yaml_path, pgm.filename(), g, "scale");
 }
 

@@ -70,8 +70,8 @@ class LineContext {
   double bounded(const Token& t, const char* what, double limit, const char* limit_text) const {
     const double v = number(t, what);
     if (std::fabs(v) > limit) {
-      fail(t, fmt::format("{} = {} is outside {} (docs/data.md, Limits)", what, t.text,
-                          limit_text));
+      fail(t,
+           fmt::format("{} = {} is outside {} (docs/data.md, Limits)", what, t.text, limit_text));
     }
     return v;
   }
@@ -229,6 +229,76 @@ OwnLogReader::OwnLogReader(std::unique_ptr<std::istream> in, const std::string& 
   read_header();
 }
 
+namespace {
+
+// The first line: `dsclog VERSION`, VERSION = kOwnLogVersion.
+void check_magic(const LineContext& ctx, const std::vector<Token>& toks) {
+  if (toks[0].text != "dsclog" || toks.size() != 2) {
+    ctx.fail(toks[0], "not a dsclog file: the first line must be 'dsclog " +
+                          std::to_string(kOwnLogVersion) + "'");
+  }
+  const long v = ctx.integer(toks[1], "version", 0, 1000000);
+  if (v != kOwnLogVersion) {
+    ctx.fail(toks[1], "unsupported dsclog version " + std::to_string(v) +
+                          " (this reader: " + std::to_string(kOwnLogVersion) + ")");
+  }
+}
+
+// `device NAME KIND BEAMS MIN_RANGE MAX_RANGE` (ranges in metres): appends
+// the device, without beams yet, and its declared beam count.
+void read_device_line(const LineContext& ctx, const std::vector<Token>& toks,
+                      std::vector<Device>& devices, std::vector<std::size_t>& beams_declared) {
+  ctx.count(toks, 6, "device NAME KIND BEAMS MIN_RANGE MAX_RANGE");
+  if (find_device(devices, toks[1].text) >= 0) {
+    ctx.fail(toks[1], "device '" + std::string(toks[1].text) + "' declared twice");
+  }
+  if (devices.size() >= 65535) ctx.fail(toks[0], "too many devices");
+  if (toks[1].text == "-") ctx.fail(toks[1], "'-' is not a device name");
+  Device d;
+  d.name = std::string(toks[1].text);
+  d.kind = std::string(toks[2].text);
+  const long n = ctx.integer(toks[3], "BEAMS", 1, 100000);
+  d.min_range_m = ctx.range(toks[4], "MIN_RANGE");
+  d.max_range_m = ctx.range(toks[5], "MAX_RANGE");
+  if (d.min_range_m < 0.0 || d.max_range_m <= d.min_range_m) {
+    ctx.fail(toks[4], "need 0 <= MIN_RANGE < MAX_RANGE");
+  }
+  d.beams.reserve(static_cast<std::size_t>(n));
+  devices.push_back(std::move(d));
+  beams_declared.push_back(static_cast<std::size_t>(n));
+}
+
+// `beam NAME X Y THETA` (one mounting pose, metres and radians) or
+// `fan NAME X Y THETA_FIRST THETA_STEP` (all of the device's beams at once).
+void read_beam_line(const LineContext& ctx, const std::vector<Token>& toks,
+                    std::vector<Device>& devices, const std::vector<std::size_t>& beams_declared) {
+  const bool fan = toks[0].text == "fan";
+  ctx.count(toks, fan ? 6 : 5, fan ? "fan NAME X Y THETA_FIRST THETA_STEP" : "beam NAME X Y THETA");
+  const int di = find_device(devices, toks[1].text);
+  if (di < 0) ctx.fail(toks[1], "unknown device '" + std::string(toks[1].text) + "'");
+  Device& d = devices[static_cast<std::size_t>(di)];
+  const std::size_t want = beams_declared[static_cast<std::size_t>(di)];
+  const double x = ctx.position(toks[2], "X");
+  const double y = ctx.position(toks[3], "Y");
+  const double th = ctx.heading(toks[4], "THETA");
+  if (fan) {
+    if (!d.beams.empty())
+      ctx.fail(toks[0], "fan for device '" + d.name + "' that already has beams");
+    const double step = ctx.heading(toks[5], "THETA_STEP");
+    for (std::size_t i = 0; i < want; ++i) {
+      d.beams.push_back(Pose2{x, y, th + static_cast<double>(i) * step});
+    }
+  } else {
+    if (d.beams.size() >= want) {
+      ctx.fail(toks[0], "device '" + d.name + "' declared " + std::to_string(want) +
+                            " beams; this is one more");
+    }
+    d.beams.push_back(Pose2{x, y, th});
+  }
+}
+
+}  // namespace
+
 // Everything up to the first scan line (left in line_, pending_ set).
 void OwnLogReader::read_header() {
   const std::filesystem::path& path = path_;
@@ -241,15 +311,7 @@ void OwnLogReader::read_header() {
     const LineContext ctx(path_, line_no_);
     const std::string_view kw = toks[0].text;
     if (!have_magic) {
-      if (kw != "dsclog" || toks.size() != 2) {
-        ctx.fail(toks[0], "not a dsclog file: the first line must be 'dsclog " +
-                              std::to_string(kOwnLogVersion) + "'");
-      }
-      const long v = ctx.integer(toks[1], "version", 0, 1000000);
-      if (v != kOwnLogVersion) {
-        ctx.fail(toks[1], "unsupported dsclog version " + std::to_string(v) +
-                              " (this reader: " + std::to_string(kOwnLogVersion) + ")");
-      }
+      check_magic(ctx, toks);
       have_magic = true;
     } else if (kw == "meta") {
       if (toks.size() < 2) ctx.fail(toks[0], "expected 'meta KEY VALUE...'");
@@ -261,49 +323,9 @@ void OwnLogReader::read_header() {
       }
       meta_.emplace_back(std::string(toks[1].text), value);
     } else if (kw == "device") {
-      ctx.count(toks, 6, "device NAME KIND BEAMS MIN_RANGE MAX_RANGE");
-      if (find_device(devices_, toks[1].text) >= 0) {
-        ctx.fail(toks[1], "device '" + std::string(toks[1].text) + "' declared twice");
-      }
-      if (devices_.size() >= 65535) ctx.fail(toks[0], "too many devices");
-      if (toks[1].text == "-") ctx.fail(toks[1], "'-' is not a device name");
-      Device d;
-      d.name = std::string(toks[1].text);
-      d.kind = std::string(toks[2].text);
-      const long n = ctx.integer(toks[3], "BEAMS", 1, 100000);
-      d.min_range_m = ctx.range(toks[4], "MIN_RANGE");
-      d.max_range_m = ctx.range(toks[5], "MAX_RANGE");
-      if (d.min_range_m < 0.0 || d.max_range_m <= d.min_range_m) {
-        ctx.fail(toks[4], "need 0 <= MIN_RANGE < MAX_RANGE");
-      }
-      d.beams.reserve(static_cast<std::size_t>(n));
-      devices_.push_back(std::move(d));
-      beams_declared.push_back(static_cast<std::size_t>(n));
+      read_device_line(ctx, toks, devices_, beams_declared);
     } else if (kw == "beam" || kw == "fan") {
-      const bool fan = kw == "fan";
-      ctx.count(toks, fan ? 6 : 5,
-                fan ? "fan NAME X Y THETA_FIRST THETA_STEP" : "beam NAME X Y THETA");
-      const int di = find_device(devices_, toks[1].text);
-      if (di < 0) ctx.fail(toks[1], "unknown device '" + std::string(toks[1].text) + "'");
-      Device& d = devices_[static_cast<std::size_t>(di)];
-      const std::size_t want = beams_declared[static_cast<std::size_t>(di)];
-      const double x = ctx.position(toks[2], "X");
-      const double y = ctx.position(toks[3], "Y");
-      const double th = ctx.heading(toks[4], "THETA");
-      if (fan) {
-        if (!d.beams.empty())
-          ctx.fail(toks[0], "fan for device '" + d.name + "' that already has beams");
-        const double step = ctx.heading(toks[5], "THETA_STEP");
-        for (std::size_t i = 0; i < want; ++i) {
-          d.beams.push_back(Pose2{x, y, th + static_cast<double>(i) * step});
-        }
-      } else {
-        if (d.beams.size() >= want) {
-          ctx.fail(toks[0], "device '" + d.name + "' declared " + std::to_string(want) +
-                                " beams; this is one more");
-        }
-        d.beams.push_back(Pose2{x, y, th});
-      }
+      read_beam_line(ctx, toks, devices_, beams_declared);
     } else if (kw == "scan") {
       if (devices_.empty()) ctx.fail(toks[0], "scan before any device line");
       for (std::size_t i = 0; i < devices_.size(); ++i) {
@@ -369,8 +391,8 @@ bool OwnLogReader::next(Scan& out) {
     }
     out.time = ctx.number(toks[1], "TIME");
     out.device = static_cast<std::uint16_t>(di);
-    out.robot =
-        Pose2{ctx.position(toks[3], "X"), ctx.position(toks[4], "Y"), ctx.heading(toks[5], "THETA")};
+    out.robot = Pose2{ctx.position(toks[3], "X"), ctx.position(toks[4], "Y"),
+                      ctx.heading(toks[5], "THETA")};
     const bool t0 = toks[6].text == "-";
     const bool t1 = toks[7].text == "-";
     const bool t2 = toks[8].text == "-";
