@@ -6,10 +6,10 @@
 #include <cmath>
 #include <span>
 
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/beam_neighbours.hpp"
 #include "dsc/error.hpp"
 #include "dsc/pose_variants.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "run_state.hpp"
 
 namespace dsc {
@@ -21,63 +21,92 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Everything a run needs before its first scan.
-struct RunSetup {
-  GridGeometry geometry;
-  std::vector<std::unique_ptr<SensorModel>> models;  // one per sensor of the job
-  std::vector<int> device_sensor;  // per device: index into models, or -1
-  std::vector<detail::IndicatorState> indicators;
-  std::optional<LabelMap> truth;
-  std::size_t max_cells = 0;         // largest rasterize() buffer of the models
-  std::size_t max_scan_updates = 0;  // most cell updates one scan can make
-};
+}  // namespace
 
-RunSetup set_up(const Config& config, const ResolvedPlugins& plugins, const RunInputs& inputs,
-                const RunJob& job, const std::vector<Device>& devices, Point2 start) {
-  const RunConfig& entry = config.runs[job.entry];
-  RunSetup s;
-  s.geometry = run_geometry(config, entry, start);
-
+// run_state.hpp has the contract.
+detail::RunReplay::RunReplay(const Config& config, const ResolvedPlugins& plugins,
+                             const RunJob& job, const std::vector<Device>& devices, Point2 start,
+                             const TruthFn& truth)
+    : config_(config),
+      devices_(devices),
+      geometry_(run_geometry(config, config.runs[job.entry], start)),
+      truth_(truth ? truth(geometry_) : std::nullopt),
+      grid_(geometry_),
+      attributing_(config.attribution.enabled && job.sensors.size() >= 2),
+      shadows_(attributing_ ? ShadowStates(job.sensors.size(), geometry_.cell_count())
+                            : ShadowStates()),
+      sampler_(config.evaluation, geometry_, truth_ ? &*truth_ : nullptr) {
   IndicatorContext context;
-  context.geometry = s.geometry;
-  s.device_sensor.assign(devices.size(), -1);
+  context.geometry = geometry_;
+  device_sensor_.assign(devices.size(), -1);
   for (std::size_t k = 0; k < job.sensors.size(); ++k) {
     const SensorConfig& sc = config.sensors[job.sensors[k]];
     const ResolvedPlugin& rp = plugins.sensors[job.sensors[k]];
     std::unique_ptr<SensorModel> model = rp.plugin->create_sensor(rp.fixed);
-    model->bind(s.geometry);
+    model->bind(geometry_);
     SensorTraits traits = model->traits();
     if (sc.update_rate_hz) traits.update_rate_hz = *sc.update_rate_hz;
     context.sensors.push_back(traits);
-    s.max_cells = std::max(s.max_cells, model->max_cells_per_reading());
+    max_cells_ = std::max(max_cells_, model->max_cells_per_reading());
     for (std::size_t d = 0; d < devices.size(); ++d) {
-      if (devices[d].name == sc.device) s.device_sensor[d] = static_cast<int>(k);
+      if (devices[d].name == sc.device) device_sensor_[d] = static_cast<int>(k);
     }
-    s.models.push_back(std::move(model));
+    models_.push_back(std::move(model));
   }
   // Beams × the cells one reading of its model can touch, over the devices
   // this run reads.
   for (std::size_t d = 0; d < devices.size(); ++d) {
-    if (s.device_sensor[d] < 0) continue;
-    const SensorModel& m = *s.models[static_cast<std::size_t>(s.device_sensor[d])];
-    s.max_scan_updates =
-        std::max(s.max_scan_updates, devices[d].beams.size() * m.max_cells_per_reading());
+    if (device_sensor_[d] < 0) continue;
+    const SensorModel& m = *models_[static_cast<std::size_t>(device_sensor_[d])];
+    max_scan_updates_ =
+        std::max(max_scan_updates_, devices[d].beams.size() * m.max_cells_per_reading());
   }
 
-  s.indicators.resize(plugins.indicators.size());
-  for (std::size_t i = 0; i < s.indicators.size(); ++i) {
+  indicators_.resize(plugins.indicators.size());
+  for (std::size_t i = 0; i < indicators_.size(); ++i) {
     const ResolvedPlugin& rp = plugins.indicators[i];
-    s.indicators[i].plugin = &rp;
-    s.indicators[i].indicator = rp.plugin->create_indicator(rp.fixed);
+    indicators_[i].plugin = &rp;
+    indicators_[i].indicator = rp.plugin->create_indicator(rp.fixed);
     IndicatorContext ctx = context;
     ctx.sweep = rp.sweep;
-    s.indicators[i].indicator->reset(ctx);
+    indicators_[i].indicator->reset(ctx);
   }
-  if (inputs.truth) s.truth = inputs.truth(entry, job.seed, s.geometry);
-  return s;
+  evidence_.resize(max_cells_);
+  updates_.reserve(max_scan_updates_);
 }
 
-}  // namespace
+void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, const std::string& source) {
+  if (scan.device >= devices_.size()) {
+    throw DataError(Location{source, static_cast<int>(scan.source_line)},
+                    "scan of unknown device " + std::to_string(scan.device));
+  }
+  const int sensor = device_sensor_[scan.device];
+  ++result.scans;
+  if (sensor < 0) return;
+  const Device& device = devices_[scan.device];
+  if (scan.ranges.size() != device.beams.size()) {
+    throw DataError(Location{source, static_cast<int>(scan.source_line)},
+                    "scan has " + std::to_string(scan.ranges.size()) + " ranges, device '" +
+                        device.name + "' has " + std::to_string(device.beams.size()) + " beams");
+  }
+  integrate_scan(scan, device, sensor, *models_[static_cast<std::size_t>(sensor)], reading_index_,
+                 evidence_, beam_ends_, grid_, updates_, result,
+                 attributing_ ? &shadows_ : nullptr);
+  for (IndicatorState& st : indicators_) st.indicator->observe(updates_);
+}
+
+Sample detail::RunReplay::take_sample(int index, const RunResult& result) {
+  Sample s = sampler_.take(index, grid_, indicators_);
+  s.distance_m = result.distance_m;
+  s.scans = result.scans;
+  s.readings = result.readings;
+  s.cell_updates = result.cell_updates;
+  if (attributing_) {
+    s.attribution = sample_attribution(attribute(shadows_, geometry_, config_.attribution.rule),
+                                       shadows_, truth_ ? &*truth_ : nullptr, s.error);
+  }
+  return s;
+}
 
 // run_state.hpp has the contract.
 void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
@@ -126,38 +155,19 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   if (!source->next(scan)) {
     throw DataError(Location{source->description()}, "the source has no scans");
   }
-  RunSetup setup =
-      set_up(config, plugins, inputs, job, devices, Point2{scan.robot.x, scan.robot.y});
-  result.geometry = setup.geometry;
-  result.has_truth = setup.truth.has_value();
-  FusionGrid grid(setup.geometry);
-  // Attribution: one shadow state per sensor, only when asked for and fused.
-  const bool attributing = config.attribution.enabled && job.sensors.size() >= 2;
-  ShadowStates shadows =
-      attributing ? ShadowStates(job.sensors.size(), setup.geometry.cell_count()) : ShadowStates();
-  ShadowStates* const shadow_ptr = attributing ? &shadows : nullptr;
-  detail::Sampler sampler(config.evaluation, setup.geometry,
-                          setup.truth ? &*setup.truth : nullptr);
-
-  std::vector<CellEvidence> evidence(setup.max_cells);  // every model's rasterize() buffer
-  std::vector<CellUpdate> updates;
-  updates.reserve(setup.max_scan_updates);
-  BeamEnds beam_ends;
+  detail::RunReplay replay(config, plugins, job, devices, Point2{scan.robot.x, scan.robot.y},
+                           [&](const GridGeometry& g) -> std::optional<LabelMap> {
+                             if (!inputs.truth) return std::nullopt;
+                             return inputs.truth(entry, job.seed, g);
+                           });
+  result.geometry = replay.geometry();
+  result.has_truth = replay.truth().has_value();
+  const std::string description = source->description();
 
   const SamplingConfig& sampling = config.sampling;
   const auto sample_distance = [&](int j) { return sampling.first_m + j * sampling.every_m; };
   const auto take_sample = [&](int index) {
-    Sample s = sampler.take(index, grid, setup.indicators);
-    s.distance_m = result.distance_m;
-    s.scans = result.scans;
-    s.readings = result.readings;
-    s.cell_updates = result.cell_updates;
-    if (attributing) {
-      s.attribution =
-          detail::sample_attribution(attribute(shadows, setup.geometry, config.attribution.rule),
-                                     shadows, setup.truth ? &*setup.truth : nullptr, s.error);
-    }
-    result.samples.push_back(std::move(s));
+    result.samples.push_back(replay.take_sample(index, result));
   };
   const auto report = [&](bool finished) {
     if (!options.progress) return;
@@ -180,7 +190,6 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
   };
   int next_sample = 0;
   Point2 last{travel_pose(scan).x, travel_pose(scan).y};
-  std::uint32_t reading_index = 0;
   auto last_report = Clock::now();
   do {
     if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
@@ -198,50 +207,36 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     while (next_sample < sampling.count && result.distance_m >= sample_distance(next_sample)) {
       take_sample(next_sample++);
     }
-    if (scan.device >= devices.size()) {
-      throw DataError(Location{source->description(), static_cast<int>(scan.source_line)},
-                      "scan of unknown device " + std::to_string(scan.device));
-    }
-    const int sensor = setup.device_sensor[scan.device];
-    ++result.scans;
-    if (sensor >= 0) {
-      const Device& device = devices[scan.device];
-      if (scan.ranges.size() != device.beams.size()) {
-        throw DataError(Location{source->description(), static_cast<int>(scan.source_line)},
-                        "scan has " + std::to_string(scan.ranges.size()) + " ranges, device '" +
-                            device.name + "' has " + std::to_string(device.beams.size()) +
-                            " beams");
-      }
-      detail::integrate_scan(scan, device, sensor, *setup.models[static_cast<std::size_t>(sensor)],
-                             reading_index, evidence, beam_ends, grid, updates, result, shadow_ptr);
-      for (detail::IndicatorState& st : setup.indicators) st.indicator->observe(updates);
-    }
+    replay.add_scan(scan, result, description);
     if (options.progress && Clock::now() - last_report > std::chrono::seconds(1)) {
       last_report = Clock::now();
       report(false);
     }
   } while (source->next(scan));
 
-  result.clamped_updates = grid.clamped_updates();
-  for (detail::IndicatorState& st : setup.indicators) {
+  result.clamped_updates = replay.grid().clamped_updates();
+  std::vector<detail::IndicatorState>& indicators = replay.indicators();
+  for (detail::IndicatorState& st : indicators) {
     st.evaluate(st.plugin->default_point());
     result.final_suspect.push_back(static_cast<std::uint32_t>(
         std::count(st.map.suspect.begin(), st.map.suspect.end(), std::uint8_t{1})));
   }
   if (!options.image_dir.empty() && (options.images || options.maps)) {
-    detail::write_final_images(options.image_dir / job.name, options, config.output, grid,
-                               setup.truth, setup.indicators);
-    if (options.images) result.final_maps = detail::final_maps(setup.indicators);
+    detail::write_final_images(options.image_dir / job.name, options, config.output, replay.grid(),
+                               replay.truth(), indicators);
+    if (options.images) result.final_maps = detail::final_maps(indicators);
   }
-  if (attributing) {
+  if (replay.attributing()) {
     const AttributionResult final_state =
-        attribute(shadows, setup.geometry, config.attribution.rule);
-    if (setup.truth) result.attribution = attribution_outcome(shadows, final_state, *setup.truth);
+        attribute(replay.shadows(), replay.geometry(), config.attribution.rule);
+    if (replay.truth()) {
+      result.attribution = attribution_outcome(replay.shadows(), final_state, *replay.truth());
+    }
     if (!options.image_dir.empty() && options.images) {
       std::vector<std::string> names;
       for (const std::size_t k : job.sensors) names.push_back(config.sensors[k].model.name);
-      detail::write_attribution_images(options.image_dir / job.name, setup.geometry, final_state,
-                                       names, setup.truth);
+      detail::write_attribution_images(options.image_dir / job.name, replay.geometry(), final_state,
+                                       names, replay.truth());
     }
   }
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -2,8 +2,10 @@
 // run_images.cpp). Internal to core.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "dsc/attribution.hpp"
@@ -39,8 +41,7 @@ struct IndicatorState {
 // Buffers are sized once; a sample allocates only its result vectors.
 class Sampler {
  public:
-  Sampler(const EvaluationConfig& evaluation, const GridGeometry& geometry,
-          const LabelMap* truth);
+  Sampler(const EvaluationConfig& evaluation, const GridGeometry& geometry, const LabelMap* truth);
 
   // The sample of the grid's current state; counters (travel, scans, ...) are
   // filled by the caller.
@@ -68,6 +69,66 @@ void integrate_scan(const Scan& scan, const Device& device, int sensor, const Se
                     std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
                     BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
                     RunResult& result, ShadowStates* shadows = nullptr);
+
+// The state of one run between two scans (DESIGN §6): the grid, the sensor
+// models bound to it, the indicators, the shadow states (attribution on and
+// ≥ 2 sensors), the truth map, the sampler and the per-scan buffers, all
+// sized once. What a scan does to the state and what a sample reads from it
+// are here once, for the batch replay (run_job, replay.cpp) and the online
+// monitor (dsc::Monitor, monitor.cpp). `config`, `plugins` and `devices`
+// must outlive it. Not movable: the sampler points into it.
+class RunReplay {
+ public:
+  // The truth map of the run on its grid, or nothing.
+  using TruthFn = std::function<std::optional<LabelMap>(const GridGeometry&)>;
+
+  // The run `job` of `config` whose first mapping pose is `start` (the grid:
+  // run_geometry()); `devices` are the scan source's. Creates the sensor
+  // models and indicators from `plugins` (resolved from `config`).
+  RunReplay(const Config& config, const ResolvedPlugins& plugins, const RunJob& job,
+            const std::vector<Device>& devices, Point2 start, const TruthFn& truth);
+  RunReplay(const RunReplay&) = delete;
+  RunReplay& operator=(const RunReplay&) = delete;
+
+  // Counts one scan in result.scans and, if its device feeds a sensor of the
+  // run, integrates it (integrate_scan) and lets every indicator observe its
+  // updates (one virtual call per indicator). Throws DataError at
+  // {source, scan.source_line} for a device index out of range or a scan
+  // whose range count is not the device's beam count. Allocates nothing.
+  void add_scan(const Scan& scan, RunResult& result, const std::string& source);
+
+  // The sample of the current state (Sampler::take, attribution), with the
+  // counters of `result` (distance, scans, readings, cell updates).
+  [[nodiscard]] Sample take_sample(int index, const RunResult& result);
+
+  [[nodiscard]] const GridGeometry& geometry() const noexcept { return geometry_; }
+  [[nodiscard]] const FusionGrid& grid() const noexcept { return grid_; }
+  [[nodiscard]] const std::optional<LabelMap>& truth() const noexcept { return truth_; }
+  [[nodiscard]] std::vector<IndicatorState>& indicators() noexcept { return indicators_; }
+  [[nodiscard]] bool attributing() const noexcept { return attributing_; }
+  [[nodiscard]] const ShadowStates& shadows() const noexcept { return shadows_; }
+  // Per device: the index of the sensor (in RunJob::sensors) it feeds, or -1.
+  [[nodiscard]] const std::vector<int>& device_sensor() const noexcept { return device_sensor_; }
+
+ private:
+  const Config& config_;
+  const std::vector<Device>& devices_;
+  GridGeometry geometry_;
+  std::vector<std::unique_ptr<SensorModel>> models_;  // one per sensor of the job
+  std::vector<int> device_sensor_;
+  std::vector<IndicatorState> indicators_;
+  std::optional<LabelMap> truth_;
+  std::size_t max_cells_ = 0;         // largest rasterize() buffer of the models
+  std::size_t max_scan_updates_ = 0;  // most cell updates one scan can make
+  FusionGrid grid_;
+  bool attributing_ = false;
+  ShadowStates shadows_;
+  Sampler sampler_;
+  std::vector<CellEvidence> evidence_;  // every model's rasterize() buffer
+  std::vector<CellUpdate> updates_;     // one scan's updates
+  BeamEnds beam_ends_;
+  std::uint32_t reading_index_ = 0;
+};
 
 // The attribution of a sample (Sample::attribution): the rule on the shadow
 // states, the advice, and the Error of the advised map (`fused_error`, the
