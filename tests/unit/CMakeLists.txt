@@ -25,12 +25,13 @@ foreach(src ${DSC_UNIT_TESTS})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# Simulator tests (tools/sim) also link the simulator library; every test
+# Simulator tests (tools/sim), and the monitor's (it compares with a batch
+# run of a simulated hallway), also link the simulator library; every test
 # may load the built plugins (and the registry fixtures), so it depends on them.
 get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)
 foreach(src ${DSC_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  if(name MATCHES "^test_sim_")
+  if(name MATCHES "^test_sim_" OR name STREQUAL "test_core_monitor")
     target_link_libraries(${name} PRIVATE dsconflict_sim)
   endif()
   if(name MATCHES "^test_report_")
