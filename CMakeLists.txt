@@ -52,6 +52,7 @@ add_subdirectory(core)
 add_subdirectory(sensors)
 add_subdirectory(plugins)
 add_subdirectory(tools)
+add_subdirectory(examples)  # programs using the library API (docs/monitor.md)
 
 if(DSC_BUILD_TESTS)
   enable_testing()
