@@ -4,7 +4,9 @@
 # + dsc_add_plugin, checks `dsconflict plugins` lists it (DSC_PLUGIN_PATH, then
 # after installing it into the prefix), runs it from a small program built
 # against the installed package (check/) and in a short `dsconflict run` of a
-# simulated hallway (config plugin_paths). Needs the whole project built.
+# simulated hallway (config plugin_paths); builds the installed examples
+# (examples/, dsc::Monitor) against the package and runs monitor_carmen.
+# Needs the whole project built.
 if(DSC_SANITIZE)
   return()  # the out-of-tree build would have to repeat the sanitizer flags
 endif()

@@ -83,6 +83,28 @@ step "run it from a program built against the installed package"
 "$cmake" --build "$work/check"
 "$work/check/check_plugin" "$so" "$plugin"
 
+step "the installed examples build against the installed package; monitor_carmen runs"
+examples=$prefix/share/dsconflict/examples
+[ -f "$prefix/include/dsc/monitor.hpp" ] || fail "dsc/monitor.hpp not installed"
+[ -f "$examples/monitor_carmen.cpp" ] || fail "examples not installed to $examples"
+"$cmake" -S "$examples" -B "$work/examples" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix"
+"$cmake" --build "$work/examples"
+# A CARMEN log of 4 FLASER scans: 361 beams at 2 m, the robot 0.1 m further
+# along x each scan.
+awk 'BEGIN { for (i = 0; i < 4; ++i) { line = "FLASER 361"; for (b = 0; b < 361; ++b) line = line " 2.00";
+       x = 0.1 * i; print line " " x " 0 0 " x " 0 0 " i " sdk " i } }' > "$work/four.log"
+DSC_PLUGIN_PATH="$prefix/lib/dsconflict/plugins" "$work/examples/monitor_carmen" "$work/four.log" \
+  --grid 20 > "$work/monitor.txt" 2>&1 || { cat "$work/monitor.txt"; fail "monitor_carmen"; }
+# A header and one line per scan: scan 3 at 0.30 m of travel, one sensor
+# (no attribution), advice "laser".
+[ "$(grep -c -v '^#' "$work/monitor.txt")" = 4 ] || { cat "$work/monitor.txt"; fail "not 4 scan lines"; }
+tail -n 1 "$work/monitor.txt" | grep -q '^3 3.000 0.30 .* - laser$' ||
+  { cat "$work/monitor.txt"; fail "unexpected last line"; }
+if DSC_PLUGIN_PATH="$prefix/lib/dsconflict/plugins" "$work/examples/monitor_carmen" "$work/none.log" \
+  2> "$work/monitor.err"; then fail "monitor_carmen accepted a missing log"; fi
+grep -q "^monitor_carmen: error: " "$work/monitor.err" || { cat "$work/monitor.err"; fail "no error line"; }
+
 step "dsconflict run with the plugin from the config's plugin_paths"
 cat > "$work/sdk_run.yaml" <<YAML
 version: 1
