@@ -12,6 +12,8 @@ endfunction()
 
 dsc_add_benchmark(bench_fusion)
 dsc_add_benchmark(bench_attribution)
+dsc_add_benchmark(bench_monitor)
+target_compile_definitions(bench_monitor PRIVATE DSC_PLUGIN_BUILD_DIR="${DSC_PLUGIN_BUILD_DIR}")
 dsc_add_benchmark(bench_sensors)
 dsc_add_benchmark(bench_sim)
 target_link_libraries(bench_sim PRIVATE dsconflict_sim)
@@ -46,3 +48,4 @@ target_compile_definitions(bench_merge PRIVATE DSC_SOURCE_DIR="${PROJECT_SOURCE_
                            DSC_CLI="$<TARGET_FILE:dsconflict>")
 get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)
 add_dependencies(bench_merge dsconflict ${DSC_ALL_PLUGIN_TARGETS})
+add_dependencies(bench_monitor ${DSC_ALL_PLUGIN_TARGETS})  # loads the plugins
