@@ -10,9 +10,12 @@
 // add_scan's bad input: each a dsc::Error naming what is wrong.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,25 @@
 #include "dsc/sim/world.hpp"
 
 namespace fs = std::filesystem;
+
+// Counts the allocations made while g_counting is set (the per-scan path
+// must make none: CONTRIBUTING.md, hot paths).
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+void* counted_alloc(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+}  // namespace
+void* operator new(std::size_t n) { return counted_alloc(n); }
+void* operator new[](std::size_t n) { return counted_alloc(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -227,6 +249,43 @@ TEST(Monitor, FusedHallwayWithAttributionEqualsTheBatchRunAtEverySample) {
   ASSERT_TRUE(a.has_value());
   EXPECT_EQ(a->verdict, 0);
   EXPECT_EQ(a->cell_blame.size(), batch.result.geometry.cell_count());
+}
+
+TEST(Monitor, AddScanAllocatesNothingOnceWarm) {
+  // The narrow hallway, sonar + laser fused, attribution on: after the
+  // first 30 of its 165 scans (buffers sized), the other 135 add_scan
+  // calls allocate nothing. The counter itself works: one sample() allocates.
+  const dsc::Config config =
+      dsc::parse_config(kHallwayYaml, fs::path(DSC_SOURCE_DIR) / "monitor_test.yaml");
+  std::unique_ptr<dsc::ScanSource> source = inputs().open_source(config.runs[0], 1);
+  dsc::Monitor monitor = dsc::MonitorBuilder()
+                             .devices(source->devices())
+                             .plugin_path(DSC_TEST_PLUGIN_DIR)
+                             .sensor("sonar", "sonar_cone")
+                             .sensor("laser", "laser_beam", {{"max_range", 8.0}})
+                             .indicator("gambino", {{"threshold", 2.0}})
+                             .indicator("total", {{"threshold", 1.0}})
+                             .attribution()
+                             .build();
+  dsc::Scan scan;
+  for (int i = 0; i < 30 && source->next(scan); ++i) monitor.add_scan(scan);
+  long during = 0;
+  int added = 0;
+  for (; source->next(scan); ++added) {
+    g_allocations = 0;
+    g_counting = true;
+    monitor.add_scan(scan);
+    g_counting = false;
+    during += g_allocations.load();
+  }
+  EXPECT_EQ(added, 135);
+  EXPECT_EQ(during, 0);
+  g_allocations = 0;
+  g_counting = true;
+  const dsc::Sample s = monitor.sample();
+  g_counting = false;
+  EXPECT_GT(g_allocations.load(), 0);
+  EXPECT_EQ(s.scans, 165U);
 }
 
 TEST(Monitor, CarmenLaserOnlyRunEqualsTheBatchRunAtEverySample) {
