@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     for (const dsc::Device& d : reader.devices()) {
       builder.sensor(d.name, "laser_beam",
                      {{"max_range", 32.0},
-                      {"no_echo", std::string("ignore")},
+                      {"no_echo", "ignore"},
                       {"max_used_range", 15.0},
                       {"angular_resolution", beam_spacing_deg(d)}});
     }

@@ -86,7 +86,7 @@ dsc::Monitor make_monitor(bool attribution) {
                {"tolerance", 0.5},
                {"max_occupied", 0.98},
                {"max_range", 6.5},
-               {"no_echo", std::string("free")},
+               {"no_echo", "free"},
                {"update_rate", 3.125}})
       .sensor("laser", "laser_beam",
               {{"max_range", 8.0}, {"max_used_range", 8.0}, {"angular_resolution", 0.5}})

@@ -197,11 +197,11 @@ TEST(Monitor, FusedHallwayWithAttributionEqualsTheBatchRunAtEverySample) {
           .devices(source->devices())
           .plugin_path(DSC_TEST_PLUGIN_DIR)
           .sensor("sonar", "sonar_cone",
-                  {{"beta", 15.0},
+                  {{"beta", 15},  // an int: taken as 15.0
                    {"tolerance", 0.5},
                    {"max_occupied", 0.98},
                    {"max_range", 6.5},
-                   {"no_echo", std::string("free")},
+                   {"no_echo", "free"},
                    {"update_rate", 3.125}})
           .sensor("laser", "laser_beam",
                   {{"max_range", 8.0},
@@ -209,7 +209,7 @@ TEST(Monitor, FusedHallwayWithAttributionEqualsTheBatchRunAtEverySample) {
                    {"angular_resolution", 0.5},
                    {"update_rate", 5.0}})
           .indicator("gambino")
-          .indicator("total", {{"threshold", std::vector<double>{0.5, 1.0, 2.5}}})
+          .indicator("total", {{"threshold", {0.5, 1.0, 2.5}}})
           .grid(28.0, 0.1016)
           .evaluation(evaluation)
           .attribution(rule)
@@ -316,12 +316,12 @@ TEST(Monitor, CarmenLaserOnlyRunEqualsTheBatchRunAtEverySample) {
                              .plugin_path(DSC_TEST_PLUGIN_DIR)
                              .sensor("laser", "laser_beam",
                                      {{"max_range", 32.0},
-                                      {"no_echo", std::string("ignore")},
+                                      {"no_echo", "ignore"},
                                       {"max_used_range", 15.0},
                                       {"occupied_mass", 0.8},
                                       {"empty_mass", 0.6},
                                       {"angular_resolution", 0.5}})
-                             .indicator("gambino", {{"threshold", std::vector<double>{1, 2, 4}}})
+                             .indicator("gambino", {{"threshold", {1, 2, 4}}})
                              .indicator("total")
                              .grid(40.0, 0.1016)
                              .evaluation(evaluation)
@@ -373,7 +373,7 @@ TEST(Monitor, BadBuilderInputIsAConfigOrPluginError) {
   EXPECT_TRUE(has(m, "indicators[1].params.threshold")) << m;
   EXPECT_TRUE(has(m, "out of the range")) << m;
   m = error_of<dsc::ConfigError>([] {
-    (void)one_beam().indicator("gambino", {{"rise", std::string("steep")}}, "g").build();
+    (void)one_beam().indicator("gambino", {{"rise", "steep"}}, "g").build();
   });
   EXPECT_TRUE(has(m, "steep")) << m;
   m = error_of<dsc::ConfigError>([] {
@@ -393,8 +393,7 @@ TEST(Monitor, BadBuilderInputIsAConfigOrPluginError) {
   });
   EXPECT_TRUE(has(m, "at least one sensor")) << m;
   // A choice by its name is accepted.
-  EXPECT_NO_THROW(
-      (void)one_beam().indicator("gambino", {{"rise", std::string("relative")}}, "g").build());
+  EXPECT_NO_THROW((void)one_beam().indicator("gambino", {{"rise", "relative"}}, "g").build());
 }
 
 TEST(Monitor, BadScansAreDataErrorsAndLeaveTheStateUnchanged) {

@@ -36,11 +36,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -57,8 +59,25 @@ namespace dsc {
 // A plugin parameter as given to the builder, checked against the plugin's
 // schema exactly as a config's value would be (docs/config.md): a number
 // (real or integer parameters; an integer must be whole), a bool, the name
-// of a choice, or — for a swept parameter — the list of values to sweep.
-using MonitorValue = std::variant<double, bool, std::string, std::vector<double>>;
+// of a choice, or — for a swept parameter — the list of values to sweep:
+//   {"threshold", 2}, {"rise", "relative"}, {"threshold", {0.5, 1.0, 2.0}}
+class MonitorValue {
+ public:
+  using Value = std::variant<double, bool, std::string, std::vector<double>>;
+  // Implicit on purpose, so that parameter lists read as above.
+  template <typename T>
+  requires(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) MonitorValue(T number)
+      : value_(static_cast<double>(number)) {}
+  MonitorValue(bool flag) : value_(flag) {}
+  MonitorValue(const char* choice) : value_(std::string(choice)) {}
+  MonitorValue(std::string choice) : value_(std::move(choice)) {}
+  MonitorValue(std::vector<double> sweep) : value_(std::move(sweep)) {}
+  MonitorValue(std::initializer_list<double> sweep) : value_(std::vector<double>(sweep)) {}
+  [[nodiscard]] const Value& value() const noexcept { return value_; }
+
+ private:
+  Value value_;
+};
 using MonitorParams = std::vector<std::pair<std::string, MonitorValue>>;
 
 class Monitor;

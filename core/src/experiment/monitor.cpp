@@ -31,7 +31,8 @@ struct IndicatorSpec {
 // A builder value as the YAML node a config would hold, so that the config's
 // own checks (resolve_plugin_use) apply unchanged. yaml-cpp writes doubles
 // with max_digits10 digits: the value read back is the value given.
-YAML::Node to_node(const MonitorValue& v) {
+YAML::Node to_node(const MonitorValue& value) {
+  const MonitorValue::Value& v = value.value();
   if (const auto* d = std::get_if<double>(&v)) return YAML::Node(*d);
   if (const auto* b = std::get_if<bool>(&v)) return YAML::Node(*b);
   if (const auto* s = std::get_if<std::string>(&v)) return YAML::Node(*s);
