@@ -26,6 +26,9 @@
 // answers (sample(), suspect_cells(), attribution()) evaluate the indicators
 // and the rule on the whole grid: call them at the rate you need them.
 //
+// A moved-from Monitor or MonitorBuilder may only be destroyed or assigned
+// to.
+//
 // Thread-safety: a Monitor is used by one thread at a time; distinct
 // monitors are independent and may run on distinct threads. build() scans
 // the process-wide plugin registry, which is not thread-safe: build

@@ -16,8 +16,11 @@ namespace dsc {
 
 namespace {
 
-// Stands for the config file in the builder's error messages.
+// Stand for the config file in the builder's error messages and for the
+// log file in add_scan's.
 constexpr const char* kBuilderFile = "MonitorBuilder";
+constexpr const char* kScanSource = "Monitor::add_scan";
+constexpr const char* kMonitor = "Monitor";  // in the answers' errors
 
 struct SensorSpec {
   std::string name, plugin, device;
@@ -262,19 +265,19 @@ void Monitor::add_scan(const Scan& scan) {
   // Checked before anything changes, so that a refused scan leaves the
   // state as it was (RunReplay::add_scan checks the same after counting).
   if (scan.device >= st.devices.size()) {
-    throw DataError(Location{kBuilderFile, 0, 0},
+    throw DataError(Location{kScanSource, 0, 0},
                     "scan of unknown device " + std::to_string(scan.device) + " (the monitor has " +
                         std::to_string(st.devices.size()) + " devices)");
   }
   const Device& device = st.devices[scan.device];
   if (scan.ranges.size() != device.beams.size()) {
-    throw DataError(Location{kBuilderFile, 0, 0},
+    throw DataError(Location{kScanSource, 0, 0},
                     "scan has " + std::to_string(scan.ranges.size()) + " ranges, device '" +
                         device.name + "' has " + std::to_string(device.beams.size()) + " beams");
   }
   if (!std::isfinite(scan.robot.x) || !std::isfinite(scan.robot.y) ||
       !std::isfinite(scan.robot.theta)) {
-    throw DataError(Location{kBuilderFile, 0, 0}, "scan pose is not finite");
+    throw DataError(Location{kScanSource, 0, 0}, "scan pose is not finite");
   }
   if (!st.replay) st.make_replay(Point2{scan.robot.x, scan.robot.y});
   // Travel as the batch replay takes it (replay.cpp): the path length of the
@@ -284,14 +287,14 @@ void Monitor::add_scan(const Scan& scan) {
   const double dy = scan.robot.y - st.last->y;
   st.result.distance_m += std::sqrt(dx * dx + dy * dy);
   st.last = Point2{scan.robot.x, scan.robot.y};
-  st.replay->add_scan(scan, st.result, kBuilderFile);
+  st.replay->add_scan(scan, st.result, kScanSource);
 }
 
 void Monitor::add_scan(std::size_t device, const Pose2& robot, std::span<const float> ranges,
                        double time_s) {
   Scan& scan = state_->scan;
   if (device > 0xffff) {
-    throw DataError(Location{kBuilderFile, 0, 0},
+    throw DataError(Location{kScanSource, 0, 0},
                     "scan of unknown device " + std::to_string(device));
   }
   scan.device = static_cast<std::uint16_t>(device);
@@ -313,8 +316,8 @@ std::size_t Monitor::device_index(std::string_view device) const {
   }
   std::vector<std::string> names;
   for (const Device& x : d) names.push_back(x.name);
-  throw DataError(Location{kBuilderFile, 0, 0}, "scan of unknown device '" + std::string(device) +
-                                                    "' (devices: " + joined(names) + ")");
+  throw DataError(Location{kScanSource, 0, 0}, "scan of unknown device '" + std::string(device) +
+                                                   "' (devices: " + joined(names) + ")");
 }
 
 const std::vector<Device>& Monitor::devices() const noexcept { return state_->devices; }
@@ -328,7 +331,7 @@ const std::vector<std::string>& Monitor::indicator_names() const noexcept {
 namespace {
 const ResolvedPlugin& indicator_of(const ResolvedPlugins& plugins, std::size_t i) {
   if (i >= plugins.indicators.size()) {
-    throw ConfigError(Location{kBuilderFile, 0, 0},
+    throw ConfigError(Location{kMonitor, 0, 0},
                       "no indicator " + std::to_string(i) + " (the monitor has " +
                           std::to_string(plugins.indicators.size()) + ")");
   }
@@ -345,7 +348,7 @@ std::size_t Monitor::default_point(std::size_t indicator) const {
 std::string Monitor::point_label(std::size_t indicator, std::size_t point) const {
   const ResolvedPlugin& p = indicator_of(state_->plugins, indicator);
   if (point >= p.point_count()) {
-    throw ConfigError(Location{kBuilderFile, 0, 0},
+    throw ConfigError(Location{kMonitor, 0, 0},
                       "indicator '" + p.name + "' has no point " + std::to_string(point));
   }
   std::vector<double> values;
@@ -389,7 +392,7 @@ std::vector<std::uint32_t> Monitor::suspect_cells(std::size_t indicator, std::si
   State& st = *state_;
   const ResolvedPlugin& p = indicator_of(st.plugins, indicator);
   if (point >= p.point_count()) {
-    throw ConfigError(Location{kBuilderFile, 0, 0},
+    throw ConfigError(Location{kMonitor, 0, 0},
                       "indicator '" + p.name + "' has no point " + std::to_string(point));
   }
   std::vector<std::uint32_t> cells;

@@ -75,9 +75,9 @@ detail::RunReplay::RunReplay(const Config& config, const ResolvedPlugins& plugin
   updates_.reserve(max_scan_updates_);
 }
 
-void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, const std::string& source) {
+void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, std::string_view source) {
   if (scan.device >= devices_.size()) {
-    throw DataError(Location{source, static_cast<int>(scan.source_line)},
+    throw DataError(Location{std::string(source), static_cast<int>(scan.source_line)},
                     "scan of unknown device " + std::to_string(scan.device));
   }
   const int sensor = device_sensor_[scan.device];
@@ -85,7 +85,7 @@ void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, const std:
   if (sensor < 0) return;
   const Device& device = devices_[scan.device];
   if (scan.ranges.size() != device.beams.size()) {
-    throw DataError(Location{source, static_cast<int>(scan.source_line)},
+    throw DataError(Location{std::string(source), static_cast<int>(scan.source_line)},
                     "scan has " + std::to_string(scan.ranges.size()) + " ranges, device '" +
                         device.name + "' has " + std::to_string(device.beams.size()) + " beams");
   }

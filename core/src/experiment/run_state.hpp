@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dsc/attribution.hpp"
@@ -95,7 +96,7 @@ class RunReplay {
   // updates (one virtual call per indicator). Throws DataError at
   // {source, scan.source_line} for a device index out of range or a scan
   // whose range count is not the device's beam count. Allocates nothing.
-  void add_scan(const Scan& scan, RunResult& result, const std::string& source);
+  void add_scan(const Scan& scan, RunResult& result, std::string_view source);
 
   // The sample of the current state (Sampler::take, attribution), with the
   // counters of `result` (distance, scans, readings, cell updates).
