@@ -21,8 +21,10 @@
 // a sample taken before the scan the batch run would sample before is equal
 // to the batch run's, field by field (tests/unit/test_core_monitor.cpp).
 //
-// Cost: add_scan allocates nothing and makes one virtual call per reading
-// (the sensor model) and one per indicator per scan, none per cell. The
+// Cost: add_scan allocates nothing once warm (the first scans size the
+// buffers; the first scan of a grid centred on it makes the grid) and makes
+// one virtual call per reading (the sensor model) and one per indicator per
+// scan, none per cell. The
 // answers (sample(), suspect_cells(), attribution()) evaluate the indicators
 // and the rule on the whole grid: call them at the rate you need them.
 //
