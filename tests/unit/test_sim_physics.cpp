@@ -193,3 +193,35 @@ TEST(SimTruth, TinyWorldCellByCell) {
 }
 
 }  // namespace
+
+namespace {
+
+// The truth map's wall cells are raster::walk_segment's (issue 15): the
+// cells a wall crosses over a positive length. Two cases where the
+// simulator's former walk differed (its tie rule stepped y first, and it
+// marked the cell a wall merely ends on).
+TEST(SimTruth, WallCellsAreTheCellsCrossedOverAPositiveLength) {
+  World w = base_world();
+  // Wall C (0.5, 0.5)–(2.5, 2.5), slope 1: passes exactly through the cell
+  // corners (1, 1) and (2, 2), so the walk steps diagonally: cells (0, 0),
+  // (1, 1), (2, 2) only. (The former walk also marked (0, 1) and (1, 2),
+  // which the wall touches only at a corner.)
+  add_wall(w, {0.5, 0.5}, {2.5, 2.5}, "smooth");
+  // Wall D (2.5, 3.5)–(4.0, 3.5): ends exactly on the line x = 4, so it
+  // crosses cells (2, 3) and (3, 3) and not (4, 3), which cell_of((4, 3.5))
+  // names. (The former walk marked (4, 3) too.)
+  add_wall(w, {2.5, 3.5}, {4.0, 3.5}, "smooth");
+  const dsc::GridGeometry g(5, 4, 1.0, Point2{0, 0});
+  const dsc::LabelMap m = truth_map(w, g);
+  // Rows from the top (y = 3) down; no free region, so '.' or 'O'.
+  const char* expect[4] = {"..OO.", "..O..", ".O...", "O...."};
+  for (int row = 0; row < 4; ++row) {
+    for (int x = 0; x < 5; ++x) {
+      const int y = 3 - row;
+      const bool occupied = m.at(dsc::CellCoord{x, y}) == dsc::CellLabel::occupied;
+      EXPECT_EQ(occupied ? 'O' : '.', expect[row][x]) << "cell (" << x << ", " << y << ")";
+    }
+  }
+}
+
+}  // namespace

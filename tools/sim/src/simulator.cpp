@@ -10,6 +10,7 @@
 
 #include "dsc/error.hpp"
 #include "dsc/own_log.hpp"
+#include "dsc/raster.hpp"
 
 namespace dsc::sim {
 
@@ -263,47 +264,6 @@ GridGeometry default_geometry(const World& world, double size_m, double resoluti
 
 namespace {
 
-// Exact cell walk (Amanatides & Woo 1987) of segment a–b; calls mark(cell)
-// for every cell of the unbounded grid the segment passes through, with the
-// half-open cell convention of GridGeometry::cell_of.
-template <class F>
-void walk_segment(const GridGeometry& g, Point2 a, Point2 b, F&& mark) {
-  const double res = g.resolution();
-  const Point2 o = g.origin();
-  CellCoord c = g.cell_of(a);
-  const CellCoord end = g.cell_of(b);
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const int sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
-  const int sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-  // Parameter t ∈ [0, 1] along the segment at which the next x / y cell
-  // boundary is crossed.
-  auto next_boundary = [&](int cell, int step, double origin, double start,
-                           double delta) -> double {
-    if (step == 0) return std::numeric_limits<double>::infinity();
-    const double edge = origin + (cell + (step > 0 ? 1 : 0)) * res;
-    return (edge - start) / delta;
-  };
-  double tx = next_boundary(c.x, sx, o.x, a.x, dx);
-  double ty = next_boundary(c.y, sy, o.y, a.y, dy);
-  const double dtx = sx != 0 ? res / std::abs(dx) : std::numeric_limits<double>::infinity();
-  const double dty = sy != 0 ? res / std::abs(dy) : std::numeric_limits<double>::infinity();
-  const int max_steps = std::abs(end.x - c.x) + std::abs(end.y - c.y) + 2;
-  mark(c);
-  for (int i = 0; i < max_steps && !(c == end); ++i) {
-    if (tx < ty) {
-      if (tx > 1.0) break;
-      c.x += sx;
-      tx += dtx;
-    } else {
-      if (ty > 1.0) break;
-      c.y += sy;
-      ty += dty;
-    }
-    mark(c);
-  }
-}
-
 // Crossing-number test (even-odd rule).
 bool inside(const std::vector<Point2>& poly, Point2 p) {
   bool in = false;
@@ -330,10 +290,14 @@ LabelMap truth_map(const World& world, const GridGeometry& g) {
       }
     }
   }
+  // Wall cells: raster::walk_segment, the exact cell walk the laser model
+  // uses (half-open cells; a cell touched only at a corner or at a segment's
+  // end point is not crossed over a positive length and stays unmarked).
   for (const Wall& w : world.walls) {
-    walk_segment(g, w.a, w.b, [&](CellCoord c) {
-      if (g.contains(c)) m.labels[g.index(c)] = CellLabel::occupied;
-    });
+    const double len = std::hypot(w.b.x - w.a.x, w.b.y - w.a.y);
+    raster::walk_segment(
+        g, w.a, (w.b.x - w.a.x) / len, (w.b.y - w.a.y) / len, len,
+        [&](std::uint32_t cell, double, double) { m.labels[cell] = CellLabel::occupied; });
   }
   return m;
 }
