@@ -39,16 +39,44 @@ std::optional<RayHit> RayCaster::cast(Point2 o, Point2 d, double max_distance,
     best = t;
     best_wall = i;
   }
+  // Discs: |o + t·d − c|² = R² ⇔ t² + 2 b t + q = 0, b = (o − c)·d,
+  // q = |o − c|² − R²; the ray enters at t = −b − √(b² − q) (outside: q > 0).
+  std::uint32_t best_disc = kNoWall;
+  for (std::uint32_t k = 0; k < discs_.size(); ++k) {
+    const auto id = static_cast<std::uint32_t>(walls_.size()) + k;
+    if (id == skip) continue;
+    const Disc& c = discs_[k];
+    const Point2 f{o.x - c.centre.x, o.y - c.centre.y};
+    const double q = f.x * f.x + f.y * f.y - c.radius * c.radius;
+    if (q <= 0.0) continue;  // the origin is inside (or on) the disc
+    const double b = f.x * d.x + f.y * d.y;
+    const double disc = b * b - q;
+    if (b >= 0.0 || disc < 0.0) continue;  // moving away, or passing by
+    const double t = -b - std::sqrt(disc);
+    if (t <= kEps || t > best) continue;
+    best = t;
+    best_disc = k;
+  }
+  const Point2 p{o.x + best * d.x, o.y + best * d.y};
+  if (best_disc != kNoWall) {
+    const Disc& c = discs_[best_disc];
+    const Point2 n{(p.x - c.centre.x) / c.radius, (p.y - c.centre.y) / c.radius};
+    return RayHit{best,
+                  static_cast<std::uint32_t>(walls_.size()) + best_disc,
+                  std::abs(d.x * n.x + d.y * n.y),
+                  p,
+                  n,
+                  c.material};
+  }
   if (best_wall == kNoWall) return std::nullopt;
   const Point2 n = walls_[best_wall].n;
   return RayHit{best, best_wall, std::abs(d.x * n.x + d.y * n.y),
-                Point2{o.x + best * d.x, o.y + best * d.y}};
+                p,    n,         world_->walls[best_wall].material};
 }
 
 SonarEcho trace_sonar(const RayCaster& caster, const Pose2& transducer,
                       const SonarParams& p) noexcept {
   const auto& materials = caster.world().materials;
-  const auto& walls = caster.world().walls;
   SonarEcho best{false, p.max_range, 0};
   const int n = std::max(p.rays, 1);
   for (int k = 0; k < n; ++k) {
@@ -64,7 +92,7 @@ SonarEcho trace_sonar(const RayCaster& caster, const Pose2& transducer,
       const auto hit = caster.cast(o, d, limit, skip);
       if (!hit) break;
       path += hit->distance;
-      const Material& m = materials[walls[hit->wall].material];
+      const Material& m = materials[hit->material];
       // ψ ≤ ψc  ⇔  cos ψ ≥ cos ψc.
       if (hit->cos_incidence >= std::cos(m.sonar.critical_angle)) {
         if (path >= p.min_range && (!best.echo || path < best.range)) {
@@ -73,7 +101,7 @@ SonarEcho trace_sonar(const RayCaster& caster, const Pose2& transducer,
         break;
       }
       // Specular reflection: d' = d − 2 (d·n) n.
-      const Point2 nrm = caster.normal(hit->wall);
+      const Point2 nrm = hit->normal;
       const double dn = d.x * nrm.x + d.y * nrm.y;
       d = Point2{d.x - 2.0 * dn * nrm.x, d.y - 2.0 * dn * nrm.y};
       o = hit->point;
@@ -86,7 +114,6 @@ SonarEcho trace_sonar(const RayCaster& caster, const Pose2& transducer,
 LaserEcho trace_laser(const RayCaster& caster, const Pose2& beam, const LaserParams& p,
                       Rng& rng) noexcept {
   const auto& materials = caster.world().materials;
-  const auto& walls = caster.world().walls;
   Point2 o{beam.x, beam.y};
   const Point2 d{std::cos(beam.theta), std::sin(beam.theta)};
   double path = 0.0;
@@ -95,7 +122,7 @@ LaserEcho trace_laser(const RayCaster& caster, const Pose2& beam, const LaserPar
     const auto hit = caster.cast(o, d, p.max_range - path, skip);
     if (!hit) break;
     path += hit->distance;
-    const LaserSurface& s = materials[walls[hit->wall].material].laser;
+    const LaserSurface& s = materials[hit->material].laser;
     if (!s.glass || hit->cos_incidence >= std::cos(s.return_cone) ||
         rng.uniform() >= s.pass_probability) {
       return LaserEcho{true, path, pass};

@@ -64,6 +64,7 @@ class SimSource final : public ScanSource {
     const bool sonar = ts <= tl;  // ties: sonar first (device order)
     const Pose2 truth = path_.pose(t);
     advance_odometry(truth);
+    if (!world_.obstacles.empty()) place_obstacles(t);
     out.time = q(t, 1e6);
     out.robot_true = q_pose(truth);
     out.robot = q_pose(odom_);
@@ -109,6 +110,17 @@ class SimSource final : public ScanSource {
     last_true_ = truth;
   }
 
+  // The moving obstacles where they are at time t: the whole sonar ring
+  // cycle and the whole laser scan are traced at their scan's time (as the
+  // robot's pose is).
+  void place_obstacles(double t) {
+    discs_.clear();
+    for (const Obstacle& ob : world_.obstacles) {
+      if (const auto c = ob.centre(t)) discs_.push_back(Disc{*c, ob.radius, ob.material});
+    }
+    caster_.set_discs(discs_);
+  }
+
   void fire_sonar(const Pose2& robot, std::vector<float>& ranges) {
     const Device& dev = devices_[sonar_device_];
     const SonarOptions& so = options_.sonar;
@@ -149,6 +161,7 @@ class SimSource final : public ScanSource {
   std::uint64_t seed_;
   Rng sonar_rng_, laser_rng_, odom_rng_;
   std::vector<Device> devices_;
+  std::vector<Disc> discs_;
   std::uint16_t sonar_device_ = 0, laser_device_ = 0;
   std::uint64_t sonar_k_ = 0, laser_k_ = 0;
   Pose2 odom_, last_true_;
@@ -159,6 +172,7 @@ class SimSource final : public ScanSource {
 // ---- robot path ------------------------------------------------------------
 
 RobotPath::RobotPath(const Trajectory& tr, std::uint64_t seed) : tr_(tr) {
+  if (!tr.waypoints.empty()) pieces_ = centre_line(tr);
   Rng rng(seed, kPath);
   tau_v_ = rng.uniform(4.0, 8.0);
   chi_v_ = rng.uniform(0.0, kTwoPi);
@@ -204,12 +218,36 @@ double RobotPath::lateral_slope(double s) const noexcept {
 Pose2 RobotPath::pose(double t) const noexcept {
   const double s = distance(t);
   const double y = lateral(s);
+  if (!pieces_.empty()) return pose_on_centre_line(t, s, y);
   const double c = std::cos(tr_.heading);
   const double sn = std::sin(tr_.heading);
   const double wob = tr_.heading_wobble * (0.6 * std::sin(kTwoPi * t / tau1_ + psi1_) +
                                            0.4 * std::sin(kTwoPi * t / tau2_ + psi2_));
   return Pose2{tr_.start.x + c * s - sn * y, tr_.start.y + sn * s + c * y,
                tr_.heading + std::atan(lateral_slope(s)) + wob};
+}
+
+// With waypoints: the centre-line point c(s) and tangent direction θ(s) of
+// the piece holding s (a leg: c = p0 + (s − s0)·(cos θ0, sin θ0); an arc of
+// curvature κ: θ = θ0 + κ (s − s0), c = p0 + ((sin θ − sin θ0)/κ,
+// −(cos θ − cos θ0)/κ)); past the end the last leg goes on. The robot is at
+// c + y·(−sin θ, cos θ), heading θ + atan2(y', 1 − κ y) + wobble.
+Pose2 RobotPath::pose_on_centre_line(double t, double s, double y) const noexcept {
+  std::size_t k = 0;
+  while (k + 1 < pieces_.size() && s >= pieces_[k + 1].s0) ++k;
+  const PathPiece& pc = pieces_[k];
+  const double ds = s - pc.s0;
+  double theta = pc.heading0;
+  Point2 c{pc.p0.x + ds * std::cos(theta), pc.p0.y + ds * std::sin(theta)};
+  if (pc.curvature != 0.0) {
+    theta = pc.heading0 + pc.curvature * ds;
+    c = Point2{pc.p0.x + (std::sin(theta) - std::sin(pc.heading0)) / pc.curvature,
+               pc.p0.y - (std::cos(theta) - std::cos(pc.heading0)) / pc.curvature};
+  }
+  const double wob = tr_.heading_wobble * (0.6 * std::sin(kTwoPi * t / tau1_ + psi1_) +
+                                           0.4 * std::sin(kTwoPi * t / tau2_ + psi2_));
+  return Pose2{c.x - std::sin(theta) * y, c.y + std::cos(theta) * y,
+               theta + std::atan2(lateral_slope(s), 1.0 - pc.curvature * y) + wob};
 }
 
 // ---- devices, source, truth, log -------------------------------------------

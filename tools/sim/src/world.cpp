@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "dsc/error.hpp"
@@ -23,6 +24,10 @@ constexpr std::size_t kMaxWalls = 10000;
 // Default critical incidence angles (docs/simulator.md §Sonar).
 constexpr double kSmoothCriticalDeg = 3.0;
 constexpr double kRoughCriticalDeg = 80.0;
+// Trajectories with waypoints and obstacle paths (docs/simulator.md).
+constexpr double kMinLeg = 1e-6;       // metres: shorter legs are an error
+constexpr double kMaxTurnDeg = 179.0;  // sharper turns (near U-turns) are an error
+constexpr double kFitSlack = 1e-9;     // metres of rounding allowed where two arcs meet
 
 // The largest |x| or |y| of a point of a world, metres (docs/simulator.md,
 // Limits): far beyond any hallway, and small enough that cell indices and
@@ -68,6 +73,102 @@ Material read_material(const std::string& name, yaml::MapReader m) {
   return mat;
 }
 
+// Length of the centre line through the waypoints (its arcs included).
+double centre_line_length(const Trajectory& tr) {
+  const std::vector<PathPiece> pieces = centre_line(tr);
+  return pieces.back().s0 + pieces.back().length;
+}
+
+void read_trajectory(yaml::MapReader t, Trajectory& tr) {
+  tr.start = point_of(t.required("start"));
+  std::optional<yaml::Value> waypoints = t.optional("waypoints");
+  if (waypoints) {
+    if (t.has("heading_deg")) {
+      t.required("heading_deg")
+          .fail("heading_deg cannot be given with waypoints: the first leg sets the heading");
+    }
+    const std::vector<yaml::Value> points = waypoints->as_sequence();
+    if (points.empty()) waypoints->fail("expected at least one waypoint [x, y]");
+    if (points.size() > kMaxWalls) {
+      waypoints->fail("more than " + std::to_string(kMaxWalls) + " waypoints");
+    }
+    for (const yaml::Value& p : points) tr.waypoints.push_back(point_of(p));
+    tr.turn_radius = t.get_double("turn_radius_m", 0.5, 0.05, 100.0);
+    if (const auto problem = trajectory_problem(tr)) points[problem->waypoint].fail(problem->what);
+    tr.heading = std::atan2(tr.waypoints[0].y - tr.start.y, tr.waypoints[0].x - tr.start.x);
+  } else {
+    if (t.has("turn_radius_m")) {
+      t.required("turn_radius_m").fail("turn_radius_m applies to a trajectory with waypoints only");
+    }
+    tr.heading = t.get_double("heading_deg", 0.0, -360.0, 360.0) * kDeg;
+  }
+  if (waypoints) {
+    const double length = centre_line_length(tr);
+    tr.distance = length;
+    if (auto d = t.optional("distance_m")) {
+      tr.distance = d->as_double_in(0.01, 1000.0);
+      if (tr.distance > length + 1e-9) {
+        d->fail(fmt::format("distance_m {} is longer than the waypoints' centre line ({:.3f} m)",
+                            tr.distance, length));
+      }
+    }
+  } else {
+    tr.distance = t.get_double("distance_m", 6.0, 0.01, 1000.0);
+  }
+  tr.speed = t.get_double("speed_mps", 0.3, 0.01, 5.0);
+  tr.speed_variation = t.get_double("speed_variation", 0.1, 0.0, 0.9);
+  tr.lateral_wobble = t.get_double("lateral_wobble_m", 0.05, 0.0, 10.0);
+  if (waypoints && tr.lateral_wobble >= tr.turn_radius) {
+    t.required("lateral_wobble_m")
+        .fail(fmt::format("lateral_wobble_m must be smaller than turn_radius_m ({})",
+                          tr.turn_radius));
+  }
+  tr.heading_wobble = t.get_double("heading_wobble_deg", 2.0, 0.0, 45.0) * kDeg;
+  t.finish();
+}
+
+// The most moving obstacles a world may have (each ray is tested against
+// each): docs/simulator.md, Limits.
+constexpr std::size_t kMaxObstacles = 100;
+
+template <class MaterialOf>
+void read_obstacles(const yaml::Value& list, const MaterialOf& material_of, World& w) {
+  const std::vector<yaml::Value> items = list.as_sequence();
+  if (items.size() > kMaxObstacles) {
+    list.fail("more than " + std::to_string(kMaxObstacles) +
+              " obstacles (docs/simulator.md, Limits)");
+  }
+  for (const yaml::Value& item : items) {
+    yaml::MapReader o(item);
+    Obstacle ob;
+    ob.name = o.get_string("name", "obstacle " + std::to_string(w.obstacles.size()));
+    const yaml::Value mv = o.required("material");
+    ob.material = material_of(mv);
+    if (w.materials[ob.material].laser.glass) {
+      mv.fail("an obstacle's material must be opaque to the laser (laser: {type: opaque})");
+    }
+    ob.radius = o.get_double("radius_m", 0.2, 0.01, 5.0);
+    const yaml::Value pv = o.required("path");
+    const std::vector<yaml::Value> points = pv.as_sequence();
+    if (points.size() < 2) pv.fail("a path needs at least two points");
+    if (points.size() > kMaxWalls) pv.fail("more than " + std::to_string(kMaxWalls) + " points");
+    for (const yaml::Value& p : points) {
+      ob.path.push_back(point_of(p));
+      const std::size_t n = ob.path.size();
+      if (n >= 2 && std::hypot(ob.path[n - 1].x - ob.path[n - 2].x,
+                               ob.path[n - 1].y - ob.path[n - 2].y) < kMinLeg) {
+        p.fail("a leg of zero length (the point repeats the one before)");
+      }
+    }
+    ob.speed = o.get_double("speed_mps", 1.0, 0.01, 10.0);
+    ob.start_time = o.get_double("start_time_s", 0.0, 0.0, 1e6);
+    ob.back_and_forth =
+        o.get_choice("repeat", "once", {"once", "back_and_forth"}) == "back_and_forth";
+    o.finish();
+    w.obstacles.push_back(std::move(ob));
+  }
+}
+
 World read_world(const YAML::Node& root, const std::string& file) {
   yaml::MapReader r(root, file);
   World w;
@@ -77,9 +178,11 @@ World read_world(const YAML::Node& root, const std::string& file) {
   {
     const yaml::Value nv = r.required("name");
     w.name = nv.as_string();
-    bool ok = !w.name.empty() && w.name.size() <= 100 && std::isalnum(static_cast<unsigned char>(w.name[0])) != 0;
+    bool ok = !w.name.empty() && w.name.size() <= 100 &&
+              std::isalnum(static_cast<unsigned char>(w.name[0])) != 0;
     for (const char c : w.name) {
-      ok = ok && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.');
+      ok = ok &&
+           (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.');
     }
     if (!ok) {
       nv.fail("invalid world name '" + w.name +
@@ -140,27 +243,149 @@ World read_world(const YAML::Node& root, const std::string& file) {
       std::vector<Point2> pts;
       for (const yaml::Value& p : poly.as_sequence()) pts.push_back(point_of(p));
       if (pts.size() < 3) poly.fail("a free region is a polygon of at least three points");
-      if (pts.size() > kMaxWalls) poly.fail("a free region of more than " + std::to_string(kMaxWalls) + " points");
+      if (pts.size() > kMaxWalls)
+        poly.fail("a free region of more than " + std::to_string(kMaxWalls) + " points");
       w.free_regions.push_back(std::move(pts));
     }
   }
 
-  yaml::MapReader t = r.map("trajectory");
-  Trajectory& tr = w.trajectory;
-  tr.start = point_of(t.required("start"));
-  tr.heading = t.get_double("heading_deg", 0.0, -360.0, 360.0) * kDeg;
-  tr.distance = t.get_double("distance_m", 6.0, 0.01, 1000.0);
-  tr.speed = t.get_double("speed_mps", 0.3, 0.01, 5.0);
-  tr.speed_variation = t.get_double("speed_variation", 0.1, 0.0, 0.9);
-  tr.lateral_wobble = t.get_double("lateral_wobble_m", 0.05, 0.0, 10.0);
-  tr.heading_wobble = t.get_double("heading_wobble_deg", 2.0, 0.0, 45.0) * kDeg;
-  t.finish();
+  read_trajectory(r.map("trajectory"), w.trajectory);
+  if (auto obstacles = r.optional("obstacles")) {
+    read_obstacles(*obstacles, material_of, w);
+  }
   r.finish();
   w.validate();
   return w;
 }
 
 }  // namespace
+
+// ---- trajectory centre line and obstacles ----------------------------------
+
+namespace {
+
+struct Leg {
+  Point2 a;
+  double heading = 0.0;
+  double length = 0.0;
+};
+
+std::vector<Leg> legs_of(const Trajectory& tr) {
+  std::vector<Leg> legs;
+  Point2 a = tr.start;
+  for (const Point2 b : tr.waypoints) {
+    legs.push_back(Leg{a, std::atan2(b.y - a.y, b.x - a.x), std::hypot(b.x - a.x, b.y - a.y)});
+    a = b;
+  }
+  return legs;
+}
+
+// Signed turn from heading h0 to h1, in (−π, π].
+double turn_between(double h0, double h1) noexcept {
+  return std::remainder(h1 - h0, 2.0 * std::numbers::pi);
+}
+
+}  // namespace
+
+std::optional<TrajectoryProblem> trajectory_problem(const Trajectory& tr) {
+  const std::vector<Leg> legs = legs_of(tr);
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    if (!(legs[i].length >= kMinLeg)) {
+      return TrajectoryProblem{i, "a leg of zero length (the point repeats the one before)"};
+    }
+  }
+  // Tangent length of the arc at the corner before leg i (0 for the first).
+  std::vector<double> tangent(legs.size() + 1, 0.0);
+  for (std::size_t i = 1; i < legs.size(); ++i) {
+    const double turn = turn_between(legs[i - 1].heading, legs[i].heading);
+    if (std::fabs(turn) > kMaxTurnDeg * kDeg) {
+      return TrajectoryProblem{
+          i - 1, fmt::format("a turn of {:.1f} deg: at most {} deg (no U-turns)", turn / kDeg,
+                             kMaxTurnDeg)};
+    }
+    tangent[i] = tr.turn_radius * std::tan(0.5 * std::fabs(turn));
+  }
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const double need = tangent[i] + tangent[i + 1];
+    if (need > legs[i].length + kFitSlack) {
+      return TrajectoryProblem{
+          i, fmt::format("the leg to this point is {:.3f} m long, but the turns at its ends need "
+                         "{:.3f} m of it at turn_radius_m {} (lower the radius or move the point)",
+                         legs[i].length, need, tr.turn_radius)};
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<PathPiece> centre_line(const Trajectory& tr) {
+  if (tr.waypoints.empty()) {
+    return {PathPiece{0.0, std::numeric_limits<double>::infinity(), tr.start, tr.heading, 0.0}};
+  }
+  if (const auto problem = trajectory_problem(tr)) {
+    throw ConfigError(Location{"", 0, 0}, fmt::format("trajectory.waypoints[{}]: {}",
+                                                      problem->waypoint, problem->what));
+  }
+  const std::vector<Leg> legs = legs_of(tr);
+  std::vector<PathPiece> pieces;
+  double s = 0.0;
+  double cut_start = 0.0;  // metres of leg i taken by the arc before it
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const Leg& leg = legs[i];
+    const Point2 u{std::cos(leg.heading), std::sin(leg.heading)};
+    double cut_end = 0.0;
+    double turn = 0.0;
+    if (i + 1 < legs.size()) {
+      turn = turn_between(leg.heading, legs[i + 1].heading);
+      cut_end = tr.turn_radius * std::tan(0.5 * std::fabs(turn));
+    }
+    const double straight = std::max(0.0, leg.length - cut_start - cut_end);
+    const Point2 p0{leg.a.x + cut_start * u.x, leg.a.y + cut_start * u.y};
+    if (straight > 0.0) {
+      pieces.push_back(PathPiece{s, straight, p0, leg.heading, 0.0});
+      s += straight;
+    }
+    if (turn != 0.0) {
+      const double ds = leg.length - cut_end;
+      pieces.push_back(PathPiece{s, tr.turn_radius * std::fabs(turn),
+                                 Point2{leg.a.x + ds * u.x, leg.a.y + ds * u.y}, leg.heading,
+                                 (turn > 0.0 ? 1.0 : -1.0) / tr.turn_radius});
+      s += tr.turn_radius * std::fabs(turn);
+    }
+    cut_start = cut_end;
+  }
+  return pieces;
+}
+
+double Obstacle::path_length() const noexcept {
+  double len = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    len += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  }
+  return len;
+}
+
+std::optional<Point2> Obstacle::centre(double t) const noexcept {
+  if (path.size() < 2 || !(speed > 0.0) || t < start_time) return std::nullopt;
+  const double total = path_length();
+  double d = (t - start_time) * speed;  // metres walked
+  if (back_and_forth) {
+    d = std::fmod(d, 2.0 * total);
+    if (d > total) d = 2.0 * total - d;
+  } else if (d > total) {
+    return std::nullopt;
+  }
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Point2 a = path[i];
+    const Point2 b = path[i + 1];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (d <= len || i + 2 == path.size()) {
+      const double f = std::min(d / len, 1.0);
+      return Point2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+    }
+    d -= len;
+  }
+  return std::nullopt;
+}
 
 std::uint32_t World::material_index(const std::string& material) const {
   for (std::uint32_t i = 0; i < materials.size(); ++i) {
@@ -190,6 +415,27 @@ void World::validate() const {
   if (!(trajectory.distance > 0.0) || !(trajectory.speed > 0.0) ||
       !(trajectory.speed_variation >= 0.0 && trajectory.speed_variation < 1.0)) {
     throw ConfigError(where, "trajectory needs distance > 0, speed > 0, 0 <= speed_variation < 1");
+  }
+  if (!trajectory.waypoints.empty()) {
+    if (!(trajectory.turn_radius > 0.0) || !(trajectory.lateral_wobble < trajectory.turn_radius)) {
+      throw ConfigError(where, "trajectory needs turn_radius > 0 and lateral_wobble < turn_radius");
+    }
+    if (const auto problem = trajectory_problem(trajectory)) {
+      throw ConfigError(
+          where, fmt::format("trajectory.waypoints[{}]: {}", problem->waypoint, problem->what));
+    }
+  }
+  for (const Obstacle& ob : obstacles) {
+    if (ob.material >= materials.size() || materials[ob.material].laser.glass) {
+      throw ConfigError(where, "obstacle '" + ob.name +
+                                   "': unknown material or a material the laser passes through");
+    }
+    if (ob.path.size() < 2 || !(ob.radius > 0.0) || !(ob.speed > 0.0) || !(ob.start_time >= 0.0) ||
+        !(ob.path_length() > 0.0)) {
+      throw ConfigError(where, "obstacle '" + ob.name +
+                                   "' needs a path of two points or more, radius > 0, speed > 0 "
+                                   "and start_time >= 0");
+    }
   }
 }
 

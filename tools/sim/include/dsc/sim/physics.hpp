@@ -30,10 +30,19 @@ struct LaserParams {
 
 // The first surface a ray hits, if any within max_distance.
 struct RayHit {
-  double distance = 0.0;  // metres along the ray
-  std::uint32_t wall = 0;
-  double cos_incidence = 1.0;  // |cos ψ|, ψ between the ray and the wall normal
+  double distance = 0.0;       // metres along the ray
+  std::uint32_t wall = 0;      // surface index: walls first, then the discs (RayCaster::set_discs)
+  double cos_incidence = 1.0;  // |cos ψ|, ψ between the ray and the surface normal
   Point2 point;
+  Point2 normal;               // unit normal of the surface at `point`
+  std::uint32_t material = 0;  // index into World::materials
+};
+
+// A moving obstacle at one instant (Obstacle::centre): a disc.
+struct Disc {
+  Point2 centre;
+  double radius = 0.0;
+  std::uint32_t material = 0;
 };
 
 // Precomputed wall geometry for fast ray casting.
@@ -41,11 +50,17 @@ class RayCaster {
  public:
   explicit RayCaster(const World& world);
   // Nearest hit of the ray origin + t·(dx, dy), (dx, dy) a unit vector,
-  // 1e-9 < t ≤ max_distance, ignoring wall `skip` (the one just left).
+  // 1e-9 < t ≤ max_distance, ignoring surface `skip` (the one just left):
+  // the walls, and the outside of each disc (a ray starting inside a disc
+  // does not see it).
   [[nodiscard]] std::optional<RayHit> cast(Point2 origin, Point2 dir, double max_distance,
                                            std::uint32_t skip = kNoWall) const noexcept;
   // Unit normal of wall w.
   [[nodiscard]] Point2 normal(std::uint32_t w) const noexcept { return walls_[w].n; }
+  // The moving obstacles at the instant of the next readings (replaces the
+  // previous set; allocates only when the set grows). Their surface indices
+  // follow the walls': walls().size() + k for discs[k].
+  void set_discs(const std::vector<Disc>& discs) { discs_.assign(discs.begin(), discs.end()); }
   [[nodiscard]] const World& world() const noexcept { return *world_; }
 
   static constexpr std::uint32_t kNoWall = std::numeric_limits<std::uint32_t>::max();
@@ -58,6 +73,7 @@ class RayCaster {
   };
   const World* world_;
   std::vector<Seg> walls_;
+  std::vector<Disc> discs_;
 };
 
 // Result of one sonar ping without noise.

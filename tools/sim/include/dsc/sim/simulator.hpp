@@ -70,7 +70,11 @@ struct SimOptions {
 [[nodiscard]] SimOptions read_sim_options(const yaml::Value& value);
 
 // The robot's true pose at time t (seconds from the start) for a trajectory
-// whose random shape is drawn from `seed`; also the time the run ends.
+// whose random shape is drawn from `seed`; also the time the run ends. With
+// waypoints the lateral offset y(s) is taken along the centre line's left
+// normal and the heading is the offset curve's tangent direction
+// θ(s) + atan2(y'(s), 1 − κ(s)·y(s)) plus the heading wobble
+// (docs/simulator.md, Robot).
 class RobotPath {
  public:
   RobotPath(const Trajectory& trajectory, std::uint64_t seed);
@@ -80,12 +84,14 @@ class RobotPath {
 
  private:
   Trajectory tr_;
+  std::vector<PathPiece> pieces_;     // the centre line (waypoint trajectories only)
   double tau_v_, chi_v_;              // speed variation period and phase
   double lam1_, phi1_, lam2_, phi2_;  // lateral wobble wavelengths (m) and phases
   double tau1_, psi1_, tau2_, psi2_;  // heading wobble periods (s) and phases
   double end_time_ = 0.0;
   [[nodiscard]] double lateral(double s) const noexcept;
   [[nodiscard]] double lateral_slope(double s) const noexcept;
+  [[nodiscard]] Pose2 pose_on_centre_line(double t, double s, double y) const noexcept;
 };
 
 // The devices the source will have for these options (mounting poses

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,19 +48,73 @@ struct Wall {
   std::uint32_t material = 0;  // index into World::materials
 };
 
-// The robot drives along the straight line from `start` in direction
-// `heading`, `distance` metres, at mean speed `speed` that varies smoothly by
-// ±speed_variation (a fraction); it wobbles sideways (amplitude
-// `lateral_wobble`) and in heading (amplitude `heading_wobble`) as a
-// teleoperated robot does. The exact model is in docs/simulator.md.
+// The robot drives along its centre line from `start`, `distance` metres, at
+// mean speed `speed` that varies smoothly by ±speed_variation (a fraction); it
+// wobbles sideways (amplitude `lateral_wobble`) and in heading (amplitude
+// `heading_wobble`) as a teleoperated robot does. The centre line is the
+// straight line in direction `heading` when `waypoints` is empty; otherwise the
+// polyline start → waypoints[0] → … → waypoints.back(), each corner rounded by
+// a circular arc of radius `turn_radius` tangent to both legs (the heading of
+// the first leg replaces `heading`). The exact model is in docs/simulator.md.
 struct Trajectory {
   Point2 start;
-  double heading = 0.0;           // radians
-  double distance = 6.0;          // metres
+  double heading = 0.0;           // radians (ignored with waypoints)
+  double distance = 6.0;          // metres along the centre line
   double speed = 0.3;             // m/s
   double speed_variation = 0.1;   // fraction of speed
   double lateral_wobble = 0.05;   // metres
   double heading_wobble = 0.035;  // radians
+  std::vector<Point2> waypoints;  // empty: a straight run
+  double turn_radius = 0.5;       // metres, waypoints only
+};
+
+// One piece of a trajectory's centre line: a straight leg (curvature 0) or a
+// circular arc (curvature ±1/turn_radius, positive turning left), starting at
+// arc length s0 at point p0 with tangent direction heading0.
+struct PathPiece {
+  double s0 = 0.0;         // metres along the centre line
+  double length = 0.0;     // metres
+  Point2 p0;               // start point
+  double heading0 = 0.0;   // radians, tangent direction at p0
+  double curvature = 0.0;  // 1/m
+};
+
+// The centre line of a trajectory as pieces in order (one straight leg,
+// infinitely long, without waypoints; with waypoints legs and arcs, the last
+// leg ending at the last waypoint). Throws dsc::ConfigError naming the
+// waypoint when trajectory_problem() finds one.
+[[nodiscard]] std::vector<PathPiece> centre_line(const Trajectory& trajectory);
+
+// What is wrong with a trajectory's waypoints, if anything: the index into
+// `waypoints` of the corner or leg at fault and a message (a leg of zero
+// length, a U-turn, a turn whose arc does not fit into its legs).
+struct TrajectoryProblem {
+  std::size_t waypoint = 0;
+  std::string what;
+};
+[[nodiscard]] std::optional<TrajectoryProblem> trajectory_problem(const Trajectory& trajectory);
+
+// A moving obstacle (a person walking through, the paper's fourth cause of
+// conflict): a disc of `radius` whose centre walks the polyline `path` at
+// `speed`, leaving path[0] at `start_time`. It is there only from then on:
+// with `back_and_forth` it walks the path to its end and back for ever,
+// otherwise it is gone once it reaches the end (it walked out of the hall).
+// Sonar and laser see it at the time of each reading with its material's
+// surface models; the truth map does not contain it.
+struct Obstacle {
+  std::string name;
+  double radius = 0.2;       // metres
+  std::vector<Point2> path;  // at least two points
+  double speed = 1.0;        // m/s
+  double start_time = 0.0;   // s
+  bool back_and_forth = false;
+  std::uint32_t material = 0;  // index into World::materials; opaque to the laser
+
+  // Length of `path`, metres.
+  [[nodiscard]] double path_length() const noexcept;
+  // The disc's centre at time t (seconds from the run's start), or nullopt
+  // when the obstacle is not in the world at t.
+  [[nodiscard]] std::optional<Point2> centre(double t) const noexcept;
 };
 
 struct World {
@@ -72,11 +127,13 @@ struct World {
   // truth map labels cells whose centre is inside one of them free.
   std::vector<std::vector<Point2>> free_regions;
   Trajectory trajectory;
+  std::vector<Obstacle> obstacles;
 
   // Index of the material called `name`; throws dsc::Error if there is none.
   [[nodiscard]] std::uint32_t material_index(const std::string& name) const;
   // Checks the world (materials exist, walls non-degenerate, angles and
-  // probabilities in range, trajectory positive); throws dsc::ConfigError.
+  // probabilities in range, trajectory positive, waypoints drivable,
+  // obstacles well formed and opaque to the laser); throws dsc::ConfigError.
   void validate() const;
 };
 
