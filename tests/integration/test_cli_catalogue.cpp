@@ -84,6 +84,17 @@ std::string world_with_walls(int n) {
   return w + "trajectory: {start: [0, 0]}\n";
 }
 
+// A world with an L-shaped run (start → (4, 0) → (4, 4)) and `extra`
+// appended to its trajectory map (line 5) or after it (`tail`, line 6 on).
+std::string l_world(const std::string& extra, const std::string& tail = "") {
+  return "world: 1\nname: l\n"
+         "materials: {m: {sonar: {surface: rough}, laser: {type: opaque}}, g: {sonar: {surface: "
+         "smooth}, laser: {type: glass, return_cone_deg: 10, pass_probability: 0.9}}}\n"
+         "walls: [{from: [0, 1], to: [1, 1], material: m}]\n"
+         "trajectory: {start: [0, 0], waypoints: [[4, 0], [4, 4]]" +
+         extra + "}\n" + tail;
+}
+
 std::string truncated_plugin(const TempFolder& t) {
   const fs::path p = t.path() / "P";
   fs::create_directories(p);
@@ -687,6 +698,56 @@ std::vector<Row> rows() {
         return cfg(t, config("[{log: a.log, rig: r.yaml}]"));
       },
       2, {"r.yaml:1:"});
+  // ---- issue 17 item 5: waypoint trajectories and moving obstacles ---------
+  const auto sim_world = [](const std::string& text) {
+    return [text](auto& t) {
+      t.write("w.yaml", text);
+      return std::string("simulate w.yaml --out o --quiet");
+    };
+  };
+  add("world-waypoints-and-heading", sim_world(l_world(", heading_deg: 3")), 2,
+      {"w.yaml:5:", "trajectory.heading_deg", "cannot be given with waypoints"});
+  add("world-turn-does-not-fit", sim_world(l_world(", turn_radius_m: 5")), 2,
+      {"w.yaml:5:", "trajectory.waypoints[0]", "turns at its ends need 5.000 m"});
+  add("world-waypoint-repeats",
+      sim_world(
+          "world: 1\nname: l\nmaterials: {m: {sonar: {}, laser: {}}}\nwalls: [{from: [0, 1], to: "
+          "[1, 1], material: m}]\ntrajectory: {start: [0, 0], waypoints: [[4, 0], [4, 0]]}\n"),
+      2, {"w.yaml:5:", "trajectory.waypoints[1]", "zero length"});
+  add("world-waypoint-u-turn",
+      sim_world(
+          "world: 1\nname: l\nmaterials: {m: {sonar: {}, laser: {}}}\nwalls: [{from: [0, 1], to: "
+          "[1, 1], material: m}]\ntrajectory: {start: [0, 0], waypoints: [[4, 0], [0, 0.01]]}\n"),
+      2, {"w.yaml:5:", "trajectory.waypoints[0]", "no U-turns"});
+  add("world-distance-beyond-waypoints", sim_world(l_world(", distance_m: 9")), 2,
+      {"w.yaml:5:", "trajectory.distance_m", "longer than the waypoints' centre line (7.785 m)"});
+  add("world-wobble-beyond-turn", sim_world(l_world(", turn_radius_m: 0.1, lateral_wobble_m: 0.1")),
+      2, {"w.yaml:5:", "trajectory.lateral_wobble_m", "smaller than turn_radius_m"});
+  add("world-turn-radius-straight",
+      sim_world("world: 1\nname: l\nmaterials: {m: {sonar: {}, laser: {}}}\nwalls: [{from: [0, 1], "
+                "to: [1, 1], material: m}]\ntrajectory: {start: [0, 0], turn_radius_m: 1}\n"),
+      2, {"w.yaml:5:", "trajectory.turn_radius_m", "waypoints only"});
+  add("world-obstacle-glass",
+      sim_world(l_world("", "obstacles: [{material: g, path: [[1, 1], [2, 1]]}]\n")), 2,
+      {"w.yaml:6:", "obstacles[0].material", "opaque to the laser"});
+  add("world-obstacle-one-point",
+      sim_world(l_world("", "obstacles: [{material: m, path: [[1, 1]]}]\n")), 2,
+      {"w.yaml:6:", "obstacles[0].path", "at least two points"});
+  add("world-obstacle-speed",
+      sim_world(l_world("", "obstacles: [{material: m, path: [[1, 1], [2, 1]], speed_mps: 0}]\n")),
+      2, {"w.yaml:6:", "obstacles[0].speed_mps"});
+  add("world-obstacle-repeat",
+      sim_world(l_world("", "obstacles: [{material: m, path: [[1, 1], [2, 1]], repeat: twice}]\n")),
+      2, {"w.yaml:6:", "obstacles[0].repeat", "twice"});
+  add("world-obstacle-unknown-key",
+      sim_world(l_world("", "obstacles: [{material: m, path: [[1, 1], [2, 1]], colour: red}]\n")),
+      2, {"w.yaml:6:", "colour"});
+  add("world-obstacle-in-run",
+      [](auto& t) {
+        t.write("w.yaml", l_world("", "obstacles: [{material: x, path: [[1, 1], [2, 1]]}]\n"));
+        return cfg(t, config("[{world: w.yaml}]"));
+      },
+      2, {"w.yaml:6:", "obstacles[0].material", "unknown material 'x'"});
   // ---- found by fuzzing (tools/fuzz.sh, docs/testing.md) --------------------
   // fuzz_world: a wall end at 1e105 m overflowed the truth map's cell walk.
   add("world-point-far",
