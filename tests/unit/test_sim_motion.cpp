@@ -4,7 +4,9 @@
 // Values worked out by hand in the comments.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <string>
 
@@ -164,6 +166,36 @@ TEST(SimObstacle, CentreAlongItsPathAtTheTime) {
   EXPECT_NEAR(ob.centre(6.42)->y, 0.25, 1e-12);
 }
 
+TEST(SimObstacle, WaitsAtItsPointsThenWalksOn) {
+  Obstacle ob;
+  ob.path = {{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.0}};
+  ob.waits = {1.0, 3.0, 0.5};
+  ob.speed = 0.5;
+  ob.start_time = 2.0;
+  // Timeline from 2 s: stands at (0, 0) until 3 s; walks 2 m in 4 s to
+  // (2, 0) at 7 s; stands until 10 s; walks 1 m in 2 s to (2, 1) at 12 s;
+  // stands until 12.5 s; then gone (once).
+  EXPECT_FALSE(ob.centre(1.5).has_value());
+  EXPECT_NEAR(ob.centre(2.5)->x, 0.0, 1e-12);
+  EXPECT_NEAR(ob.centre(5.0)->x, 1.0, 1e-12);  // 2 s of walking: 1 m
+  EXPECT_NEAR(ob.centre(8.5)->x, 2.0, 1e-12);  // standing
+  EXPECT_NEAR(ob.centre(8.5)->y, 0.0, 1e-12);
+  EXPECT_NEAR(ob.centre(11.0)->y, 0.5, 1e-12);  // 1 s up the last leg
+  EXPECT_NEAR(ob.centre(12.4)->y, 1.0, 1e-12);
+  EXPECT_FALSE(ob.centre(12.6).has_value());
+  // Back and forth: stops 0, 1, 2, 1 and round again; one cycle is
+  // waits 1 + 3 + 0.5 + 3 = 7.5 s plus walks 4 + 2 + 2 + 4 = 12 s = 19.5 s.
+  // At 2 + 15 s: 1 + 4 + 3 + 2 + 0.5 = 10.5 s brings it back to (2, 1);
+  // then 2 s down to (2, 0) at 12.5 s, 3 s standing there until 15.5 s.
+  ob.back_and_forth = true;
+  EXPECT_NEAR(ob.centre(17.0)->x, 2.0, 1e-12);
+  EXPECT_NEAR(ob.centre(17.0)->y, 0.0, 1e-12);
+  // At 2 + 19.5 + 0.5 s: the second cycle, standing at (0, 0) again.
+  EXPECT_NEAR(ob.centre(22.0)->x, 0.0, 1e-12);
+  // At 2 + 16.5 s: 1 s into the 4 s walk from (2, 0) back to (0, 0): x = 1.5.
+  EXPECT_NEAR(ob.centre(18.5)->x, 1.5, 1e-12);
+}
+
 TEST(SimObstacle, LaserAndSonarHitTheDiscWhereItIsAtTheReadingsTime) {
   World w = person_world();
   SimOptions o;
@@ -291,6 +323,85 @@ TEST(SimWorld, WaypointAndObstacleErrorsNameTheKey) {
   fails_at(ob + "  - {material: m, path: [[1, 1], [2, 1]], radius_m: 0}\n", 12, "radius_m");
   fails_at(ob + "  - {material: m, path: [[1, 1], [2, 1]], repeat: twice}\n", 12, "twice");
   fails_at(ob + "  - {material: m, path: [[1, 1], [2, 1]], colour: red}\n", 12, "colour");
+  fails_at(ob + "  - {material: m, path: [[1, 1], [2, 1, -3]]}\n", 12, "a wait of -3 s");
+  fails_at(ob + "  - {material: m, path: [[1, 1], [2, 1, 3, 4]]}\n", 12, "[x, y, wait_s]");
+  EXPECT_EQ(parse_world(ob + "  - {material: m, path: [[1, 1, 2], [2, 1]]}\n", "w.yaml")
+                .obstacles[0]
+                .waits,
+            (std::vector<double>{2.0, 0.0}));
+}
+
+}  // namespace
+
+namespace {
+
+const std::filesystem::path kWorlds = std::filesystem::path(DSC_SOURCE_DIR) / "configs" / "worlds";
+
+TEST(SimHeldOutWorlds, LHallTurnsTheCornerAndTheSonarHearsTheGlassDoor) {
+  const World w = load_world(kWorlds / "l_glass_door.yaml");
+  // Centre line: 5 m of leg 1 less 0.6 m, a quarter arc of 0.6 m radius,
+  // 4 m of leg 2 less 0.6 m: 4.4 + 0.3π + 3.4 = 8.742478 m.
+  EXPECT_NEAR(w.trajectory.distance, 7.8 + 0.3 * kPi, 1e-9);
+  auto src = make_source(w, SimOptions{}, 1);
+  dsc::Scan s;
+  int rings_on_leg1 = 0;
+  int door_echoes = 0;
+  int through_door = 0;
+  double last_theta = 0.0;
+  while (src->next(s)) {
+    const Pose2 p = *s.robot_true;
+    last_theta = p.theta;
+    if (s.device == 0 && p.x > 4.5 && p.x < 7.5) {
+      // Transducer 0 faces the door (x = 10) within the heading wobble:
+      // normal incidence on glass, an echo at 10 − (x + 0.24 cos θ) within
+      // the 1 % noise (4σ) and the 3° critical angle (1/cos 3° − 1 < 0.2 %).
+      ++rings_on_leg1;
+      const double d = 10.0 - (p.x + 0.24 * std::cos(p.theta));
+      if (std::fabs(s.ranges[0] - d) < 0.05 * d) ++door_echoes;
+    }
+    if (s.device == 1 && p.theta > 0.3 && p.theta < 1.2) {
+      // Turning: beams that end beyond the door's plane passed the glass
+      // (the room's brick wall is at x = 13).
+      const auto& beams = src->devices()[1].beams;
+      for (std::size_t i = 0; i < beams.size(); ++i) {
+        const Pose2 b = dsc::compose(p, beams[i]);
+        const double ex = b.x + s.ranges[i] * std::cos(b.theta);
+        const double ey = b.y + s.ranges[i] * std::sin(b.theta);
+        if (ex > 10.5 && std::fabs(ey) < 3.0) ++through_door;
+      }
+    }
+  }
+  EXPECT_GT(rings_on_leg1, 20);  // 3 m at ~0.3 m/s, a ring every 0.32 s: ~31
+  EXPECT_EQ(door_echoes, rings_on_leg1);
+  EXPECT_GT(through_door, 0);
+  EXPECT_NEAR(last_theta, kPi / 2.0, 0.1);  // up leg 2 at the end (heading wobble ±2°)
+}
+
+TEST(SimHeldOutWorlds, WalkerKeepsThePeopleClearOfTheRobot) {
+  // The robot (Nomad 200, radius 0.23 m) and the two people (0.2 m) never
+  // touch in the five seeds of the attribution study: at least 0.3 m between
+  // their edges at every scan (worked out in walker.yaml: ~0.31 m).
+  const World w = load_world(kWorlds / "walker.yaml");
+  ASSERT_EQ(w.obstacles.size(), 2U);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    auto src = make_source(w, SimOptions{}, seed);
+    dsc::Scan s;
+    double gap = 1e9;
+    bool saw_both = false;
+    while (src->next(s)) {
+      int present = 0;
+      for (const Obstacle& ob : w.obstacles) {
+        if (const auto c = ob.centre(s.time)) {
+          ++present;
+          gap = std::min(
+              gap, std::hypot(c->x - s.robot_true->x, c->y - s.robot_true->y) - ob.radius - 0.23);
+        }
+      }
+      saw_both = saw_both || present == 2;
+    }
+    EXPECT_GT(gap, 0.3) << "seed " << seed;
+    EXPECT_TRUE(saw_both);
+  }
 }
 
 }  // namespace

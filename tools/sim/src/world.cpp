@@ -35,15 +35,20 @@ constexpr double kFitSlack = 1e-9;     // metres of rounding allowed where two a
 // 1e105 m overflowed the truth map's cell walk).
 constexpr double kMaxCoordinate = 1e4;
 
-Point2 point_of(const yaml::Value& v) {
-  const std::vector<double> xy = v.as_double_list();
-  if (xy.size() != 2) v.fail("expected a point [x, y] in metres");
-  for (const double c : xy) {
+// The point (x, y) read from v, if within ±kMaxCoordinate.
+Point2 bounded_point(const yaml::Value& v, double x, double y) {
+  for (const double c : {x, y}) {
     if (std::fabs(c) > kMaxCoordinate) {
       v.fail(fmt::format("coordinate {} is outside ±10000 m (docs/simulator.md, Limits)", c));
     }
   }
-  return Point2{xy[0], xy[1]};
+  return Point2{x, y};
+}
+
+Point2 point_of(const yaml::Value& v) {
+  const std::vector<double> xy = v.as_double_list();
+  if (xy.size() != 2) v.fail("expected a point [x, y] in metres");
+  return bounded_point(v, xy[0], xy[1]);
 }
 
 Material read_material(const std::string& name, yaml::MapReader m) {
@@ -153,7 +158,17 @@ void read_obstacles(const yaml::Value& list, const MaterialOf& material_of, Worl
     if (points.size() < 2) pv.fail("a path needs at least two points");
     if (points.size() > kMaxWalls) pv.fail("more than " + std::to_string(kMaxWalls) + " points");
     for (const yaml::Value& p : points) {
-      ob.path.push_back(point_of(p));
+      // [x, y] or [x, y, wait_s].
+      const std::vector<double> xyw = p.as_double_list();
+      if (xyw.size() != 2 && xyw.size() != 3) {
+        p.fail("expected a point [x, y] or [x, y, wait_s] (metres, seconds)");
+      }
+      ob.path.push_back(bounded_point(p, xyw[0], xyw[1]));
+      const double wait = xyw.size() == 3 ? xyw[2] : 0.0;
+      if (!(wait >= 0.0 && wait <= 1e6)) {
+        p.fail(fmt::format("a wait of {} s: expected 0 to 1e6 s", wait));
+      }
+      ob.waits.push_back(wait);
       const std::size_t n = ob.path.size();
       if (n >= 2 && std::hypot(ob.path[n - 1].x - ob.path[n - 2].x,
                                ob.path[n - 1].y - ob.path[n - 2].y) < kMinLeg) {
@@ -366,25 +381,43 @@ double Obstacle::path_length() const noexcept {
 
 std::optional<Point2> Obstacle::centre(double t) const noexcept {
   if (path.size() < 2 || !(speed > 0.0) || t < start_time) return std::nullopt;
-  const double total = path_length();
-  double d = (t - start_time) * speed;  // metres walked
+  const std::size_t n = path.size();
+  const auto wait_at = [&](std::size_t i) { return i < waits.size() ? waits[i] : 0.0; };
+  // The order of the stops: 0 … n−1, then (back and forth) n−2 … 1 and
+  // round again from 0.
+  const std::size_t stops = back_and_forth ? 2 * n - 2 : n;
+  const auto point_of_stop = [&](std::size_t k) { return k < n ? k : 2 * n - 2 - k; };
+  double cycle = 0.0;  // seconds of one pass through the stops
+  for (std::size_t k = 0; k < stops; ++k) {
+    const std::size_t i = point_of_stop(k);
+    cycle += wait_at(i);
+    if (back_and_forth || k + 1 < stops) {
+      const Point2 a = path[i];
+      const Point2 b = path[point_of_stop((k + 1) % stops)];
+      cycle += std::hypot(b.x - a.x, b.y - a.y) / speed;
+    }
+  }
+  double left = t - start_time;
   if (back_and_forth) {
-    d = std::fmod(d, 2.0 * total);
-    if (d > total) d = 2.0 * total - d;
-  } else if (d > total) {
+    left = std::fmod(left, cycle);
+  } else if (left > cycle) {
     return std::nullopt;
   }
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+  for (std::size_t k = 0; k < stops; ++k) {
+    const std::size_t i = point_of_stop(k);
     const Point2 a = path[i];
-    const Point2 b = path[i + 1];
-    const double len = std::hypot(b.x - a.x, b.y - a.y);
-    if (d <= len || i + 2 == path.size()) {
-      const double f = std::min(d / len, 1.0);
+    if (left <= wait_at(i)) return a;
+    left -= wait_at(i);
+    if (!back_and_forth && k + 1 == stops) return a;
+    const Point2 b = path[point_of_stop((k + 1) % stops)];
+    const double walk = std::hypot(b.x - a.x, b.y - a.y) / speed;
+    if (left <= walk) {
+      const double f = left / walk;
       return Point2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
     }
-    d -= len;
+    left -= walk;
   }
-  return std::nullopt;
+  return path[0];  // rounding at the end of a back-and-forth cycle
 }
 
 std::uint32_t World::material_index(const std::string& material) const {
@@ -430,8 +463,13 @@ void World::validate() const {
       throw ConfigError(where, "obstacle '" + ob.name +
                                    "': unknown material or a material the laser passes through");
     }
-    if (ob.path.size() < 2 || !(ob.radius > 0.0) || !(ob.speed > 0.0) || !(ob.start_time >= 0.0) ||
-        !(ob.path_length() > 0.0)) {
+    for (const double wait : ob.waits) {
+      if (!(wait >= 0.0 && wait <= 1e6)) {
+        throw ConfigError(where, "obstacle '" + ob.name + "': waits must be 0 to 1e6 s");
+      }
+    }
+    if (ob.path.size() < 2 || ob.waits.size() > ob.path.size() || !(ob.radius > 0.0) ||
+        !(ob.speed > 0.0) || !(ob.start_time >= 0.0) || !(ob.path_length() > 0.0)) {
       throw ConfigError(where, "obstacle '" + ob.name +
                                    "' needs a path of two points or more, radius > 0, speed > 0 "
                                    "and start_time >= 0");

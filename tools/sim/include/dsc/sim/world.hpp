@@ -96,17 +96,21 @@ struct TrajectoryProblem {
 
 // A moving obstacle (a person walking through, the paper's fourth cause of
 // conflict): a disc of `radius` whose centre walks the polyline `path` at
-// `speed`, leaving path[0] at `start_time`. It is there only from then on:
-// with `back_and_forth` it walks the path to its end and back for ever,
-// otherwise it is gone once it reaches the end (it walked out of the hall).
-// Sonar and laser see it at the time of each reading with its material's
-// surface models; the truth map does not contain it.
+// `speed`, starting at path[0] at `start_time`, standing waits[i] seconds
+// at path[i] each time it reaches it (a person who stops to wait or read a
+// notice, then walks on). It is there only from start_time on: with
+// `back_and_forth` it walks the path to its end and back for ever (path
+// points 0, 1, …, n−1, n−2, …, 1, 0, 1, …), otherwise it is gone once it
+// has stood its wait at the last point (it walked out of the hall). Sonar and
+// laser see it at the time of each reading with its material's surface
+// models; the truth map does not contain it.
 struct Obstacle {
   std::string name;
-  double radius = 0.2;       // metres
-  std::vector<Point2> path;  // at least two points
-  double speed = 1.0;        // m/s
-  double start_time = 0.0;   // s
+  double radius = 0.2;        // metres
+  std::vector<Point2> path;   // at least two points
+  std::vector<double> waits;  // seconds at each path point (empty: no waits)
+  double speed = 1.0;         // m/s
+  double start_time = 0.0;    // s
   bool back_and_forth = false;
   std::uint32_t material = 0;  // index into World::materials; opaque to the laser
 
