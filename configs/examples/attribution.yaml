@@ -1,5 +1,6 @@
 # Conflict attribution (docs/attribution.md, issue 17): the paper's three
-# hallways and two held-out worlds (mixed, glass_doors), sonar ring and
+# hallways and four held-out worlds (mixed, glass_doors, l_glass_door,
+# walker), sonar ring and
 # laser fused into one grid per run, five seeds each. Beside the fused grid every run keeps one shadow state per sensor;
 # each sample records self- and cross-conflict, the attribution score per
 # sensor and the source-switch advice (samples.csv); every run draws
@@ -41,6 +42,12 @@ runs:
   # defaults were not chosen on them.
   - {name: mixed, world: ../worlds/mixed.yaml, seeds: [1, 2, 3, 4, 5], fuse: true, sim: *sick_8m_mode}
   - {name: glass_doors, world: ../worlds/glass_doors.yaml, seeds: [1, 2, 3, 4, 5], fuse: true,
+     sim: *sick_8m_mode}
+  # An L-shaped hall whose run turns the corner, and a hallway with people
+  # walking (moving obstacles); the truth maps are the static halls.
+  - {name: l_glass_door, world: ../worlds/l_glass_door.yaml, seeds: [1, 2, 3, 4, 5], fuse: true,
+     sim: *sick_8m_mode}
+  - {name: walker, world: ../worlds/walker.yaml, seeds: [1, 2, 3, 4, 5], fuse: true,
      sim: *sick_8m_mode}
 
 sampling: {first_m: 1.0, every_m: 0.5, count: 10}
