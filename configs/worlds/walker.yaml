@@ -6,11 +6,12 @@
 # a person from any side) and opaque to the laser, which sees a person
 # crisply as a moving wall. The truth map is the empty hallway.
 #
-# * "waiting": comes in through the left doorway, stands 12 s 0.8 m left of
-#   the centre line at x = 9 (as one waits for a lift) while the robot
-#   approaches and passes, and leaves through the doorway again once the
-#   robot is past (t ~ 15 s, robot at x ~ 10.5): the laser, looking
-#   forward, never sees the spot empty; the ring's rear transducers do.
+# * "waiting": comes in through the left doorway, stands 7 s in front of
+#   it, 0.8 m left of the centre line (as one waits for a lift), while the
+#   robot approaches and passes, and leaves through the doorway again once
+#   the robot is past (t = 9 s, robot at x ~ 8.7): the laser, looking
+#   forward, never sees the spot empty again; the ring's rear transducers
+#   do, for the 11 s that remain.
 # * "walker": walks down the hallway towards the robot at 1.0 m/s, 0.8 m
 #   right of the centre line, passes it and leaves through the right doorway.
 #
@@ -44,13 +45,12 @@ trajectory:
   lateral_wobble_m: 0.05
   heading_wobble_deg: 2.0
 obstacles:
-  # At (9, 0.8) from t = 1.3 + 1.55 = 2.85 s until 14.85 s; the robot
-  # (x ~ 6 + 0.3 t) passes it at t ~ 10 s with 0.8 - 0.2 - 0.24 - 0.05 =
-  # 0.31 m to spare.
+  # At (8, 0.8) from t = 2 s until 9 s; the robot (x ~ 6 + 0.3 t) passes
+  # it at t ~ 6.7 s with 0.8 - 0.2 - 0.24 - 0.05 = 0.31 m to spare.
   - name: waiting
     material: clothing
     radius_m: 0.2
-    path: [[8.0, 2.8], [8.0, 1.2], [9.0, 0.8, 8.5], [8.0, 1.2], [8.0, 2.8]]
+    path: [[8.0, 2.8], [8.0, 0.8, 7.0], [8.0, 2.8]]
     speed_mps: 1.0
   # Meets the robot at t ~ 9.2 s near x = 8.8 (person at 19 - (t - 1)).
   - name: walker
