@@ -10,6 +10,7 @@
 
 #include "dsc/error.hpp"
 #include "dsc/own_log.hpp"
+#include "dsc/raster.hpp"
 
 namespace dsc::sim {
 
@@ -63,6 +64,7 @@ class SimSource final : public ScanSource {
     const bool sonar = ts <= tl;  // ties: sonar first (device order)
     const Pose2 truth = path_.pose(t);
     advance_odometry(truth);
+    if (!world_.obstacles.empty()) place_obstacles(t);
     out.time = q(t, 1e6);
     out.robot_true = q_pose(truth);
     out.robot = q_pose(odom_);
@@ -108,6 +110,17 @@ class SimSource final : public ScanSource {
     last_true_ = truth;
   }
 
+  // The moving obstacles where they are at time t: the whole sonar ring
+  // cycle and the whole laser scan are traced at their scan's time (as the
+  // robot's pose is).
+  void place_obstacles(double t) {
+    discs_.clear();
+    for (const Obstacle& ob : world_.obstacles) {
+      if (const auto c = ob.centre(t)) discs_.push_back(Disc{*c, ob.radius, ob.material});
+    }
+    caster_.set_discs(discs_);
+  }
+
   void fire_sonar(const Pose2& robot, std::vector<float>& ranges) {
     const Device& dev = devices_[sonar_device_];
     const SonarOptions& so = options_.sonar;
@@ -148,6 +161,7 @@ class SimSource final : public ScanSource {
   std::uint64_t seed_;
   Rng sonar_rng_, laser_rng_, odom_rng_;
   std::vector<Device> devices_;
+  std::vector<Disc> discs_;
   std::uint16_t sonar_device_ = 0, laser_device_ = 0;
   std::uint64_t sonar_k_ = 0, laser_k_ = 0;
   Pose2 odom_, last_true_;
@@ -158,6 +172,7 @@ class SimSource final : public ScanSource {
 // ---- robot path ------------------------------------------------------------
 
 RobotPath::RobotPath(const Trajectory& tr, std::uint64_t seed) : tr_(tr) {
+  if (!tr.waypoints.empty()) pieces_ = centre_line(tr);
   Rng rng(seed, kPath);
   tau_v_ = rng.uniform(4.0, 8.0);
   chi_v_ = rng.uniform(0.0, kTwoPi);
@@ -203,12 +218,36 @@ double RobotPath::lateral_slope(double s) const noexcept {
 Pose2 RobotPath::pose(double t) const noexcept {
   const double s = distance(t);
   const double y = lateral(s);
+  if (!pieces_.empty()) return pose_on_centre_line(t, s, y);
   const double c = std::cos(tr_.heading);
   const double sn = std::sin(tr_.heading);
   const double wob = tr_.heading_wobble * (0.6 * std::sin(kTwoPi * t / tau1_ + psi1_) +
                                            0.4 * std::sin(kTwoPi * t / tau2_ + psi2_));
   return Pose2{tr_.start.x + c * s - sn * y, tr_.start.y + sn * s + c * y,
                tr_.heading + std::atan(lateral_slope(s)) + wob};
+}
+
+// With waypoints: the centre-line point c(s) and tangent direction θ(s) of
+// the piece holding s (a leg: c = p0 + (s − s0)·(cos θ0, sin θ0); an arc of
+// curvature κ: θ = θ0 + κ (s − s0), c = p0 + ((sin θ − sin θ0)/κ,
+// −(cos θ − cos θ0)/κ)); past the end the last leg goes on. The robot is at
+// c + y·(−sin θ, cos θ), heading θ + atan2(y', 1 − κ y) + wobble.
+Pose2 RobotPath::pose_on_centre_line(double t, double s, double y) const noexcept {
+  std::size_t k = 0;
+  while (k + 1 < pieces_.size() && s >= pieces_[k + 1].s0) ++k;
+  const PathPiece& pc = pieces_[k];
+  const double ds = s - pc.s0;
+  double theta = pc.heading0;
+  Point2 c{pc.p0.x + ds * std::cos(theta), pc.p0.y + ds * std::sin(theta)};
+  if (pc.curvature != 0.0) {
+    theta = pc.heading0 + pc.curvature * ds;
+    c = Point2{pc.p0.x + (std::sin(theta) - std::sin(pc.heading0)) / pc.curvature,
+               pc.p0.y - (std::cos(theta) - std::cos(pc.heading0)) / pc.curvature};
+  }
+  const double wob = tr_.heading_wobble * (0.6 * std::sin(kTwoPi * t / tau1_ + psi1_) +
+                                           0.4 * std::sin(kTwoPi * t / tau2_ + psi2_));
+  return Pose2{c.x - std::sin(theta) * y, c.y + std::cos(theta) * y,
+               theta + std::atan2(lateral_slope(s), 1.0 - pc.curvature * y) + wob};
 }
 
 // ---- devices, source, truth, log -------------------------------------------
@@ -263,47 +302,6 @@ GridGeometry default_geometry(const World& world, double size_m, double resoluti
 
 namespace {
 
-// Exact cell walk (Amanatides & Woo 1987) of segment a–b; calls mark(cell)
-// for every cell of the unbounded grid the segment passes through, with the
-// half-open cell convention of GridGeometry::cell_of.
-template <class F>
-void walk_segment(const GridGeometry& g, Point2 a, Point2 b, F&& mark) {
-  const double res = g.resolution();
-  const Point2 o = g.origin();
-  CellCoord c = g.cell_of(a);
-  const CellCoord end = g.cell_of(b);
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const int sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
-  const int sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-  // Parameter t ∈ [0, 1] along the segment at which the next x / y cell
-  // boundary is crossed.
-  auto next_boundary = [&](int cell, int step, double origin, double start,
-                           double delta) -> double {
-    if (step == 0) return std::numeric_limits<double>::infinity();
-    const double edge = origin + (cell + (step > 0 ? 1 : 0)) * res;
-    return (edge - start) / delta;
-  };
-  double tx = next_boundary(c.x, sx, o.x, a.x, dx);
-  double ty = next_boundary(c.y, sy, o.y, a.y, dy);
-  const double dtx = sx != 0 ? res / std::abs(dx) : std::numeric_limits<double>::infinity();
-  const double dty = sy != 0 ? res / std::abs(dy) : std::numeric_limits<double>::infinity();
-  const int max_steps = std::abs(end.x - c.x) + std::abs(end.y - c.y) + 2;
-  mark(c);
-  for (int i = 0; i < max_steps && !(c == end); ++i) {
-    if (tx < ty) {
-      if (tx > 1.0) break;
-      c.x += sx;
-      tx += dtx;
-    } else {
-      if (ty > 1.0) break;
-      c.y += sy;
-      ty += dty;
-    }
-    mark(c);
-  }
-}
-
 // Crossing-number test (even-odd rule).
 bool inside(const std::vector<Point2>& poly, Point2 p) {
   bool in = false;
@@ -330,10 +328,14 @@ LabelMap truth_map(const World& world, const GridGeometry& g) {
       }
     }
   }
+  // Wall cells: raster::walk_segment, the exact cell walk the laser model
+  // uses (half-open cells; a cell touched only at a corner or at a segment's
+  // end point is not crossed over a positive length and stays unmarked).
   for (const Wall& w : world.walls) {
-    walk_segment(g, w.a, w.b, [&](CellCoord c) {
-      if (g.contains(c)) m.labels[g.index(c)] = CellLabel::occupied;
-    });
+    const double len = std::hypot(w.b.x - w.a.x, w.b.y - w.a.y);
+    raster::walk_segment(
+        g, w.a, (w.b.x - w.a.x) / len, (w.b.y - w.a.y) / len, len,
+        [&](std::uint32_t cell, double, double) { m.labels[cell] = CellLabel::occupied; });
   }
   return m;
 }
