@@ -1,5 +1,6 @@
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/config.hpp"
+
+#include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include <fmt/core.h>
+#include "dsc/resolved_plugins.hpp"
 
 namespace fs = std::filesystem;
 
@@ -51,8 +52,9 @@ fs::path resolve_path(const yaml::Value& v, const fs::path& config_dir,
   const auto replace = [&](const std::string& var, const std::optional<fs::path>& value) {
     for (std::size_t pos = s.find(var); pos != std::string::npos; pos = s.find(var)) {
       if (!value) {
-        v.fail(var + " is used but not set: give data_dir in the config, --data-dir, or "
-                     "the DSC_DATA_DIR environment variable");
+        v.fail(var +
+               " is used but not set: give data_dir in the config, --data-dir, or "
+               "the DSC_DATA_DIR environment variable");
       }
       s.replace(pos, var.size(), value->string());
     }
@@ -81,10 +83,10 @@ PluginUse parse_plugin_use(yaml::MapReader& m, const std::string& default_name_k
   use.where = m.where();
   use.plugin = m.required("plugin").as_string();
   const std::optional<yaml::Value> given = m.optional(default_name_key);
-  use.name = check_name(given ? given->as_string() : use.plugin, given ? &*given : nullptr, m,
-                        kind);
-  name = NameUse{use.name, given ? given->where() : use.where,
-                 given ? given->path : m.value().path};
+  use.name =
+      check_name(given ? given->as_string() : use.plugin, given ? &*given : nullptr, m, kind);
+  name =
+      NameUse{use.name, given ? given->where() : use.where, given ? given->path : m.value().path};
   if (auto params = m.optional("params")) {
     if (!params->is_null()) {
       yaml::MapReader pm(*params);
@@ -108,100 +110,131 @@ void check_unique(const std::vector<NameUse>& names, const std::string& what) {
   }
 }
 
-// The keys of the real-data studies (docs/real-data.md): corrected,
-// log_poses, poses, segments, odometry_noise; and the checks that tie them to
-// `truth: reference` and the sampling schedule.
-void read_study_keys(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, const Config& c) {
-  const auto log_only = [&](const yaml::Value& v, const std::string& key) {
-    if (r.kind != RunConfig::Kind::kLog) v.fail(key + " applies to log entries only");
-    if (r.format != "auto" && r.format != "carmen") {
-      v.fail(fmt::format("{} needs a CARMEN log (format: {})", key, r.format));
-    }
-  };
+// Fails at `v` unless the run `r` is a log entry of a CARMEN (or auto) log:
+// the real-data study keys apply to those only.
+void check_log_only(const yaml::Value& v, const std::string& key, const RunConfig& r) {
+  if (r.kind != RunConfig::Kind::kLog) v.fail(key + " applies to log entries only");
+  if (r.format != "auto" && r.format != "carmen") {
+    v.fail(fmt::format("{} needs a CARMEN log (format: {})", key, r.format));
+  }
+}
+
+// Fails at `v` unless the run `r` has corrected poses (`corrected` or
+// `log_poses: corrected`); `what` names the key that needs them.
+void check_has_corrected(const yaml::Value& v, const std::string& what, const RunConfig& r) {
+  if (!r.has_corrected_poses()) {
+    v.fail(what +
+           " needs corrected poses: give 'corrected: LOG' (a SLAM-corrected log of "
+           "the same run) or 'log_poses: corrected'");
+  }
+}
+
+// The keys `corrected` (a SLAM-corrected log, resolved like `log`) and
+// `log_poses` (raw | corrected) of a run entry, into r.corrected and
+// r.log_poses_corrected.
+void read_corrected_keys(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, const Config& c) {
   if (auto v = rm.optional("corrected")) {
-    log_only(*v, "corrected");
+    check_log_only(*v, "corrected", r);
     r.corrected = resolve_path(*v, dir, c.data_dir);
     r.corrected_where = v->where();
   }
   if (auto v = rm.optional("log_poses")) {
-    log_only(*v, "log_poses");
+    check_log_only(*v, "log_poses", r);
     r.log_poses_corrected = v->as_choice({"raw", "corrected"}) == "corrected";
     if (r.log_poses_corrected && r.corrected) {
-      v->fail("log_poses: corrected and 'corrected' exclude each other (which poses are the "
-              "corrected ones?)");
+      v->fail(
+          "log_poses: corrected and 'corrected' exclude each other (which poses are the "
+          "corrected ones?)");
     }
   }
-  const auto needs_corrected = [&](const yaml::Value& v, const std::string& what) {
-    if (!r.has_corrected_poses()) {
-      v.fail(what + " needs corrected poses: give 'corrected: LOG' (a SLAM-corrected log of "
-                    "the same run) or 'log_poses: corrected'");
+}
+
+// The value of a run's `poses` key (one of log, corrected, odometry, or a
+// list of them, each at most once) into r.poses.
+void read_pose_modes(const yaml::Value& v, RunConfig& r) {
+  check_log_only(v, "poses", r);
+  const std::vector<yaml::Value> items =
+      v.is_sequence() ? v.as_sequence() : std::vector<yaml::Value>{v};
+  if (items.empty()) v.fail("expected at least one of log, corrected, odometry");
+  r.poses.clear();
+  for (const yaml::Value& item : items) {
+    const std::string name = item.as_choice({"log", "corrected", "odometry"});
+    const PoseMode m = name == "log"         ? PoseMode::kLog
+                       : name == "corrected" ? PoseMode::kCorrected
+                                             : PoseMode::kOdometry;
+    if (m != PoseMode::kLog) check_has_corrected(item, "poses: " + name, r);
+    if (std::find(r.poses.begin(), r.poses.end(), m) != r.poses.end()) {
+      item.fail("pose mode '" + name + "' is listed twice");
     }
-  };
-  if (auto v = rm.optional("poses")) {
-    log_only(*v, "poses");
-    const std::vector<yaml::Value> items =
-        v->is_sequence() ? v->as_sequence() : std::vector<yaml::Value>{*v};
-    if (items.empty()) v->fail("expected at least one of log, corrected, odometry");
-    r.poses.clear();
-    for (const yaml::Value& item : items) {
-      const std::string name = item.as_choice({"log", "corrected", "odometry"});
-      const PoseMode m = name == "log"         ? PoseMode::kLog
-                         : name == "corrected" ? PoseMode::kCorrected
-                                               : PoseMode::kOdometry;
-      if (m != PoseMode::kLog) needs_corrected(item, "poses: " + name);
-      if (std::find(r.poses.begin(), r.poses.end(), m) != r.poses.end()) {
-        item.fail("pose mode '" + name + "' is listed twice");
-      }
-      r.poses.push_back(m);
+    r.poses.push_back(m);
+  }
+}
+
+// The value of a run's `segments` key (length_m, count) into r.segments.
+void read_segments(const yaml::Value& v, RunConfig& r) {
+  check_log_only(v, "segments", r);
+  check_has_corrected(v, "segments", r);
+  yaml::MapReader sm(v);
+  SegmentsConfig seg;
+  seg.where = v.where();
+  seg.length_m = sm.get_double("length_m", seg.length_m, 0.01, 1e6);
+  seg.count = static_cast<int>(sm.get_int("count", 0, 0, kMaxRuns));
+  sm.finish();
+  r.segments = seg;
+}
+
+// The four α of the odometry model (`odometry_noise.alpha`), each in
+// [0, kMaxOdometryAlpha], into noise.alpha.
+void read_odometry_alpha(const yaml::Value& a, OdometryNoiseConfig& noise) {
+  const std::vector<yaml::Value> av = a.as_sequence();
+  if (av.size() != 4) {
+    a.fail(
+        fmt::format("expected the four α of the odometry model, [α1, α2, α3, α4], got {} "
+                    "values",
+                    av.size()));
+  }
+  for (std::size_t i = 0; i < 4; ++i) {
+    noise.alpha[i] = av[i].as_double();
+    if (noise.alpha[i] < 0.0 || noise.alpha[i] > kMaxOdometryAlpha) {
+      av[i].fail(fmt::format("α{} = {} is out of the range [0, {}]", i + 1, noise.alpha[i],
+                             kMaxOdometryAlpha));
     }
   }
-  if (auto v = rm.optional("segments")) {
-    log_only(*v, "segments");
-    needs_corrected(*v, "segments");
-    yaml::MapReader sm(*v);
-    SegmentsConfig seg;
-    seg.where = v->where();
-    seg.length_m = sm.get_double("length_m", seg.length_m, 0.01, 1e6);
-    seg.count = static_cast<int>(sm.get_int("count", 0, 0, kMaxRuns));
-    sm.finish();
-    r.segments = seg;
+}
+
+// The value of a run's `odometry_noise` key (alpha, severities: distinct,
+// in [0, kMaxOdometrySeverity], at least one) into r.odometry_noise.
+void read_odometry_noise(const yaml::Value& v, RunConfig& r) {
+  check_log_only(v, "odometry_noise", r);
+  yaml::MapReader nm(v);
+  OdometryNoiseConfig noise;
+  noise.where = v.where();
+  read_odometry_alpha(nm.required("alpha"), noise);
+  const yaml::Value sv = nm.required("severities");
+  for (const yaml::Value& item : sv.as_sequence()) {
+    const double k = item.as_double();
+    if (k < 0.0 || k > kMaxOdometrySeverity) {
+      item.fail(fmt::format("severity {} is out of the range [0, {}] (α = severity × alpha)", k,
+                            kMaxOdometrySeverity));
+    }
+    if (std::find(noise.severities.begin(), noise.severities.end(), k) != noise.severities.end()) {
+      item.fail(fmt::format("severity {} is listed twice", k));
+    }
+    noise.severities.push_back(k);
   }
-  if (auto v = rm.optional("odometry_noise")) {
-    log_only(*v, "odometry_noise");
-    yaml::MapReader nm(*v);
-    OdometryNoiseConfig noise;
-    noise.where = v->where();
-    const yaml::Value a = nm.required("alpha");
-    const std::vector<yaml::Value> av = a.as_sequence();
-    if (av.size() != 4) {
-      a.fail(fmt::format("expected the four α of the odometry model, [α1, α2, α3, α4], got {} "
-                         "values",
-                         av.size()));
-    }
-    for (std::size_t i = 0; i < 4; ++i) {
-      noise.alpha[i] = av[i].as_double();
-      if (noise.alpha[i] < 0.0 || noise.alpha[i] > kMaxOdometryAlpha) {
-        av[i].fail(fmt::format("α{} = {} is out of the range [0, {}]", i + 1, noise.alpha[i],
-                               kMaxOdometryAlpha));
-      }
-    }
-    const yaml::Value sv = nm.required("severities");
-    for (const yaml::Value& item : sv.as_sequence()) {
-      const double k = item.as_double();
-      if (k < 0.0 || k > kMaxOdometrySeverity) {
-        item.fail(fmt::format("severity {} is out of the range [0, {}] (α = severity × alpha)", k,
-                              kMaxOdometrySeverity));
-      }
-      if (std::find(noise.severities.begin(), noise.severities.end(), k) !=
-          noise.severities.end()) {
-        item.fail(fmt::format("severity {} is listed twice", k));
-      }
-      noise.severities.push_back(k);
-    }
-    if (noise.severities.empty()) sv.fail("expected at least one severity (0 = no noise)");
-    nm.finish();
-    r.odometry_noise = noise;
-  }
+  if (noise.severities.empty()) sv.fail("expected at least one severity (0 = no noise)");
+  nm.finish();
+  r.odometry_noise = noise;
+}
+
+// The keys of the real-data studies (docs/real-data.md): corrected,
+// log_poses, poses, segments, odometry_noise; and the checks that tie them to
+// `truth: reference` and the sampling schedule.
+void read_study_keys(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, const Config& c) {
+  read_corrected_keys(rm, r, dir, c);
+  if (auto v = rm.optional("poses")) read_pose_modes(*v, r);
+  if (auto v = rm.optional("segments")) read_segments(*v, r);
+  if (auto v = rm.optional("odometry_noise")) read_odometry_noise(*v, r);
   if (r.truth_reference && !r.has_corrected_poses()) {
     throw ConfigError(r.truth_where,
                       "truth: reference is built from corrected poses: give 'corrected: LOG' or "
@@ -222,13 +255,335 @@ void check_segments(const Config& c) {
   }
 }
 
+// The top-level keys `version` (1), `name` (default: the file's stem) and
+// `seed` into c.name and c.seed.
+void read_name_and_seed(yaml::MapReader& top, Config& c) {
+  (void)top.get_int("version", 1, 1, 1);
+  const std::optional<yaml::Value> given = top.optional("name");
+  c.name = check_name(given ? given->as_string() : c.file.stem().string(),
+                      given ? &*given : nullptr, top, "experiment");
+  c.seed = static_cast<std::uint64_t>(top.get_int("seed", 0, 0, (1LL << 62)));
+}
+
+// The data folder, absolute: --data-dir (the top-level `data_dir` key is then
+// accepted and ignored), else `data_dir`, else DSC_DATA_DIR, else none.
+std::optional<fs::path> read_data_dir(yaml::MapReader& top, const fs::path& dir,
+                                      const LoadOptions& options) {
+  if (options.data_dir) {
+    fs::path given = fs::absolute(*options.data_dir).lexically_normal();
+    (void)top.optional("data_dir");
+    return given;
+  }
+  if (auto d = top.optional("data_dir")) return resolve_path(*d, dir, std::nullopt);
+  if (const char* env = std::getenv("DSC_DATA_DIR"); env != nullptr && *env != '\0') {
+    return fs::absolute(env).lexically_normal();
+  }
+  return std::nullopt;
+}
+
+// The list of `plugin_paths`, each resolved and checked to be an existing
+// folder.
+std::vector<fs::path> read_plugin_paths(const yaml::Value& pp, const fs::path& dir,
+                                        const std::optional<fs::path>& data_dir) {
+  std::vector<fs::path> out;
+  for (const yaml::Value& v : pp.as_sequence()) {
+    const fs::path p = resolve_path(v, dir, data_dir);
+    std::error_code ec;
+    if (!fs::exists(p, ec)) v.fail("plugin folder '" + p.string() + "' does not exist");
+    if (!fs::is_directory(p, ec)) {
+      v.fail("'" + p.string() + "' is not a folder (plugin_paths lists folders)");
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+// The `grid` map (size_m, resolution_m, centre: start | [x, y]) over the
+// defaults in `grid`; at most 10^8 cells.
+void read_grid_keys(const yaml::Value& g, GridConfig& grid) {
+  yaml::MapReader gm(g);
+  grid.size_m = gm.get_double("size_m", grid.size_m, 0.1, 10000.0);
+  grid.resolution_m = gm.get_double("resolution_m", grid.resolution_m, 0.001, 100.0);
+  if (auto ce = gm.optional("centre")) {
+    if (ce->is_scalar()) {
+      (void)ce->as_choice({"start"});
+    } else {
+      const std::vector<double> xy = ce->as_double_list();
+      if (xy.size() != 2) ce->fail("expected 'start' or a list [x, y] in metres");
+      grid.centre = Point2{xy[0], xy[1]};
+    }
+  }
+  const double cells = std::ceil(grid.size_m / grid.resolution_m);
+  if (cells * cells > 1.0e8) gm.fail("grid has more than 10^8 cells; use a coarser resolution");
+  gm.finish();
+}
+
+// The `sensors` list: each entry's plugin, name, params, device and
+// update_rate_hz; 1 to kMaxSensors entries with distinct names.
+std::vector<SensorConfig> read_sensor_entries(const yaml::Value& sv) {
+  std::vector<SensorConfig> sensors;
+  std::vector<NameUse> names;
+  for (const yaml::Value& v : sv.as_sequence()) {
+    yaml::MapReader sm(v);
+    SensorConfig s;
+    NameUse name;
+    s.model = parse_plugin_use(sm, "name", "sensor", name);
+    s.device = sm.get_string("device", s.model.name);
+    if (auto r = sm.optional("update_rate_hz")) s.update_rate_hz = r->as_double_in(1e-6, 1e6);
+    sm.finish();
+    names.push_back(std::move(name));
+    sensors.push_back(std::move(s));
+  }
+  if (sensors.empty()) sv.fail("at least one sensor is required");
+  if (sensors.size() > static_cast<std::size_t>(kMaxSensors)) {
+    sv.fail("more than " + std::to_string(kMaxSensors) + " sensors (docs/config.md, Limits)");
+  }
+  check_unique(names, "sensors");
+  return sensors;
+}
+
+// The `indicators` value: `all` (sets c.all_indicators) or a list of plugin
+// uses (plugin, name, params) into c.indicators, at most kMaxIndicators with
+// distinct names.
+void read_indicator_entries(const yaml::Value& iv, Config& c) {
+  if (iv.is_scalar()) {
+    (void)iv.as_choice({"all"});
+    c.all_indicators = true;
+    return;
+  }
+  std::vector<NameUse> names;
+  for (const yaml::Value& v : iv.as_sequence()) {
+    yaml::MapReader im(v);
+    NameUse name;
+    c.indicators.push_back(parse_plugin_use(im, "name", "indicator", name));
+    im.finish();
+    names.push_back(std::move(name));
+  }
+  if (c.indicators.size() > static_cast<std::size_t>(kMaxIndicators)) {
+    iv.fail("more than " + std::to_string(kMaxIndicators) + " indicators (docs/config.md, Limits)");
+  }
+  check_unique(names, "indicators");
+}
+
+// A run's source: exactly one of `log` (with format, rig) or `world` (with
+// seeds, default [1], and sim), into r.kind, r.path and the keys that go
+// with it.
+void read_run_source(yaml::MapReader& rm, RunConfig& r, const fs::path& dir, const Config& c) {
+  const bool has_log = rm.has("log");
+  const bool has_world = rm.has("world");
+  if (has_log == has_world) rm.fail("a run needs exactly one of 'log' or 'world'");
+  if (has_log) {
+    r.kind = RunConfig::Kind::kLog;
+    r.path = resolve_path(rm.required("log"), dir, c.data_dir);
+    r.format = rm.get_choice("format", "auto", {"auto", "carmen", "dsclog", "udacity"});
+    if (auto rig = rm.optional("rig")) r.rig = resolve_path(*rig, dir, c.data_dir);
+    return;
+  }
+  r.kind = RunConfig::Kind::kWorld;
+  r.path = resolve_path(rm.required("world"), dir, c.data_dir);
+  if (auto seeds = rm.optional("seeds")) {
+    if (seeds->is_sequence() && seeds->node.size() > static_cast<std::size_t>(kMaxRuns)) {
+      seeds->fail("more than " + std::to_string(kMaxRuns) + " seeds (docs/config.md, Limits)");
+    }
+    for (const yaml::Value& s : seeds->as_sequence()) {
+      r.seeds.push_back(static_cast<std::uint64_t>(s.as_int_in(0, (1LL << 62))));
+    }
+    if (r.seeds.empty()) seeds->fail("expected at least one seed");
+  } else {
+    r.seeds.push_back(1);
+  }
+  r.sim = rm.optional("sim");
+}
+
+// A run's `sensors` list: names of configured sensors, into r.sensors.
+void read_run_sensors(const yaml::Value& s, RunConfig& r, const Config& c) {
+  for (const yaml::Value& n : s.as_sequence()) {
+    const std::string name = n.as_string();
+    bool known = false;
+    for (const auto& sc : c.sensors) known = known || sc.model.name == name;
+    if (!known) n.fail("no sensor named '" + name + "' in 'sensors'");
+    r.sensors.push_back(name);
+  }
+}
+
+// One entry of `runs`, the `index`-th of the list at `list_path`: its source,
+// name (default: the source's stem), truth, study keys, sensors, fuse,
+// max_distance_m and max_scans. `name` receives the name with where it was
+// given (the entry if defaulted).
+RunConfig read_run_entry(const yaml::Value& v, const std::string& list_path, std::size_t index,
+                         const fs::path& dir, const Config& c, NameUse& name) {
+  yaml::MapReader rm(v);
+  RunConfig r;
+  r.where = rm.where();
+  read_run_source(rm, r, dir, c);
+  {
+    const std::optional<yaml::Value> given = rm.optional("name");
+    r.name = check_name(given ? given->as_string() : r.path.stem().string(),
+                        given ? &*given : nullptr, rm, "run");
+    name = NameUse{r.name, given ? given->where() : r.where,
+                   given ? given->path : list_path + "[" + std::to_string(index) + "]"};
+  }
+  if (auto t = rm.optional("truth")) {
+    r.truth_where = t->where();
+    if (t->is_scalar() && t->node.Scalar() == "reference") {
+      r.truth_reference = true;
+    } else {
+      r.truth = resolve_path(*t, dir, c.data_dir);
+    }
+  }
+  read_study_keys(rm, r, dir, c);
+  if (auto s = rm.optional("sensors")) read_run_sensors(*s, r, c);
+  r.fuse = rm.get_bool("fuse", false);
+  if (auto d = rm.optional("max_distance_m")) r.max_distance_m = d->as_double_in(0.0, 1e7);
+  if (auto n = rm.optional("max_scans")) r.max_scans = n->as_int_in(1, (1LL << 62));
+  rm.finish();
+  return r;
+}
+
+// The `runs` list into c.runs (needs c.sensors): at least one entry, distinct
+// names, and at most kMaxRuns entries and runs after expanding seeds × sensors.
+void read_run_entries(const yaml::Value& rv, const fs::path& dir, Config& c) {
+  std::vector<NameUse> names;
+  std::size_t jobs = 0;
+  const std::vector<yaml::Value> run_items = rv.as_sequence();
+  if (run_items.size() > static_cast<std::size_t>(kMaxRuns)) {
+    rv.fail("more than " + std::to_string(kMaxRuns) + " runs (docs/config.md, Limits)");
+  }
+  for (const yaml::Value& v : run_items) {
+    NameUse name;
+    RunConfig r = read_run_entry(v, rv.path, c.runs.size(), dir, c, name);
+    names.push_back(std::move(name));
+    const std::size_t per_seed =
+        r.fuse ? std::size_t{1} : (r.sensors.empty() ? c.sensors.size() : r.sensors.size());
+    jobs += (r.kind == RunConfig::Kind::kWorld ? r.seeds.size() : 1) * per_seed;
+    if (jobs > static_cast<std::size_t>(kMaxRuns)) {
+      v.fail("the config expands to more than " + std::to_string(kMaxRuns) +
+             " runs (entries x seeds x sensors; docs/config.md, Limits)");
+    }
+    c.runs.push_back(std::move(r));
+  }
+  if (c.runs.empty()) rv.fail("at least one run is required");
+  check_unique(names, "runs");
+}
+
+// The `sampling` map (first_m, every_m, count) over the defaults in `s`.
+void read_sampling_keys(const yaml::Value& v, SamplingConfig& s) {
+  yaml::MapReader sm(v);
+  s.first_m = sm.get_double("first_m", s.first_m, 0.0, 1e7);
+  s.every_m = sm.get_double("every_m", s.every_m, 1e-6, 1e7);
+  s.count = static_cast<int>(sm.get_int("count", s.count, 1, kMaxSamples));
+  sm.finish();
+}
+
+// The value of `evaluation.score`: one conflict-score aggregation or a list
+// of distinct ones, replacing `scores`.
+void read_score_aggregations(const yaml::Value& sc, std::vector<ScoreAggregation>& scores) {
+  const std::vector<yaml::Value> items =
+      sc.is_sequence() ? sc.as_sequence() : std::vector<yaml::Value>{sc};
+  if (items.empty()) sc.fail("expected at least one conflict-score aggregation");
+  std::vector<std::string> names;
+  for (std::string_view n : score_aggregation_names()) names.emplace_back(n);
+  scores.clear();
+  for (const yaml::Value& item : items) {
+    const ScoreAggregation how = parse_score_aggregation(item.as_choice(names), item.where());
+    if (std::find(scores.begin(), scores.end(), how) != scores.end()) {
+      item.fail("conflict score '" + std::string(to_string(how)) + "' is listed twice");
+    }
+    scores.push_back(how);
+  }
+}
+
+// The `evaluation` map (score, error_threshold: kmeans | VALUE, binarize:
+// otsu | {level}, baddeley_c, baddeley_x: union | all) over the defaults in `e`.
+void read_evaluation_keys(const yaml::Value& v, EvaluationConfig& e) {
+  yaml::MapReader em(v);
+  if (auto sc = em.optional("score")) read_score_aggregations(*sc, e.scores);
+  if (auto t = em.optional("error_threshold")) {
+    if (t->is_scalar() && t->node.Scalar() == "kmeans") {
+      e.error_threshold.reset();
+    } else {
+      e.error_threshold = t->as_double_in(0.0, 1e12);
+    }
+  }
+  if (auto b = em.optional("binarize")) {
+    if (b->is_scalar()) {
+      (void)b->as_choice({"otsu"});
+      e.binarize = EvaluationConfig::Binarize::kOtsu;
+    } else {
+      yaml::MapReader bm(*b);
+      e.binarize = EvaluationConfig::Binarize::kLevel;
+      e.binarize_level = bm.required("level").as_double_in(0.0, 1.0);
+      bm.finish();
+    }
+  }
+  e.baddeley_c = em.get_double("baddeley_c", e.baddeley_c, 1e-9, 1e9);
+  e.baddeley_x = em.get_choice("baddeley_x", "union", {"union", "all"}) == "union"
+                     ? eval::BaddeleyX::kUnion
+                     : eval::BaddeleyX::kAll;
+  em.finish();
+}
+
+// The `attribution` value: a bool, or a map (enabled, threshold, ratio,
+// min_region_cells, connectivity: 4 | 8) over the defaults in `a`.
+void read_attribution_keys(const yaml::Value& v, AttributionConfig& a) {
+  if (v.is_scalar()) {
+    a.enabled = v.as_bool();
+    return;
+  }
+  yaml::MapReader am(v);
+  AttributionRule& rule = a.rule;
+  a.enabled = am.get_bool("enabled", true);
+  rule.threshold = am.get_double("threshold", rule.threshold, 1e-9, 1e6);
+  rule.ratio = am.get_double("ratio", rule.ratio, 1.0, 1e6);
+  rule.min_region_cells = static_cast<std::size_t>(
+      am.get_int("min_region_cells", static_cast<long long>(rule.min_region_cells), 1, 1LL << 30));
+  if (auto k = am.optional("connectivity")) {
+    rule.connectivity = static_cast<int>(k->as_int_in(4, 8));
+    if (rule.connectivity != 4 && rule.connectivity != 8) k->fail("expected 4 or 8");
+  }
+  am.finish();
+}
+
+// The `output.maps_at` map: per indicator name, a map of swept parameter
+// values (at least one); the names are checked against the indicators later.
+std::vector<MapAt> read_maps_at(const yaml::Value& m) {
+  std::vector<MapAt> out;
+  yaml::MapReader mm(m);
+  for (const std::string& name : mm.keys()) {
+    yaml::MapReader pm = mm.map(name);
+    MapAt at;
+    at.indicator = name;
+    at.where = pm.where();
+    for (const std::string& param : pm.keys()) {
+      at.values.emplace_back(param, pm.required(param).as_double());
+    }
+    if (at.values.empty()) pm.fail("expected at least one parameter value, e.g. {threshold: 2.0}");
+    out.push_back(std::move(at));
+  }
+  mm.finish();
+  return out;
+}
+
+// The `output` map (dir, images, maps, maps_at) over the defaults in `o`.
+void read_output_keys(const yaml::Value& v, OutputConfig& o) {
+  yaml::MapReader om(v);
+  if (auto d = om.optional("dir")) o.dir = fs::path(d->as_string());
+  o.images = om.get_bool("images", o.images);
+  o.maps = om.get_bool("maps", o.maps);
+  if (auto m = om.optional("maps_at")) o.maps_at = read_maps_at(*m);
+  om.finish();
+}
+
 }  // namespace
 
 const char* to_string(PoseMode mode) noexcept {
   switch (mode) {
-    case PoseMode::kLog: return "log";
-    case PoseMode::kCorrected: return "corrected";
-    case PoseMode::kOdometry: return "odometry";
+    case PoseMode::kLog:
+      return "log";
+    case PoseMode::kCorrected:
+      return "corrected";
+    case PoseMode::kOdometry:
+      return "odometry";
   }
   return "log";
 }
@@ -247,265 +602,19 @@ Config parse_config(const std::string& text, const fs::path& file, const LoadOpt
   if (!root.IsDefined() || root.IsNull()) throw ConfigError(Location{fname}, "the config is empty");
   yaml::MapReader top(root, fname);
 
-  (void)top.get_int("version", 1, 1, 1);
-  {
-    const std::optional<yaml::Value> given = top.optional("name");
-    c.name = check_name(given ? given->as_string() : c.file.stem().string(),
-                        given ? &*given : nullptr, top, "experiment");
-  }
-  c.seed = static_cast<std::uint64_t>(top.get_int("seed", 0, 0, (1LL << 62)));
-
-  // data_dir: CLI > config > DSC_DATA_DIR.
-  if (options.data_dir) {
-    c.data_dir = fs::absolute(*options.data_dir).lexically_normal();
-    (void)top.optional("data_dir");
-  } else if (auto d = top.optional("data_dir")) {
-    c.data_dir = resolve_path(*d, dir, std::nullopt);
-  } else if (const char* env = std::getenv("DSC_DATA_DIR"); env != nullptr && *env != '\0') {
-    c.data_dir = fs::absolute(env).lexically_normal();
-  }
-
-  if (auto pp = top.optional("plugin_paths")) {
-    for (const yaml::Value& v : pp->as_sequence()) {
-      const fs::path p = resolve_path(v, dir, c.data_dir);
-      std::error_code ec;
-      if (!fs::exists(p, ec)) v.fail("plugin folder '" + p.string() + "' does not exist");
-      if (!fs::is_directory(p, ec)) v.fail("'" + p.string() + "' is not a folder (plugin_paths lists folders)");
-      c.plugin_paths.push_back(p);
-    }
-  }
-
-  if (auto g = top.optional("grid")) {
-    yaml::MapReader gm(*g);
-    c.grid.size_m = gm.get_double("size_m", c.grid.size_m, 0.1, 10000.0);
-    c.grid.resolution_m = gm.get_double("resolution_m", c.grid.resolution_m, 0.001, 100.0);
-    if (auto ce = gm.optional("centre")) {
-      if (ce->is_scalar()) {
-        (void)ce->as_choice({"start"});
-      } else {
-        const std::vector<double> xy = ce->as_double_list();
-        if (xy.size() != 2) ce->fail("expected 'start' or a list [x, y] in metres");
-        c.grid.centre = Point2{xy[0], xy[1]};
-      }
-    }
-    const double cells = std::ceil(c.grid.size_m / c.grid.resolution_m);
-    if (cells * cells > 1.0e8) gm.fail("grid has more than 10^8 cells; use a coarser resolution");
-    gm.finish();
-  }
-
-  {
-    yaml::Value sv = top.required("sensors");
-    std::vector<NameUse> names;
-    for (const yaml::Value& v : sv.as_sequence()) {
-      yaml::MapReader sm(v);
-      SensorConfig s;
-      NameUse name;
-      s.model = parse_plugin_use(sm, "name", "sensor", name);
-      s.device = sm.get_string("device", s.model.name);
-      if (auto r = sm.optional("update_rate_hz")) s.update_rate_hz = r->as_double_in(1e-6, 1e6);
-      sm.finish();
-      names.push_back(std::move(name));
-      c.sensors.push_back(std::move(s));
-    }
-    if (c.sensors.empty()) sv.fail("at least one sensor is required");
-    if (c.sensors.size() > static_cast<std::size_t>(kMaxSensors)) {
-      sv.fail("more than " + std::to_string(kMaxSensors) + " sensors (docs/config.md, Limits)");
-    }
-    check_unique(names, "sensors");
-  }
-
-  if (auto iv = top.optional("indicators")) {
-    if (iv->is_scalar()) {
-      (void)iv->as_choice({"all"});
-      c.all_indicators = true;
-    } else {
-      std::vector<NameUse> names;
-      for (const yaml::Value& v : iv->as_sequence()) {
-        yaml::MapReader im(v);
-        NameUse name;
-        c.indicators.push_back(parse_plugin_use(im, "name", "indicator", name));
-        im.finish();
-        names.push_back(std::move(name));
-      }
-      if (c.indicators.size() > static_cast<std::size_t>(kMaxIndicators)) {
-        iv->fail("more than " + std::to_string(kMaxIndicators) +
-                 " indicators (docs/config.md, Limits)");
-      }
-      check_unique(names, "indicators");
-    }
-  }
-
-  {
-    yaml::Value rv = top.required("runs");
-    std::vector<NameUse> names;
-    std::size_t jobs = 0;
-    const std::vector<yaml::Value> run_items = rv.as_sequence();
-    if (run_items.size() > static_cast<std::size_t>(kMaxRuns)) {
-      rv.fail("more than " + std::to_string(kMaxRuns) + " runs (docs/config.md, Limits)");
-    }
-    for (const yaml::Value& v : run_items) {
-      yaml::MapReader rm(v);
-      RunConfig r;
-      r.where = rm.where();
-      const bool has_log = rm.has("log");
-      const bool has_world = rm.has("world");
-      if (has_log == has_world) rm.fail("a run needs exactly one of 'log' or 'world'");
-      if (has_log) {
-        r.kind = RunConfig::Kind::kLog;
-        r.path = resolve_path(rm.required("log"), dir, c.data_dir);
-        r.format = rm.get_choice("format", "auto", {"auto", "carmen", "dsclog", "udacity"});
-        if (auto rig = rm.optional("rig")) r.rig = resolve_path(*rig, dir, c.data_dir);
-      } else {
-        r.kind = RunConfig::Kind::kWorld;
-        r.path = resolve_path(rm.required("world"), dir, c.data_dir);
-        if (auto seeds = rm.optional("seeds")) {
-          if (seeds->is_sequence() && seeds->node.size() > static_cast<std::size_t>(kMaxRuns)) {
-            seeds->fail("more than " + std::to_string(kMaxRuns) +
-                        " seeds (docs/config.md, Limits)");
-          }
-          for (const yaml::Value& s : seeds->as_sequence()) {
-            r.seeds.push_back(static_cast<std::uint64_t>(s.as_int_in(0, (1LL << 62))));
-          }
-          if (r.seeds.empty()) seeds->fail("expected at least one seed");
-        } else {
-          r.seeds.push_back(1);
-        }
-        r.sim = rm.optional("sim");
-      }
-      {
-        const std::optional<yaml::Value> given = rm.optional("name");
-        r.name = check_name(given ? given->as_string() : r.path.stem().string(),
-                            given ? &*given : nullptr, rm, "run");
-        names.push_back({r.name, given ? given->where() : r.where, given ? given->path : rv.path + "[" + std::to_string(c.runs.size()) + "]"});
-      }
-      if (auto t = rm.optional("truth")) {
-        r.truth_where = t->where();
-        if (t->is_scalar() && t->node.Scalar() == "reference") {
-          r.truth_reference = true;
-        } else {
-          r.truth = resolve_path(*t, dir, c.data_dir);
-        }
-      }
-      read_study_keys(rm, r, dir, c);
-      if (auto s = rm.optional("sensors")) {
-        for (const yaml::Value& n : s->as_sequence()) {
-          const std::string name = n.as_string();
-          bool known = false;
-          for (const auto& sc : c.sensors) known = known || sc.model.name == name;
-          if (!known) n.fail("no sensor named '" + name + "' in 'sensors'");
-          r.sensors.push_back(name);
-        }
-      }
-      r.fuse = rm.get_bool("fuse", false);
-      if (auto d = rm.optional("max_distance_m")) r.max_distance_m = d->as_double_in(0.0, 1e7);
-      if (auto n = rm.optional("max_scans")) r.max_scans = n->as_int_in(1, (1LL << 62));
-      rm.finish();
-      const std::size_t per_seed =
-          r.fuse ? std::size_t{1} : (r.sensors.empty() ? c.sensors.size() : r.sensors.size());
-      jobs += (r.kind == RunConfig::Kind::kWorld ? r.seeds.size() : 1) * per_seed;
-      if (jobs > static_cast<std::size_t>(kMaxRuns)) {
-        v.fail("the config expands to more than " + std::to_string(kMaxRuns) +
-               " runs (entries x seeds x sensors; docs/config.md, Limits)");
-      }
-      c.runs.push_back(std::move(r));
-    }
-    if (c.runs.empty()) rv.fail("at least one run is required");
-    check_unique(names, "runs");
-  }
-
-  if (auto s = top.optional("sampling")) {
-    yaml::MapReader sm(*s);
-    c.sampling.first_m = sm.get_double("first_m", c.sampling.first_m, 0.0, 1e7);
-    c.sampling.every_m = sm.get_double("every_m", c.sampling.every_m, 1e-6, 1e7);
-    c.sampling.count = static_cast<int>(sm.get_int("count", c.sampling.count, 1, kMaxSamples));
-    sm.finish();
-  }
-
-  if (auto e = top.optional("evaluation")) {
-    yaml::MapReader em(*e);
-    if (auto sc = em.optional("score")) {
-      const std::vector<yaml::Value> items =
-          sc->is_sequence() ? sc->as_sequence() : std::vector<yaml::Value>{*sc};
-      if (items.empty()) sc->fail("expected at least one conflict-score aggregation");
-      std::vector<std::string> names;
-      for (std::string_view n : score_aggregation_names()) names.emplace_back(n);
-      c.evaluation.scores.clear();
-      for (const yaml::Value& item : items) {
-        const ScoreAggregation how = parse_score_aggregation(item.as_choice(names), item.where());
-        if (std::find(c.evaluation.scores.begin(), c.evaluation.scores.end(), how) !=
-            c.evaluation.scores.end()) {
-          item.fail("conflict score '" + std::string(to_string(how)) + "' is listed twice");
-        }
-        c.evaluation.scores.push_back(how);
-      }
-    }
-    if (auto t = em.optional("error_threshold")) {
-      if (t->is_scalar() && t->node.Scalar() == "kmeans") {
-        c.evaluation.error_threshold.reset();
-      } else {
-        c.evaluation.error_threshold = t->as_double_in(0.0, 1e12);
-      }
-    }
-    if (auto b = em.optional("binarize")) {
-      if (b->is_scalar()) {
-        (void)b->as_choice({"otsu"});
-        c.evaluation.binarize = EvaluationConfig::Binarize::kOtsu;
-      } else {
-        yaml::MapReader bm(*b);
-        c.evaluation.binarize = EvaluationConfig::Binarize::kLevel;
-        c.evaluation.binarize_level = bm.required("level").as_double_in(0.0, 1.0);
-        bm.finish();
-      }
-    }
-    c.evaluation.baddeley_c = em.get_double("baddeley_c", c.evaluation.baddeley_c, 1e-9, 1e9);
-    c.evaluation.baddeley_x =
-        em.get_choice("baddeley_x", "union", {"union", "all"}) == "union" ? eval::BaddeleyX::kUnion
-                                                                          : eval::BaddeleyX::kAll;
-    em.finish();
-  }
-
-  if (auto a = top.optional("attribution")) {
-    if (a->is_scalar()) {
-      c.attribution.enabled = a->as_bool();
-    } else {
-      yaml::MapReader am(*a);
-      AttributionRule& rule = c.attribution.rule;
-      c.attribution.enabled = am.get_bool("enabled", true);
-      rule.threshold = am.get_double("threshold", rule.threshold, 1e-9, 1e6);
-      rule.ratio = am.get_double("ratio", rule.ratio, 1.0, 1e6);
-      rule.min_region_cells = static_cast<std::size_t>(am.get_int(
-          "min_region_cells", static_cast<long long>(rule.min_region_cells), 1, 1LL << 30));
-      if (auto k = am.optional("connectivity")) {
-        rule.connectivity = static_cast<int>(k->as_int_in(4, 8));
-        if (rule.connectivity != 4 && rule.connectivity != 8) k->fail("expected 4 or 8");
-      }
-      am.finish();
-    }
-  }
-
+  read_name_and_seed(top, c);
+  c.data_dir = read_data_dir(top, dir, options);
+  if (auto pp = top.optional("plugin_paths"))
+    c.plugin_paths = read_plugin_paths(*pp, dir, c.data_dir);
+  if (auto g = top.optional("grid")) read_grid_keys(*g, c.grid);
+  c.sensors = read_sensor_entries(top.required("sensors"));
+  if (auto iv = top.optional("indicators")) read_indicator_entries(*iv, c);
+  read_run_entries(top.required("runs"), dir, c);
+  if (auto s = top.optional("sampling")) read_sampling_keys(*s, c.sampling);
+  if (auto e = top.optional("evaluation")) read_evaluation_keys(*e, c.evaluation);
+  if (auto a = top.optional("attribution")) read_attribution_keys(*a, c.attribution);
   c.output.dir = fs::path("results") / c.name;
-  if (auto o = top.optional("output")) {
-    yaml::MapReader om(*o);
-    if (auto d = om.optional("dir")) c.output.dir = fs::path(d->as_string());
-    c.output.images = om.get_bool("images", c.output.images);
-    c.output.maps = om.get_bool("maps", c.output.maps);
-    if (auto m = om.optional("maps_at")) {
-      yaml::MapReader mm(*m);
-      for (const std::string& name : mm.keys()) {
-        yaml::MapReader pm = mm.map(name);
-        MapAt at;
-        at.indicator = name;
-        at.where = pm.where();
-        for (const std::string& param : pm.keys()) {
-          at.values.emplace_back(param, pm.required(param).as_double());
-        }
-        if (at.values.empty()) pm.fail("expected at least one parameter value, e.g. {threshold: 2.0}");
-        c.output.maps_at.push_back(std::move(at));
-      }
-      mm.finish();
-    }
-    om.finish();
-  }
+  if (auto o = top.optional("output")) read_output_keys(*o, c.output);
 
   top.finish();
   check_segments(c);
@@ -576,10 +685,10 @@ ResolvedPlugin resolve_plugin_use(const PluginUse& use, const LoadedPlugin& plug
     if (!known) {
       std::string allowed;
       for (const ParamSpec& p : schema.params) allowed += (allowed.empty() ? "" : ", ") + p.name;
-      throw ConfigError(yaml::location_of(value.node, value.file),
-                        value.path + ": plugin '" + plugin.info->name +
-                            "' has no parameter '" + key + "' (its parameters: " +
-                            (allowed.empty() ? std::string("none") : allowed) + ")");
+      throw ConfigError(
+          yaml::location_of(value.node, value.file),
+          value.path + ": plugin '" + plugin.info->name + "' has no parameter '" + key +
+              "' (its parameters: " + (allowed.empty() ? std::string("none") : allowed) + ")");
     }
   }
   for (const ParamSpec& p : schema.params) {
@@ -607,8 +716,8 @@ void try_construct(const ResolvedPlugin& r, const Location& where) {
     if (r.plugin->create_indicator != nullptr) (void)r.plugin->create_indicator(r.fixed);
     if (r.plugin->create_sensor != nullptr) (void)r.plugin->create_sensor(r.fixed);
   } catch (const std::exception& e) {
-    throw ConfigError(where, "plugin '" + r.plugin->info->name + "' refuses its parameters: " +
-                                 e.what());
+    throw ConfigError(where,
+                      "plugin '" + r.plugin->info->name + "' refuses its parameters: " + e.what());
   }
 }
 
@@ -649,9 +758,9 @@ ResolvedPlugins resolve_plugins(const Config& config, PluginRegistry& registry) 
     if (it == out.indicators.end()) {
       std::string names;
       for (const ResolvedPlugin& p : out.indicators) names += (names.empty() ? "" : ", ") + p.name;
-      throw ConfigError(at.where, "output.maps_at." + at.indicator +
-                                      ": no indicator of that name in this config (it has: " +
-                                      names + ")");
+      throw ConfigError(at.where,
+                        "output.maps_at." + at.indicator +
+                            ": no indicator of that name in this config (it has: " + names + ")");
     }
     (void)map_at_point(at, *it);
   }
