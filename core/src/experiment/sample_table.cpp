@@ -32,7 +32,9 @@ std::vector<double> TableIndicator::point(std::size_t i) const {
   return values;
 }
 
-std::string TableIndicator::point_label(std::size_t i) const { return format_point(swept, point(i)); }
+std::string TableIndicator::point_label(std::size_t i) const {
+  return format_point(swept, point(i));
+}
 
 std::string format_point(const std::vector<std::string>& names, const std::vector<double>& values) {
   std::ostringstream s;
@@ -233,7 +235,8 @@ nlohmann::json read_json(const fs::path& file) {
 }
 
 template <typename T>
-T json_get(const nlohmann::json& j, const char* key, const fs::path& file, const std::string& path) {
+T json_get(const nlohmann::json& j, const char* key, const fs::path& file,
+           const std::string& path) {
   if (!j.is_object() || !j.contains(key)) {
     throw DataError(Location{file.string()}, "missing key '" + path + key + "'");
   }
@@ -272,7 +275,8 @@ void read_manifest(const fs::path& file, SampleTable& t) {
     ind.swept = json_get<std::vector<std::string>>(j, "swept", file, "indicators[].");
     const auto sweep = json_get<nlohmann::json>(j, "sweep", file, "indicators[].");
     for (const std::string& p : ind.swept) {
-      ind.sweep.push_back(json_get<std::vector<double>>(sweep, p.c_str(), file, "indicators[].sweep."));
+      ind.sweep.push_back(
+          json_get<std::vector<double>>(sweep, p.c_str(), file, "indicators[].sweep."));
       if (ind.sweep.back().empty()) {
         throw DataError(Location{file.string()}, "indicator '" + ind.name + "': empty sweep");
       }
@@ -325,96 +329,154 @@ bool parse_or_nan(const std::string& s, double& out) {
   return parse_number(s, out);
 }
 
+// samples.csv being read row by row; line_no is the line of `line`, for
+// messages.
+struct SamplesCsv {
+  std::string file;
+  std::ifstream in;
+  std::string line;
+  int line_no = 1;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw DataError(Location{file, line_no}, what);
+  }
+};
+
+// Opens `file` and checks that its first line is `expected` (the header of
+// this version and these attribution sensors).
+SamplesCsv open_samples_csv(const fs::path& file, const std::string& expected) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw DataError(Location{file.string()}, "missing or not a regular file");
+  }
+  SamplesCsv csv{file.string(), std::ifstream(file), {}, 1};
+  if (!std::getline(csv.in, csv.line) || csv.line != expected) {
+    throw DataError(
+        Location{file.string(), 1},
+        "not the samples.csv header of this dsconflict version: expected '" + expected + "'");
+  }
+  return csv;
+}
+
+// The next row of `csv` split into `f`; fails unless it exists and has
+// `n_fields` fields.
+void read_row(SamplesCsv& csv, std::size_t n_fields, std::vector<std::string>& f) {
+  ++csv.line_no;
+  if (!std::getline(csv.in, csv.line)) {
+    csv.fail("the file ends early (manifest.json lists more samples)");
+  }
+  if (!split_csv(csv.line, f) || f.size() != n_fields) {
+    csv.fail(fmt::format("expected {} fields", n_fields));
+  }
+}
+
+// Fails unless row `f` is the one of `run`, sample `index`, indicator `ind`
+// at point `label` and score `how` (the order write_samples_csv writes).
+void check_row_key(const SamplesCsv& csv, const std::vector<std::string>& f, const TableRun& run,
+                   int index, const TableIndicator& ind, const std::string& label,
+                   ScoreAggregation how) {
+  if (f[0] != run.name || f[12] != ind.name || f[13] != label || f[14] != to_string(how) ||
+      f[4] != std::to_string(index)) {
+    csv.fail("expected the row of run '" + run.name + "', sample " + std::to_string(index) + ", " +
+             ind.name + " " + label + ", " + std::string(to_string(how)) +
+             " (rows are in the order dsconflict writes them)");
+  }
+}
+
+// The attribution columns of row `f` (self, score, blamed per sensor, then
+// cross, undecided, advice, advice_error) into `a`; false if one is not a
+// number.
+bool parse_attribution_fields(const std::vector<std::string>& f, std::size_t n_attr,
+                              TableAttribution& a) {
+  bool ok = true;
+  a.self.assign(n_attr, 0.0);
+  a.score.assign(n_attr, 0.0);
+  a.blamed.assign(n_attr, 0.0);
+  for (std::size_t q = 0; q < n_attr; ++q) {
+    ok = ok && parse_or_nan(f[19 + 3 * q], a.self[q]) && parse_or_nan(f[20 + 3 * q], a.score[q]) &&
+         parse_or_nan(f[21 + 3 * q], a.blamed[q]);
+  }
+  const std::size_t b = 19 + 3 * n_attr;
+  ok = ok && parse_or_nan(f[b], a.cross) && parse_or_nan(f[b + 1], a.undecided) &&
+       parse_or_nan(f[b + 3], a.advice_error);
+  a.advice = f[b + 2];
+  return ok;
+}
+
+// The per-sample columns of row `f` (distance_m to error, and the
+// attribution columns when n_attr > 0) into `smp`; false if one is not a
+// number.
+bool parse_sample_fields(const std::vector<std::string>& f, std::size_t n_attr, TableSample& smp) {
+  bool ok = parse_number(f[5], smp.distance_m) && parse_number(f[6], smp.scans) &&
+            parse_number(f[7], smp.readings) && parse_number(f[8], smp.cell_updates) &&
+            parse_number(f[9], smp.observed_cells) && parse_number(f[10], smp.truth_cells);
+  if (!f[11].empty()) {
+    double e = 0.0;
+    ok = ok && parse_number(f[11], e);
+    smp.error = e;
+  }
+  if (n_attr > 0) {
+    const bool attribution_ok = parse_attribution_fields(f, n_attr, smp.attribution);
+    ok = ok && attribution_ok;
+  }
+  return ok;
+}
+
+// The per-point columns of row `f` into table `t` at sample `s`, point `g`,
+// score `k`: conflict_score, and for the first score suspect_cells, delta2.
+void parse_point_fields(const SamplesCsv& csv, const std::vector<std::string>& f, SampleTable& t,
+                        std::size_t s, std::size_t g, std::size_t k) {
+  double score = 0.0;
+  if (!parse_number(f[15], score)) csv.fail("conflict_score is not a number");
+  t.score(s, g, k) = score;
+  if (k == 0) {
+    if (!parse_number(f[16], t.suspect(s, g))) csv.fail("suspect_cells is not a count");
+    if (!f[17].empty() && !parse_number(f[17], t.delta2(s, g))) {
+      csv.fail("delta2 is not a number");
+    }
+  }
+}
+
+// The rows of sample `s` of `t` (every indicator × point × score, in the
+// order written); its first row also gives the sample's own columns.
+void read_sample_rows(SamplesCsv& csv, SampleTable& t, std::size_t s, std::size_t n_fields,
+                      std::vector<std::string>& f) {
+  TableSample& smp = t.samples[s];
+  const TableRun& run = t.runs[smp.run];
+  const std::size_t n_attr = t.attribution_sensors.size();
+  bool first = true;
+  for (std::size_t i = 0; i < t.indicators.size(); ++i) {
+    const TableIndicator& ind = t.indicators[i];
+    for (std::size_t p = 0; p < ind.point_count(); ++p) {
+      const std::size_t g = t.offset(i) + p;
+      const std::string label = ind.point_label(p);
+      for (std::size_t k = 0; k < t.scores.size(); ++k) {
+        read_row(csv, n_fields, f);
+        check_row_key(csv, f, run, smp.index, ind, label, t.scores[k]);
+        if (first) {
+          first = false;
+          if (!parse_sample_fields(f, n_attr, smp)) csv.fail("a sample field is not a number");
+        }
+        parse_point_fields(csv, f, t, s, g, k);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 SampleTable read_sample_table(const fs::path& dir) {
   SampleTable t;
   read_manifest(dir / "manifest.json", t);
   t.allocate();
-  const fs::path file = dir / "samples.csv";
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) {
-    throw DataError(Location{file.string()}, "missing or not a regular file");
-  }
-  std::ifstream in(file);
-  std::string line;
-  int line_no = 1;
-  const std::string expected = header(t.attribution_sensors);
+  SamplesCsv csv = open_samples_csv(dir / "samples.csv", header(t.attribution_sensors));
   const std::size_t n_attr = t.attribution_sensors.size();
   const std::size_t n_fields = 19 + (n_attr > 0 ? 3 * n_attr + 4 : 0);
-  if (!std::getline(in, line) || line != expected) {
-    throw DataError(
-        Location{file.string(), 1},
-        "not the samples.csv header of this dsconflict version: expected '" + expected + "'");
-  }
   std::vector<std::string> f;
-  const auto fail = [&](const std::string& what) {
-    throw DataError(Location{file.string(), line_no}, what);
-  };
-  for (std::size_t s = 0; s < t.samples.size(); ++s) {
-    TableSample& smp = t.samples[s];
-    const TableRun& run = t.runs[smp.run];
-    bool first = true;
-    for (std::size_t i = 0; i < t.indicators.size(); ++i) {
-      const TableIndicator& ind = t.indicators[i];
-      for (std::size_t p = 0; p < ind.point_count(); ++p) {
-        const std::size_t g = t.offset(i) + p;
-        const std::string label = ind.point_label(p);
-        for (std::size_t k = 0; k < t.scores.size(); ++k) {
-          ++line_no;
-          if (!std::getline(in, line)) fail("the file ends early (manifest.json lists more samples)");
-          if (!split_csv(line, f) || f.size() != n_fields) {
-            fail(fmt::format("expected {} fields", n_fields));
-          }
-          if (f[0] != run.name || f[12] != ind.name || f[13] != label ||
-              f[14] != to_string(t.scores[k]) || f[4] != std::to_string(smp.index)) {
-            fail("expected the row of run '" + run.name + "', sample " +
-                 std::to_string(smp.index) + ", " + ind.name + " " + label + ", " +
-                 std::string(to_string(t.scores[k])) + " (rows are in the order dsconflict writes them)");
-          }
-          if (first) {
-            first = false;
-            bool ok = parse_number(f[5], smp.distance_m) && parse_number(f[6], smp.scans) &&
-                      parse_number(f[7], smp.readings) && parse_number(f[8], smp.cell_updates) &&
-                      parse_number(f[9], smp.observed_cells) && parse_number(f[10], smp.truth_cells);
-            if (!f[11].empty()) {
-              double e = 0.0;
-              ok = ok && parse_number(f[11], e);
-              smp.error = e;
-            }
-            if (n_attr > 0) {
-              TableAttribution& a = smp.attribution;
-              a.self.assign(n_attr, 0.0);
-              a.score.assign(n_attr, 0.0);
-              a.blamed.assign(n_attr, 0.0);
-              for (std::size_t q = 0; q < n_attr; ++q) {
-                ok = ok && parse_or_nan(f[19 + 3 * q], a.self[q]) &&
-                     parse_or_nan(f[20 + 3 * q], a.score[q]) &&
-                     parse_or_nan(f[21 + 3 * q], a.blamed[q]);
-              }
-              const std::size_t b = 19 + 3 * n_attr;
-              ok = ok && parse_or_nan(f[b], a.cross) && parse_or_nan(f[b + 1], a.undecided) &&
-                   parse_or_nan(f[b + 3], a.advice_error);
-              a.advice = f[b + 2];
-            }
-            if (!ok) fail("a sample field is not a number");
-          }
-          double score = 0.0;
-          if (!parse_number(f[15], score)) fail("conflict_score is not a number");
-          t.score(s, g, k) = score;
-          if (k == 0) {
-            if (!parse_number(f[16], t.suspect(s, g))) fail("suspect_cells is not a count");
-            if (!f[17].empty() && !parse_number(f[17], t.delta2(s, g))) {
-              fail("delta2 is not a number");
-            }
-          }
-        }
-      }
-    }
-  }
-  if (std::getline(in, line) && !line.empty()) {
-    ++line_no;
-    fail("more rows than manifest.json lists samples");
+  for (std::size_t s = 0; s < t.samples.size(); ++s) read_sample_rows(csv, t, s, n_fields, f);
+  if (std::getline(csv.in, csv.line) && !csv.line.empty()) {
+    ++csv.line_no;
+    csv.fail("more rows than manifest.json lists samples");
   }
   return t;
 }
