@@ -57,6 +57,104 @@ nlohmann::json schema_json(const PluginSchema& schema) {
           {"params", params}};
 }
 
+// The build of this program: {compiler, type: release | debug}.
+nlohmann::json build_json() {
+  return {{"compiler", __VERSION__},
+#ifdef NDEBUG
+          {"type", "release"}
+#else
+          {"type", "debug"}
+#endif
+  };
+}
+
+// The config's evaluation rule: scores, error_threshold (a value or
+// "kmeans"), binarize, binarize_level, baddeley_c, baddeley_x.
+nlohmann::json evaluation_json(const EvaluationConfig& ev) {
+  nlohmann::json scores = nlohmann::json::array();
+  for (ScoreAggregation how : ev.scores) scores.push_back(std::string(to_string(how)));
+  return {{"scores", scores},
+          {"error_threshold", threshold_json(ev.error_threshold)},
+          {"binarize", ev.binarize == EvaluationConfig::Binarize::kOtsu ? "otsu" : "level"},
+          {"binarize_level", ev.binarize_level},
+          {"baddeley_c", ev.baddeley_c},
+          {"baddeley_x", ev.baddeley_x == eval::BaddeleyX::kUnion ? "union" : "all"}};
+}
+
+// One resolved sensor or indicator: name, plugin, version, path, bounded,
+// schema, fixed values, swept names, sweep, points, default_point.
+nlohmann::json plugin_json(const ResolvedPlugin& p) {
+  nlohmann::json fixed = nlohmann::json::object();
+  for (const auto& [k, v] : p.fixed.items()) fixed[k] = v;
+  nlohmann::json sweep = nlohmann::json::object();
+  for (std::size_t i = 0; i < p.swept_names.size(); ++i) sweep[p.swept_names[i]] = p.sweep[i];
+  return nlohmann::json{{"name", p.name},
+                        {"plugin", p.plugin->info->name},
+                        {"version", p.plugin->info->schema.version},
+                        {"path", p.plugin->path.string()},
+                        {"bounded", p.plugin->info->schema.bounded},
+                        {"schema", schema_json(p.plugin->info->schema)},
+                        {"fixed", fixed},
+                        {"swept", p.swept_names},
+                        {"sweep", sweep},
+                        {"points", p.point_count()},
+                        {"default_point", p.default_point()}};
+}
+
+// One run's record: its job, counts, samples, final suspect cells per
+// indicator, wall time (seconds) and grid geometry.
+nlohmann::json run_json(const Config& config, const RunResult& r) {
+  const RunConfig& e = config.runs[r.job.entry];
+  return {{"name", r.job.name},
+          {"entry", e.name},
+          {"source", e.path.string()},
+          {"seed", r.job.seed},
+          {"sensors", sensors_label(config, r.job)},
+          {"distance_m", r.distance_m},
+          {"scans", r.scans},
+          {"readings", r.readings},
+          {"cell_updates", r.cell_updates},
+          {"clamped_updates", r.clamped_updates},
+          {"skipped_readings", r.skipped_readings},
+          {"samples", r.samples.size()},
+          {"has_truth", r.has_truth},
+          {"final_suspect", r.final_suspect},
+          {"seconds", r.seconds},
+          {"grid",
+           {{"width", r.geometry.width()},
+            {"height", r.geometry.height()},
+            {"resolution", r.geometry.resolution()},
+            {"origin", {r.geometry.origin().x, r.geometry.origin().y}}}}};
+}
+
+// A shard's key "shard": its index and count, the whole plan (name, source,
+// sensors, work per run) and the plan indices of its runs (docs/cluster.md).
+nlohmann::json shard_json(const ShardInfo& shard) {
+  nlohmann::json plan = nlohmann::json::array();
+  for (std::size_t j = 0; j < shard.plan_names.size(); ++j) {
+    plan.push_back({{"name", shard.plan_names[j]},
+                    {"source", shard.plan_sources[j]},
+                    {"sensors", shard.plan_sensors[j]},
+                    {"work", shard.plan_work[j]}});
+  }
+  return {{"index", shard.spec.index},
+          {"count", shard.spec.count},
+          {"plan", plan},
+          {"runs", shard.runs}};
+}
+
+// The attribution rule of `config` with its sensors' names, in config order.
+nlohmann::json attribution_json(const Config& config) {
+  const AttributionRule& rule = config.attribution.rule;
+  std::vector<std::string> names;
+  for (const SensorConfig& sc : config.sensors) names.push_back(sc.model.name);
+  return {{"sensors", names},
+          {"threshold", rule.threshold},
+          {"ratio", rule.ratio},
+          {"min_region_cells", rule.min_region_cells},
+          {"connectivity", rule.connectivity}};
+}
+
 // The manifest of `results`; with `shard`, a shard's (key "shard": the spec,
 // the whole plan and the plan indices of `results`, docs/cluster.md).
 void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
@@ -67,93 +165,21 @@ void write_manifest(const fs::path& dir, const Config& config, const ResolvedPlu
   m["config_sha256"] = sha256_file(config.file);
   m["seed"] = config.seed;
   m["dsconflict_version"] = DSC_VERSION;
-  m["build"] = {{"compiler", __VERSION__},
-#ifdef NDEBUG
-                {"type", "release"}
-#else
-                {"type", "debug"}
-#endif
-  };
-  const EvaluationConfig& ev = config.evaluation;
-  nlohmann::json scores = nlohmann::json::array();
-  for (ScoreAggregation how : ev.scores) scores.push_back(std::string(to_string(how)));
-  m["evaluation"] = {
-      {"scores", scores},
-      {"error_threshold", threshold_json(ev.error_threshold)},
-      {"binarize", ev.binarize == EvaluationConfig::Binarize::kOtsu ? "otsu" : "level"},
-      {"binarize_level", ev.binarize_level},
-      {"baddeley_c", ev.baddeley_c},
-      {"baddeley_x", ev.baddeley_x == eval::BaddeleyX::kUnion ? "union" : "all"}};
+  m["build"] = build_json();
+  m["evaluation"] = evaluation_json(config.evaluation);
   m["sampling"] = {{"first_m", config.sampling.first_m},
                    {"every_m", config.sampling.every_m},
                    {"count", config.sampling.count}};
   m["grid"] = {{"size_m", config.grid.size_m}, {"resolution_m", config.grid.resolution_m}};
-  const auto plugin_json = [](const ResolvedPlugin& p) {
-    nlohmann::json fixed = nlohmann::json::object();
-    for (const auto& [k, v] : p.fixed.items()) fixed[k] = v;
-    nlohmann::json sweep = nlohmann::json::object();
-    for (std::size_t i = 0; i < p.swept_names.size(); ++i) sweep[p.swept_names[i]] = p.sweep[i];
-    return nlohmann::json{{"name", p.name},
-                          {"plugin", p.plugin->info->name},
-                          {"version", p.plugin->info->schema.version},
-                          {"path", p.plugin->path.string()},
-                          {"bounded", p.plugin->info->schema.bounded},
-                          {"schema", schema_json(p.plugin->info->schema)},
-                          {"fixed", fixed},
-                          {"swept", p.swept_names},
-                          {"sweep", sweep},
-                          {"points", p.point_count()},
-                          {"default_point", p.default_point()}};
-  };
   for (const auto& p : plugins.sensors) m["sensors"].push_back(plugin_json(p));
   m["indicators"] = nlohmann::json::array();
   for (const auto& p : plugins.indicators) m["indicators"].push_back(plugin_json(p));
-  for (const RunResult& r : results) {
-    const RunConfig& e = config.runs[r.job.entry];
-    m["runs"].push_back({{"name", r.job.name},
-                         {"entry", e.name},
-                         {"source", e.path.string()},
-                         {"seed", r.job.seed},
-                         {"sensors", sensors_label(config, r.job)},
-                         {"distance_m", r.distance_m},
-                         {"scans", r.scans},
-                         {"readings", r.readings},
-                         {"cell_updates", r.cell_updates},
-                         {"clamped_updates", r.clamped_updates},
-                         {"skipped_readings", r.skipped_readings},
-                         {"samples", r.samples.size()},
-                         {"has_truth", r.has_truth},
-                         {"final_suspect", r.final_suspect},
-                         {"seconds", r.seconds},
-                         {"grid", {{"width", r.geometry.width()},
-                                   {"height", r.geometry.height()},
-                                   {"resolution", r.geometry.resolution()},
-                                   {"origin", {r.geometry.origin().x, r.geometry.origin().y}}}}});
-  }
+  for (const RunResult& r : results) m["runs"].push_back(run_json(config, r));
   if (shard != nullptr) {
     if (results.empty()) m["runs"] = nlohmann::json::array();
-    nlohmann::json plan = nlohmann::json::array();
-    for (std::size_t j = 0; j < shard->plan_names.size(); ++j) {
-      plan.push_back({{"name", shard->plan_names[j]},
-                      {"source", shard->plan_sources[j]},
-                      {"sensors", shard->plan_sensors[j]},
-                      {"work", shard->plan_work[j]}});
-    }
-    m["shard"] = {{"index", shard->spec.index},
-                  {"count", shard->spec.count},
-                  {"plan", plan},
-                  {"runs", shard->runs}};
+    m["shard"] = shard_json(*shard);
   }
-  if (config.attribution.enabled) {
-    const AttributionRule& rule = config.attribution.rule;
-    std::vector<std::string> names;
-    for (const SensorConfig& sc : config.sensors) names.push_back(sc.model.name);
-    m["attribution"] = {{"sensors", names},
-                        {"threshold", rule.threshold},
-                        {"ratio", rule.ratio},
-                        {"min_region_cells", rule.min_region_cells},
-                        {"connectivity", rule.connectivity}};
-  }
+  if (config.attribution.enabled) m["attribution"] = attribution_json(config);
   m["analysis"] = {{"error_threshold", threshold_json(config.evaluation.error_threshold)}};
   std::ofstream out(dir / "manifest.json");
   out << m.dump(2) << '\n';
@@ -250,7 +276,8 @@ SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugi
         const IndicatorSample& is = s.indicators[i];
         for (std::size_t p = 0; p < is.suspect.size(); ++p) {
           const std::size_t g = t.offset(i) + p;
-          for (std::size_t k = 0; k < k_scores; ++k) t.score(row, g, k) = is.score[p * k_scores + k];
+          for (std::size_t k = 0; k < k_scores; ++k)
+            t.score(row, g, k) = is.score[p * k_scores + k];
           t.suspect(row, g) = is.suspect[p];
           if (!is.delta2.empty()) t.delta2(row, g) = is.delta2[p];
         }
@@ -261,8 +288,9 @@ SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugi
   return t;
 }
 
-WrittenResults write_results(const fs::path& dir, const Config& config, const ResolvedPlugins& plugins,
-                       const std::vector<RunResult>& results) {
+WrittenResults write_results(const fs::path& dir, const Config& config,
+                             const ResolvedPlugins& plugins,
+                             const std::vector<RunResult>& results) {
   fs::create_directories(dir);
   copy_file_to(config.file, dir / "config.yaml");
   write_manifest(dir, config, plugins, results);
