@@ -294,27 +294,18 @@ LearnedSummary summarize_folds(const SampleTable& table, const Learning& l,
   return s;
 }
 
-}  // namespace
-
-Learning learn(const SampleTable& table, const LearnOptions& options) {
-  Learning l;
-  l.options = options;
-  AnalysisOptions ao;
-  ao.error_threshold = options.error_threshold;
-  ao.score = options.score;
-  l.in_sample = analyze(table, ao);
-  l.folds = make_folds(table, options.by, l.in_sample.degraded);
-  l.scores = l.in_sample.scores;
+// Fills l.choices (needs l.in_sample, l.folds, l.scores): per fold ×
+// aggregation × {training, held-out} every point's statistics, then per fold
+// × aggregation × indicator × test the choice, on `options.jobs` threads.
+// Every task writes only its own slot, so the result does not depend on the
+// threads.
+void choose_per_fold(const SampleTable& table, const LearnOptions& options, double alpha,
+                     Learning& l) {
   const std::size_t n_folds = l.folds.size();
   const std::size_t n_scores = l.scores.size();
   const std::size_t n_ind = table.indicators.size();
   const std::size_t n_tests = options.tests.size();
-  const double alpha = ao.alpha;
   const double bonferroni = l.in_sample.alpha_bonferroni;
-
-  // Per fold × aggregation × {training, held-out}: every point's statistics.
-  // Then per fold × aggregation × indicator × test: the choice. Every task
-  // writes only its own slot, so the result does not depend on the threads.
   std::vector<std::vector<PointStats>> stats(n_folds * n_scores * 2);
   l.choices.resize(n_folds * n_scores * n_ind * n_tests);
   const int threads = options.jobs > 0 ? options.jobs : tbb::this_task_arena::max_concurrency();
@@ -336,8 +327,8 @@ Learning learn(const SampleTable& table, const LearnOptions& options) {
     const std::size_t kk = (c / (n_tests * n_ind)) % n_scores;
     const std::size_t fold = c / (n_tests * n_ind * n_scores);
     const std::size_t base = (fold * n_scores + kk) * 2;
-    l.choices[c] = choose(table, l, fold, stats[base], stats[base + 1], i, l.scores[kk],
-                          options.tests[test]);
+    l.choices[c] =
+        choose(table, l, fold, stats[base], stats[base + 1], i, l.scores[kk], options.tests[test]);
   };
   arena.execute([&] {
     Annotation::fork();
@@ -347,7 +338,39 @@ Learning learn(const SampleTable& table, const LearnOptions& options) {
     tbb::parallel_for(std::size_t{0}, l.choices.size(), choice);
     Annotation::join();
   });
+}
 
+// Sets the rank of each summary of `group` (one aggregation and test, every
+// indicator) that has a held-out value (learn.hpp: LearnedSummary::rank).
+void rank_summaries(const SampleTable& table, EvalTest which, std::span<LearnedSummary> group) {
+  std::vector<LearnedSummary*> ranked;
+  for (LearnedSummary& x : group) {
+    if (which == EvalTest::kClassification ? x.balanced_error.has_value() : x.pooled.has_value()) {
+      ranked.push_back(&x);
+    }
+  }
+  const auto pooled_key = [&](const LearnedSummary* x) {
+    return x->pooled ? best_key(*x->pooled, which, false)
+                     : -std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(
+      ranked.begin(), ranked.end(), [&](const LearnedSummary* a, const LearnedSummary* b) {
+        if (which == EvalTest::kClassification && *a->balanced_error != *b->balanced_error) {
+          return *a->balanced_error < *b->balanced_error;
+        }
+        if (pooled_key(a) != pooled_key(b)) return pooled_key(a) > pooled_key(b);
+        return table.indicators[a->indicator].name < table.indicators[b->indicator].name;
+      });
+  for (std::size_t r = 0; r < ranked.size(); ++r) ranked[r]->rank = r + 1;
+}
+
+// Fills l.summary (needs l.choices): for each aggregation, each test, each
+// indicator the folds' choices summarized, then ranked per aggregation × test.
+void summarize_choices(const SampleTable& table, const LearnOptions& options, Learning& l) {
+  const std::size_t n_folds = l.folds.size();
+  const std::size_t n_scores = l.scores.size();
+  const std::size_t n_ind = table.indicators.size();
+  const std::size_t n_tests = options.tests.size();
   for (std::size_t kk = 0; kk < n_scores; ++kk) {
     for (std::size_t test = 0; test < n_tests; ++test) {
       const std::size_t first = l.summary.size();
@@ -358,31 +381,24 @@ Learning learn(const SampleTable& table, const LearnOptions& options) {
         }
         l.summary.push_back(summarize_folds(table, l, mine, i, l.scores[kk], options.tests[test]));
       }
-      // Rank (learn.hpp: LearnedSummary::rank).
-      const EvalTest which = options.tests[test];
-      std::vector<LearnedSummary*> ranked;
-      for (std::size_t j = first; j < l.summary.size(); ++j) {
-        const LearnedSummary& x = l.summary[j];
-        if (which == EvalTest::kClassification ? x.balanced_error.has_value()
-                                               : x.pooled.has_value()) {
-          ranked.push_back(&l.summary[j]);
-        }
-      }
-      const auto pooled_key = [&](const LearnedSummary* x) {
-        return x->pooled ? best_key(*x->pooled, which, false)
-                         : -std::numeric_limits<double>::infinity();
-      };
-      std::stable_sort(
-          ranked.begin(), ranked.end(), [&](const LearnedSummary* a, const LearnedSummary* b) {
-            if (which == EvalTest::kClassification && *a->balanced_error != *b->balanced_error) {
-              return *a->balanced_error < *b->balanced_error;
-            }
-            if (pooled_key(a) != pooled_key(b)) return pooled_key(a) > pooled_key(b);
-            return table.indicators[a->indicator].name < table.indicators[b->indicator].name;
-          });
-      for (std::size_t r = 0; r < ranked.size(); ++r) ranked[r]->rank = r + 1;
+      rank_summaries(table, options.tests[test], std::span(l.summary).subspan(first));
     }
   }
+}
+
+}  // namespace
+
+Learning learn(const SampleTable& table, const LearnOptions& options) {
+  Learning l;
+  l.options = options;
+  AnalysisOptions ao;
+  ao.error_threshold = options.error_threshold;
+  ao.score = options.score;
+  l.in_sample = analyze(table, ao);
+  l.folds = make_folds(table, options.by, l.in_sample.degraded);
+  l.scores = l.in_sample.scores;
+  choose_per_fold(table, options, ao.alpha, l);
+  summarize_choices(table, options, l);
   return l;
 }
 
