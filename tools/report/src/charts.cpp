@@ -67,8 +67,8 @@ std::string tick_label(double v) {
 }
 
 // Vertical axis with ticks, labels and light grid lines across [x0, x1].
-void draw_y_axis(Svg& svg, const Axis& a, double x0, double x1, bool right, const std::string& label,
-                 const char* colour = "#333") {
+void draw_y_axis(Svg& svg, const Axis& a, double x0, double x1, bool right,
+                 const std::string& label, const char* colour = "#333") {
   const double x = right ? x1 : x0;
   svg.line(x, a.p0, x, a.p1, fmt::format(R"(stroke="{}")", colour));
   for (const double t : a.ticks()) {
@@ -101,100 +101,108 @@ double max_abs(const std::vector<double>& v) {
   return m;
 }
 
-}  // namespace
+// The layout of a test figure, in pixels: the plot's left edge and top, its
+// height, the room below it for the category labels, one category's width.
+constexpr double kTestLeft = 70, kTestTop = 44, kTestPlotH = 220, kTestBottomLabels = 110;
+constexpr double kTestGroupW = 46;
+constexpr double kTestBarW = 14;  // one bar; ours at +8 in the group, the paper's beside it
 
-const char* palette(std::size_t i) noexcept { return kPalette[i % kPalette.size()]; }
+// The values the first `n` bars of one series reach: each mean, mean ± σ²
+// (when σ² is given) and best, where given.
+std::vector<double> bar_extent(std::size_t n, const Values& mean, const Values& variance,
+                               const Values& best) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mean[i]) {
+      out.push_back(*mean[i]);
+      if (variance[i]) {
+        out.push_back(*mean[i] + *variance[i]);
+        out.push_back(*mean[i] - *variance[i]);
+      }
+    }
+    if (best[i]) out.push_back(*best[i]);
+  }
+  return out;
+}
 
-std::string test_figure(const TestFigure& f) {
-  const double left = 70, top = 44, plot_h = 220, bottom_labels = 110;
-  const double group_w = 46;
+// The vertical axes of a test figure: ours (including 0), and the paper's,
+// which is its own right-hand axis (ours scaled, zeros aligned) when the two
+// series' largest magnitudes differ by more than 20×, else ours.
+struct TestAxes {
+  Axis ours;
+  Axis paper;
+  bool own_axis = false;
+};
+TestAxes test_axes(const TestFigure& f) {
   const std::size_t n = f.categories.size();
-  const double plot_w = std::max(1.0, static_cast<double>(n)) * group_w;
-  std::vector<double> ours;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (f.mean[i]) {
-      ours.push_back(*f.mean[i]);
-      if (f.variance[i]) {
-        ours.push_back(*f.mean[i] + *f.variance[i]);
-        ours.push_back(*f.mean[i] - *f.variance[i]);
-      }
-    }
-    if (f.best[i]) ours.push_back(*f.best[i]);
-  }
-  std::vector<double> paper;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (f.paper_mean[i]) {
-      paper.push_back(*f.paper_mean[i]);
-      if (f.paper_variance[i]) {
-        paper.push_back(*f.paper_mean[i] + *f.paper_variance[i]);
-        paper.push_back(*f.paper_mean[i] - *f.paper_variance[i]);
-      }
-    }
-    if (f.paper_best[i]) paper.push_back(*f.paper_best[i]);
-  }
+  const std::vector<double> ours = bar_extent(n, f.mean, f.variance, f.best);
+  const std::vector<double> paper = bar_extent(n, f.paper_mean, f.paper_variance, f.paper_best);
   const double mo = max_abs(ours), mp = max_abs(paper);
-  const bool own_axis = !paper.empty() && mo > 0 && mp > 0 && (mo / mp > 20 || mp / mo > 20);
+  TestAxes axes;
+  axes.own_axis = !paper.empty() && mo > 0 && mp > 0 && (mo / mp > 20 || mp / mo > 20);
   std::vector<double> shared = ours;
-  if (!own_axis) shared.insert(shared.end(), paper.begin(), paper.end());
-  const Axis ya = axis_for(shared, true, top + plot_h, top);
-  // The paper's own axis is ours scaled, so that both zeros line up.
-  Axis yp = ya;
-  if (own_axis) {
-    const double s = mp / std::max(std::abs(ya.lo), std::abs(ya.hi)) * 1.05;
-    yp.lo = ya.lo * s;
-    yp.hi = ya.hi * s;
+  if (!axes.own_axis) shared.insert(shared.end(), paper.begin(), paper.end());
+  axes.ours = axis_for(shared, true, kTestTop + kTestPlotH, kTestTop);
+  axes.paper = axes.ours;
+  if (axes.own_axis) {
+    const double s = mp / std::max(std::abs(axes.ours.lo), std::abs(axes.ours.hi)) * 1.05;
+    axes.paper.lo = axes.ours.lo * s;
+    axes.paper.hi = axes.ours.hi * s;
   }
-  const double right = own_axis ? 70 : 20;
-  Svg svg(left + plot_w + right, top + plot_h + bottom_labels);
-  svg.text(left, 16, f.title, R"(font-weight="bold" font-size="12")");
-  draw_y_axis(svg, ya, left, left + plot_w, false, f.y_label);
-  if (own_axis) draw_y_axis(svg, yp, left, left + plot_w, true, "paper (right axis)", "#888");
-  svg.line(left, ya.at(0.0), left + plot_w, ya.at(0.0), R"(stroke="#333")");
+  return axes;
+}
 
-  std::string best_pts, paper_best_pts;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double gx = left + static_cast<double>(i) * group_w;
-    const double bx = gx + 8, bw = 14;  // ours; the paper's bar at bx + bw + 2
-    const auto bar = [&](const Axis& a, double x, const std::optional<double>& m,
-                         const std::optional<double>& v, const char* fill, const std::string& tip) {
-      if (!m) return;
-      const double y0 = a.at(0.0), y1 = a.at(*m);
-      svg.title(tip).rect(x, std::min(y0, y1), bw, std::abs(y1 - y0), fill);
-      if (v) {
-        const double cx = x + bw / 2;
-        const double ya_hi = a.at(*m + *v), ya_lo = a.at(*m - *v);
-        svg.line(cx, ya_hi, cx, ya_lo, R"(stroke="#222")");
-        svg.line(cx - 3, ya_hi, cx + 3, ya_hi, R"(stroke="#222")");
-        svg.line(cx - 3, ya_lo, cx + 3, ya_lo, R"(stroke="#222")");
-      }
-    };
-    const auto fmt_opt = [](const std::optional<double>& v) {
-      return v ? tick_label(*v) : std::string("—");
-    };
-    bar(ya, bx, f.mean[i], f.variance[i], R"(fill="#1f77b4")",
-        f.categories[i] + ": mean " + fmt_opt(f.mean[i]) + ", σ² " + fmt_opt(f.variance[i]) +
-            ", best " + fmt_opt(f.best[i]));
-    bar(yp, bx + bw + 2, f.paper_mean[i], f.paper_variance[i], R"(fill="#aec7e8")",
-        f.categories[i] + " (paper): mean " + fmt_opt(f.paper_mean[i]) + ", σ² " +
-            fmt_opt(f.paper_variance[i]) + ", best " + fmt_opt(f.paper_best[i]));
-    if (f.best[i]) best_pts += num(bx + bw / 2) + "," + num(ya.at(*f.best[i])) + " ";
-    if (f.paper_best[i]) {
-      paper_best_pts += num(bx + bw + 2 + bw / 2) + "," + num(yp.at(*f.paper_best[i])) + " ";
-    }
-    const double lx = gx + group_w / 2, ly = top + plot_h + 8;
-    svg.text(lx, ly, f.categories[i],
-             fmt::format(R"x(transform="rotate(45 {} {})")x", num(lx), num(ly)), "start");
+// A bar from 0 to the mean `m` at `x` on axis `a`, with a ±σ² whisker when
+// `v` is given and the tooltip `tip`; nothing without a mean.
+void draw_bar(Svg& svg, const Axis& a, double x, const std::optional<double>& m,
+              const std::optional<double>& v, const char* fill, const std::string& tip) {
+  if (!m) return;
+  const double bw = kTestBarW;
+  const double y0 = a.at(0.0), y1 = a.at(*m);
+  svg.title(tip).rect(x, std::min(y0, y1), bw, std::abs(y1 - y0), fill);
+  if (v) {
+    const double cx = x + bw / 2;
+    const double ya_hi = a.at(*m + *v), ya_lo = a.at(*m - *v);
+    svg.line(cx, ya_hi, cx, ya_lo, R"(stroke="#222")");
+    svg.line(cx - 3, ya_hi, cx + 3, ya_hi, R"(stroke="#222")");
+    svg.line(cx - 3, ya_lo, cx + 3, ya_lo, R"(stroke="#222")");
   }
-  if (!paper_best_pts.empty()) {
-    svg.polyline(paper_best_pts, R"(stroke="#ff9896" stroke-width="1.5" stroke-dasharray="4 2")");
+}
+
+// The polyline points ("x,y " each) through our and the paper's best values.
+struct BestLines {
+  std::string ours;
+  std::string paper;
+};
+
+// Category `i` of `f`: our bar, the paper's bar beside it, the rotated
+// label below the plot; its best values are appended to `lines`.
+void draw_category(Svg& svg, const TestFigure& f, const TestAxes& axes, std::size_t i,
+                   BestLines& lines) {
+  const double gx = kTestLeft + static_cast<double>(i) * kTestGroupW;
+  const double bx = gx + 8, bw = kTestBarW;  // ours; the paper's bar at bx + bw + 2
+  const auto fmt_opt = [](const std::optional<double>& v) {
+    return v ? tick_label(*v) : std::string("—");
+  };
+  draw_bar(svg, axes.ours, bx, f.mean[i], f.variance[i], R"(fill="#1f77b4")",
+           f.categories[i] + ": mean " + fmt_opt(f.mean[i]) + ", σ² " + fmt_opt(f.variance[i]) +
+               ", best " + fmt_opt(f.best[i]));
+  draw_bar(svg, axes.paper, bx + bw + 2, f.paper_mean[i], f.paper_variance[i], R"(fill="#aec7e8")",
+           f.categories[i] + " (paper): mean " + fmt_opt(f.paper_mean[i]) + ", σ² " +
+               fmt_opt(f.paper_variance[i]) + ", best " + fmt_opt(f.paper_best[i]));
+  if (f.best[i]) lines.ours += num(bx + bw / 2) + "," + num(axes.ours.at(*f.best[i])) + " ";
+  if (f.paper_best[i]) {
+    lines.paper += num(bx + bw + 2 + bw / 2) + "," + num(axes.paper.at(*f.paper_best[i])) + " ";
   }
-  if (!best_pts.empty()) svg.polyline(best_pts, R"(stroke="#d62728" stroke-width="2")");
-  for (std::size_t i = 0; i < n; ++i) {
-    const double bx = left + static_cast<double>(i) * group_w + 8;
-    if (f.best[i]) svg.circle(bx + 7, ya.at(*f.best[i]), 2.5, R"(fill="#d62728")");
-  }
-  // Legend, below the title.
-  const double lx = left, ly = 24;
+  const double lx = gx + kTestGroupW / 2, ly = kTestTop + kTestPlotH + 8;
+  svg.text(lx, ly, f.categories[i],
+           fmt::format(R"x(transform="rotate(45 {} {})")x", num(lx), num(ly)), "start");
+}
+
+// The legend of a test figure, below the title: mean ± σ², paper, best,
+// paper's best.
+void draw_test_legend(Svg& svg) {
+  const double lx = kTestLeft, ly = 24;
   svg.rect(lx, ly, 10, 10, R"(fill="#1f77b4")").text(lx + 13, ly + 9, "mean ± σ²");
   svg.rect(lx + 75, ly, 10, 10, R"(fill="#aec7e8")").text(lx + 88, ly + 9, "paper");
   svg.line(lx + 125, ly + 5, lx + 140, ly + 5, R"(stroke="#d62728" stroke-width="2")")
@@ -202,6 +210,38 @@ std::string test_figure(const TestFigure& f) {
   svg.line(lx + 175, ly + 5, lx + 190, ly + 5,
            R"(stroke="#ff9896" stroke-width="1.5" stroke-dasharray="4 2")")
       .text(lx + 193, ly + 9, "paper");
+}
+
+}  // namespace
+
+const char* palette(std::size_t i) noexcept { return kPalette[i % kPalette.size()]; }
+
+std::string test_figure(const TestFigure& f) {
+  const double left = kTestLeft, top = kTestTop, plot_h = kTestPlotH;
+  const std::size_t n = f.categories.size();
+  const double plot_w = std::max(1.0, static_cast<double>(n)) * kTestGroupW;
+  const TestAxes axes = test_axes(f);
+  const Axis& ya = axes.ours;
+  const double right = axes.own_axis ? 70 : 20;
+  Svg svg(left + plot_w + right, top + plot_h + kTestBottomLabels);
+  svg.text(left, 16, f.title, R"(font-weight="bold" font-size="12")");
+  draw_y_axis(svg, ya, left, left + plot_w, false, f.y_label);
+  if (axes.own_axis) {
+    draw_y_axis(svg, axes.paper, left, left + plot_w, true, "paper (right axis)", "#888");
+  }
+  svg.line(left, ya.at(0.0), left + plot_w, ya.at(0.0), R"(stroke="#333")");
+
+  BestLines lines;
+  for (std::size_t i = 0; i < n; ++i) draw_category(svg, f, axes, i, lines);
+  if (!lines.paper.empty()) {
+    svg.polyline(lines.paper, R"(stroke="#ff9896" stroke-width="1.5" stroke-dasharray="4 2")");
+  }
+  if (!lines.ours.empty()) svg.polyline(lines.ours, R"(stroke="#d62728" stroke-width="2")");
+  for (std::size_t i = 0; i < n; ++i) {
+    const double bx = left + static_cast<double>(i) * kTestGroupW + 8;
+    if (f.best[i]) svg.circle(bx + 7, ya.at(*f.best[i]), 2.5, R"(fill="#d62728")");
+  }
+  draw_test_legend(svg);
   return svg.str();
 }
 
@@ -357,7 +397,8 @@ std::string grouped_bars(const GroupedBars& g) {
   }
   double lx = left;
   for (std::size_t s = 0; s < g.series.size(); ++s) {
-    svg.rect(lx, 22, 10, 10, fmt::format(R"(fill="{}")", palette(s))).text(lx + 13, 31, g.series[s]);
+    svg.rect(lx, 22, 10, 10, fmt::format(R"(fill="{}")", palette(s)))
+        .text(lx + 13, 31, g.series[s]);
     lx += 20 + 7.0 * static_cast<double>(g.series[s].size());
   }
   return svg.str();
