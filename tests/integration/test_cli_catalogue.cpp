@@ -121,7 +121,9 @@ std::string cfg(const TempFolder& t, const std::string& text,
   return verb + " c.yaml";
 }
 
-std::vector<Row> rows() {
+// The catalogue itself: one add() per case, a table that reads top to
+// bottom (readability-function-size does not apply to a table).
+std::vector<Row> rows() {  // NOLINT(readability-function-size)
   std::vector<Row> r;
   const auto add = [&](const char* id, std::function<std::string(const TempFolder&)> f, int st,
                        std::vector<std::string> w, bool one = true) {

@@ -147,6 +147,8 @@ class MonitorBuilder {
 
  private:
   struct Spec;
+  // build()'s checks of the builder's settings (throws ConfigError).
+  static void check(const Spec& spec);
   std::unique_ptr<Spec> spec_;
 };
 

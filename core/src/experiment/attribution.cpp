@@ -88,6 +88,72 @@ std::uint8_t label_of(int verdict) {
   return verdict == kUndecided ? kBlameUndecided : static_cast<std::uint8_t>(1 + verdict);
 }
 
+// The cells of the region of `start` in a w × h grid: the cells marked 1 in
+// `marks` connected to it (4- or 8-`connectivity`), each marked 2 as it is
+// taken, in ascending order in `cells`. `stack` is scratch.
+void flood_region(std::vector<std::uint8_t>& marks, int w, int h, int connectivity,
+                  std::uint32_t start, std::vector<std::uint32_t>& stack,
+                  std::vector<std::uint32_t>& cells) {
+  marks[start] = 2;
+  stack.assign(1, start);
+  while (!stack.empty()) {
+    const std::uint32_t c = stack.back();
+    stack.pop_back();
+    cells.push_back(c);
+    const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
+    const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || (connectivity == 4 && dx != 0 && dy != 0)) continue;
+        const int x = cx + dx;
+        const int y = cy + dy;
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        const auto m = static_cast<std::uint32_t>(y * w + x);
+        if (marks[m] == 1) {
+          marks[m] = 2;
+          stack.push_back(m);
+        }
+      }
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+}
+
+// Judges every region of conflicted cells (marks == 1, those of regions
+// ≥ rule.min_region_cells) by the sum of its cells' shares (`shares`: n per
+// cell), in the order of each region's first cell; fills r.regions,
+// r.region_blame, r.blamed_cells and r.undecided_cells.
+void judge_regions(const ShadowStates& shadows, const GridGeometry& geometry,
+                   const AttributionRule& rule, std::span<const double> shares,
+                   std::vector<std::uint8_t>& marks, AttributionResult& r) {
+  const std::size_t n = shadows.sensors();
+  const auto cells = static_cast<std::uint32_t>(shadows.cells());
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t start = 0; start < cells; ++start) {
+    if (marks[start] != 1) continue;
+    BlameRegion region;
+    region.shares.assign(n, 0.0);
+    region.fused.assign(n, 0.0);
+    flood_region(marks, geometry.width(), geometry.height(), rule.connectivity, start, stack,
+                 region.cells);
+    for (const std::uint32_t c : region.cells) {
+      for (std::size_t s = 0; s < n; ++s) {
+        region.shares[s] += shares[static_cast<std::size_t>(c) * n + s];
+        region.fused[s] += shadows.at(s, c).fused_con;
+      }
+    }
+    region.verdict = judge(region.shares, rule.ratio);
+    const std::uint8_t label = label_of(region.verdict);
+    for (const std::uint32_t c : region.cells) r.region_blame[c] = label;
+    if (region.verdict == kUndecided) {
+      r.undecided_cells += region.cells.size();
+    } else {
+      r.blamed_cells[static_cast<std::size_t>(region.verdict)] += region.cells.size();
+    }
+    r.regions.push_back(std::move(region));
+  }
+}
+
 }  // namespace
 
 AttributionResult attribute(const ShadowStates& shadows, const GridGeometry& geometry,
@@ -144,53 +210,7 @@ AttributionResult attribute(const ShadowStates& shadows, const GridGeometry& geo
   std::vector<std::uint32_t> scratch;
   keep_large_regions(conflicted, geometry.width(), geometry.height(), rule.connectivity,
                      rule.min_region_cells, scratch);
-  const int w = geometry.width();
-  const int h = geometry.height();
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t start = 0; start < cells; ++start) {
-    if (conflicted[start] != 1) continue;
-    BlameRegion region;
-    region.shares.assign(n, 0.0);
-    region.fused.assign(n, 0.0);
-    conflicted[start] = 2;
-    stack.assign(1, start);
-    while (!stack.empty()) {
-      const std::uint32_t c = stack.back();
-      stack.pop_back();
-      region.cells.push_back(c);
-      const int cx = static_cast<int>(c % static_cast<std::uint32_t>(w));
-      const int cy = static_cast<int>(c / static_cast<std::uint32_t>(w));
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if ((dx == 0 && dy == 0) || (rule.connectivity == 4 && dx != 0 && dy != 0)) continue;
-          const int x = cx + dx;
-          const int y = cy + dy;
-          if (x < 0 || y < 0 || x >= w || y >= h) continue;
-          const auto m = static_cast<std::uint32_t>(y * w + x);
-          if (conflicted[m] == 1) {
-            conflicted[m] = 2;
-            stack.push_back(m);
-          }
-        }
-      }
-    }
-    std::sort(region.cells.begin(), region.cells.end());
-    for (const std::uint32_t c : region.cells) {
-      for (std::size_t s = 0; s < n; ++s) {
-        region.shares[s] += shares[static_cast<std::size_t>(c) * n + s];
-        region.fused[s] += shadows.at(s, c).fused_con;
-      }
-    }
-    region.verdict = judge(region.shares, rule.ratio);
-    const std::uint8_t label = label_of(region.verdict);
-    for (const std::uint32_t c : region.cells) r.region_blame[c] = label;
-    if (region.verdict == kUndecided) {
-      r.undecided_cells += region.cells.size();
-    } else {
-      r.blamed_cells[static_cast<std::size_t>(region.verdict)] += region.cells.size();
-    }
-    r.regions.push_back(std::move(region));
-  }
+  judge_regions(shadows, geometry, rule, shares, conflicted, r);
   return r;
 }
 

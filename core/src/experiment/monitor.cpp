@@ -157,14 +157,11 @@ MonitorBuilder& MonitorBuilder::plugin_path(std::filesystem::path folder) {
   return *this;
 }
 
-Monitor MonitorBuilder::build() const {
-  const Spec& spec = *spec_;
-  auto state = std::make_unique<Monitor::State>();
-  Config& config = state->config;
-  config.file = kBuilderFile;
-  config.name = "monitor";
-
-  // The checks load_config makes of the same keys (docs/config.md).
+// The checks load_config makes of the same keys (docs/config.md): devices
+// named once with 0 ≤ min < max range, sensors on given devices, names used
+// once, a grid of at most 10^8 cells, the attribution rule and the score
+// aggregations in range. Throws ConfigError (fail()) on the first problem.
+void MonitorBuilder::check(const Spec& spec) {
   std::vector<std::string> device_names;
   for (const Device& d : spec.devices) {
     if (d.name.empty()) fail("a device has no name");
@@ -218,7 +215,15 @@ Monitor MonitorBuilder::build() const {
       fail("evaluation: score '" + std::string(to_string(scores[k])) + "' is listed twice");
     }
   }
+}
 
+Monitor MonitorBuilder::build() const {
+  const Spec& spec = *spec_;
+  check(spec);
+  auto state = std::make_unique<Monitor::State>();
+  Config& config = state->config;
+  config.file = kBuilderFile;
+  config.name = "monitor";
   config.plugin_paths = spec.plugin_paths;
   config.grid = spec.grid;
   config.evaluation = spec.evaluation;
@@ -315,6 +320,7 @@ std::size_t Monitor::device_index(std::string_view device) const {
     if (d[i].name == device) return i;
   }
   std::vector<std::string> names;
+  names.reserve(d.size());
   for (const Device& x : d) names.push_back(x.name);
   throw DataError(Location{kScanSource, 0, 0}, "scan of unknown device '" + std::string(device) +
                                                    "' (devices: " + joined(names) + ")");

@@ -55,9 +55,9 @@ class SimSource final : public ScanSource {
   [[nodiscard]] const std::vector<Device>& devices() const override { return devices_; }
 
   bool next(Scan& out) override {
-    const double ts = options_.sonar.enabled ? sonar_k_ * options_.sonar.period
+    const double ts = options_.sonar.enabled ? static_cast<double>(sonar_k_) * options_.sonar.period
                                              : std::numeric_limits<double>::infinity();
-    const double tl = options_.laser.enabled ? laser_k_ * options_.laser.period
+    const double tl = options_.laser.enabled ? static_cast<double>(laser_k_) * options_.laser.period
                                              : std::numeric_limits<double>::infinity();
     const double t = std::min(ts, tl);
     if (!(t <= path_.end_time())) return false;

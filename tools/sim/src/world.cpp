@@ -184,47 +184,29 @@ void read_obstacles(const yaml::Value& list, const MaterialOf& material_of, Worl
   }
 }
 
-World read_world(const YAML::Node& root, const std::string& file) {
-  yaml::MapReader r(root, file);
-  World w;
-  const long long version = r.required("world").as_int();
-  if (version != 1)
-    r.fail("unsupported world format version " + std::to_string(version) + " (expected 1)");
-  {
-    const yaml::Value nv = r.required("name");
-    w.name = nv.as_string();
-    bool ok = !w.name.empty() && w.name.size() <= 100 &&
-              std::isalnum(static_cast<unsigned char>(w.name[0])) != 0;
-    for (const char c : w.name) {
-      ok = ok &&
-           (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.');
-    }
-    if (!ok) {
-      nv.fail("invalid world name '" + w.name +
-              "': it names output files, so it must match [A-Za-z0-9][A-Za-z0-9_.-]* (at most 100 "
-              "characters)");
-    }
+// `name:`, which names output files: [A-Za-z0-9][A-Za-z0-9_.-]*, ≤ 100 characters.
+std::string read_world_name(yaml::MapReader& r) {
+  const yaml::Value nv = r.required("name");
+  std::string name = nv.as_string();
+  bool ok =
+      !name.empty() && name.size() <= 100 && std::isalnum(static_cast<unsigned char>(name[0])) != 0;
+  for (const char c : name) {
+    ok = ok &&
+         (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.');
   }
-  w.description = r.get_string("description", "");
-
-  yaml::MapReader mats = r.map("materials");
-  for (const std::string& key : mats.keys()) {
-    w.materials.push_back(read_material(key, yaml::MapReader(mats.required(key))));
+  if (!ok) {
+    nv.fail("invalid world name '" + name +
+            "': it names output files, so it must match [A-Za-z0-9][A-Za-z0-9_.-]* (at most 100 "
+            "characters)");
   }
-  mats.finish();
-  if (w.materials.empty()) mats.fail("a world needs at least one material");
+  return name;
+}
 
-  auto material_of = [&](const yaml::Value& v) {
-    const std::string name = v.as_string();
-    for (std::uint32_t i = 0; i < w.materials.size(); ++i) {
-      if (w.materials[i].name == name) return i;
-    }
-    std::string known;
-    for (const Material& m : w.materials) known += (known.empty() ? "" : ", ") + m.name;
-    v.fail("unknown material '" + name + "' (defined: " + known + ")");
-  };
-
-  const yaml::Value walls = r.required("walls");
+// `walls:`, a list of {material, from, to} or {material, polyline}: one Wall
+// per segment (metres), at most kMaxWalls in all; `material_of` maps a
+// material name to its index.
+template <class MaterialOf>
+void read_walls(const yaml::Value& walls, const MaterialOf& material_of, World& w) {
   if (walls.is_sequence() && walls.node.size() > kMaxWalls) {
     walls.fail("more than " + std::to_string(kMaxWalls) + " walls (docs/simulator.md, Limits)");
   }
@@ -252,17 +234,48 @@ World read_world(const YAML::Node& root, const std::string& file) {
     }
     wr.finish();
   }
+}
 
-  if (auto free = r.optional("free")) {
-    for (const yaml::Value& poly : free->as_sequence()) {
-      std::vector<Point2> pts;
-      for (const yaml::Value& p : poly.as_sequence()) pts.push_back(point_of(p));
-      if (pts.size() < 3) poly.fail("a free region is a polygon of at least three points");
-      if (pts.size() > kMaxWalls)
-        poly.fail("a free region of more than " + std::to_string(kMaxWalls) + " points");
-      w.free_regions.push_back(std::move(pts));
-    }
+// `free:`, polygons (≥ 3 points, metres) whose cells the truth map labels free.
+void read_free_regions(const yaml::Value& free, World& w) {
+  for (const yaml::Value& poly : free.as_sequence()) {
+    std::vector<Point2> pts;
+    for (const yaml::Value& p : poly.as_sequence()) pts.push_back(point_of(p));
+    if (pts.size() < 3) poly.fail("a free region is a polygon of at least three points");
+    if (pts.size() > kMaxWalls)
+      poly.fail("a free region of more than " + std::to_string(kMaxWalls) + " points");
+    w.free_regions.push_back(std::move(pts));
   }
+}
+
+World read_world(const YAML::Node& root, const std::string& file) {
+  yaml::MapReader r(root, file);
+  World w;
+  const long long version = r.required("world").as_int();
+  if (version != 1)
+    r.fail("unsupported world format version " + std::to_string(version) + " (expected 1)");
+  w.name = read_world_name(r);
+  w.description = r.get_string("description", "");
+
+  yaml::MapReader mats = r.map("materials");
+  for (const std::string& key : mats.keys()) {
+    w.materials.push_back(read_material(key, yaml::MapReader(mats.required(key))));
+  }
+  mats.finish();
+  if (w.materials.empty()) mats.fail("a world needs at least one material");
+
+  auto material_of = [&](const yaml::Value& v) {
+    const std::string name = v.as_string();
+    for (std::uint32_t i = 0; i < w.materials.size(); ++i) {
+      if (w.materials[i].name == name) return i;
+    }
+    std::string known;
+    for (const Material& m : w.materials) known += (known.empty() ? "" : ", ") + m.name;
+    v.fail("unknown material '" + name + "' (defined: " + known + ")");
+  };
+
+  read_walls(r.required("walls"), material_of, w);
+  if (auto free = r.optional("free")) read_free_regions(*free, w);
 
   read_trajectory(r.map("trajectory"), w.trajectory);
   if (auto obstacles = r.optional("obstacles")) {
