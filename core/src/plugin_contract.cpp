@@ -193,7 +193,7 @@ std::string check_monotone(const PluginSchema& s, const std::vector<IndicatorMap
   const auto sw = swept(s);
   std::vector<std::size_t> sizes;
   sizes.reserve(sw.size());
-for (const ParamSpec* q : sw) sizes.push_back(default_sweep(*q).size());
+  for (const ParamSpec* q : sw) sizes.push_back(default_sweep(*q).size());
   for (std::size_t k = 0; k < maps.size(); ++k) {
     std::size_t stride = 1;
     for (std::size_t q = sw.size(); q-- > 0;) {

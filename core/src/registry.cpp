@@ -1,9 +1,9 @@
 #include "dsc/registry.hpp"
 
-#include <algorithm>
-#include <boost/dll/shared_library.hpp>
 #include <elf.h>
 
+#include <algorithm>
+#include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -79,8 +79,8 @@ void check_elf_file(const fs::path& path) {
   if (eh.e_phoff > size || eh.e_phnum * sizeof(Elf64_Phdr) > size - eh.e_phoff) {
     truncated("program headers");
   }
-  if (eh.e_shnum != 0 && (eh.e_shoff > size || eh.e_shnum * std::uintmax_t{eh.e_shentsize} >
-                                                   size - eh.e_shoff)) {
+  if (eh.e_shnum != 0 &&
+      (eh.e_shoff > size || eh.e_shnum * std::uintmax_t{eh.e_shentsize} > size - eh.e_shoff)) {
     truncated("section headers");
   }
   in.seekg(static_cast<std::streamoff>(eh.e_phoff));
@@ -114,7 +114,8 @@ const LoadedPlugin& PluginRegistry::load_file(const fs::path& path) {
   if (!lib.has(DSC_SYMBOL_ABI) || !lib.has(DSC_SYMBOL_INFO)) {
     throw PluginError(Location{path.string()},
                       "not a dsconflict plugin: it does not export the symbols " DSC_SYMBOL_ABI
-                      " and " DSC_SYMBOL_INFO " (use DSC_EXPORT_INDICATOR or "
+                      " and " DSC_SYMBOL_INFO
+                      " (use DSC_EXPORT_INDICATOR or "
                       "DSC_EXPORT_SENSOR_MODEL)");
   }
   const int abi = lib.get_alias<int()>(DSC_SYMBOL_ABI)();
@@ -133,15 +134,15 @@ const LoadedPlugin& PluginRegistry::load_file(const fs::path& path) {
       throw PluginError(Location{path.string()},
                         "indicator plugin lacks the symbol " DSC_SYMBOL_CREATE_INDICATOR);
     }
-    p.create_indicator = &lib.get_alias<std::unique_ptr<Indicator>(const ParamValues&)>(
-        DSC_SYMBOL_CREATE_INDICATOR);
+    p.create_indicator =
+        &lib.get_alias<std::unique_ptr<Indicator>(const ParamValues&)>(DSC_SYMBOL_CREATE_INDICATOR);
   } else {
     if (!lib.has(DSC_SYMBOL_CREATE_SENSOR)) {
       throw PluginError(Location{path.string()},
                         "sensor-model plugin lacks the symbol " DSC_SYMBOL_CREATE_SENSOR);
     }
-    p.create_sensor = &lib.get_alias<std::unique_ptr<SensorModel>(const ParamValues&)>(
-        DSC_SYMBOL_CREATE_SENSOR);
+    p.create_sensor =
+        &lib.get_alias<std::unique_ptr<SensorModel>(const ParamValues&)>(DSC_SYMBOL_CREATE_SENSOR);
   }
   impl_->libraries.push_back(std::move(lib));
   return impl_->by_path.emplace(key, std::move(p)).first->second;
@@ -174,10 +175,10 @@ void PluginRegistry::scan(const std::vector<fs::path>& folders) {
         // so a later file with an already-known name is reported as shadowed.
         const LoadedPlugin& p = load_file(f);
         for (const auto& [path, other] : impl_->by_path) {
-          if (&other != &p && other.info->kind == p.info->kind && other.info->name == p.info->name &&
-              other.path != p.path) {
-            problems_.push_back({f, "shadowed by " + other.path.string() + " (same name '" +
-                                        p.info->name + "')"});
+          if (&other != &p && other.info->kind == p.info->kind &&
+              other.info->name == p.info->name && other.path != p.path) {
+            problems_.push_back(
+                {f, "shadowed by " + other.path.string() + " (same name '" + p.info->name + "')"});
           }
         }
       } catch (const PluginError& e) {
@@ -220,7 +221,8 @@ const LoadedPlugin& PluginRegistry::find(PluginKind kind, std::string_view name)
   }
   msg << ". Searched:";
   if (searched_.empty()) msg << " (no folders)";
-  for (std::size_t i = 0; i < searched_.size(); ++i) msg << (i ? ", " : " ") << searched_[i].string();
+  for (std::size_t i = 0; i < searched_.size(); ++i)
+    msg << (i ? ", " : " ") << searched_[i].string();
   msg << ".";
   if (!problems_.empty()) {
     msg << " Problems:";
@@ -270,7 +272,8 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
   // installed program would otherwise find every plugin twice.
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path own = ec ? fs::path() : exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR;
+  const fs::path own =
+      ec ? fs::path() : exe.parent_path().parent_path() / DSC_INSTALL_PLUGIN_SUBDIR;
   const std::string build_tree = DSC_BUILD_TREE_DIR;
   std::error_code ec2;
   const bool own_exists = !own.empty() && fs::is_directory(own, ec2);

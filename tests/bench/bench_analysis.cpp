@@ -22,11 +22,16 @@ dsc::SampleTable main_job_table() {
     const char* name;
     std::vector<std::size_t> sizes;
     bool bounded;
-  } kIndicators[] = {{"angular_resolution", {20}, false}, {"area", {20, 5}, false},
-                     {"average", {20}, false},            {"average_sequence", {20}, false},
-                     {"frequency", {19}, true},           {"gambino", {20}, false},
-                     {"increase_frequency", {19, 4}, true}, {"maximum_increase", {20}, false},
-                     {"range_resolution", {20}, false},   {"total", {20}, false},
+  } kIndicators[] = {{"angular_resolution", {20}, false},
+                     {"area", {20, 5}, false},
+                     {"average", {20}, false},
+                     {"average_sequence", {20}, false},
+                     {"frequency", {19}, true},
+                     {"gambino", {20}, false},
+                     {"increase_frequency", {19, 4}, true},
+                     {"maximum_increase", {20}, false},
+                     {"range_resolution", {20}, false},
+                     {"total", {20}, false},
                      {"update_rate", {20}, false}};
   for (const auto& k : kIndicators) {
     dsc::TableIndicator ind;
@@ -62,7 +67,8 @@ dsc::SampleTable main_job_table() {
   for (std::size_t s = 0; s < t.samples.size(); ++s) {
     for (std::size_t p = 0; p < t.point_count(); ++p) {
       for (std::size_t k = 0; k < 2; ++k) {
-        t.score(s, p, k) = std::max(0.0, *t.samples[s].error / 100.0 + noise(rng) - 0.01 * static_cast<double>(p));
+        t.score(s, p, k) =
+            std::max(0.0, *t.samples[s].error / 100.0 + noise(rng) - 0.01 * static_cast<double>(p));
       }
       t.delta2(s, p) = 10.0 + noise(rng);
       t.suspect(s, p) = static_cast<std::uint32_t>(p);

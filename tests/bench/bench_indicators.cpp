@@ -26,11 +26,11 @@
 #include <string>
 #include <vector>
 
+#include "corridor_workload.hpp"
 #include "dsc/fusion_grid.hpp"
 #include "dsc/indicator.hpp"
 #include "dsc/registry.hpp"
 #include "dsc/score.hpp"
-#include "corridor_workload.hpp"
 
 namespace {
 

@@ -88,7 +88,8 @@ void merge(benchmark::State& state, const std::string& name, const std::string& 
       return;
     }
   }
-  state.counters["merge_cpu_s"] = benchmark::Counter(children_cpu() - cpu0, benchmark::Counter::kAvgIterations);
+  state.counters["merge_cpu_s"] =
+      benchmark::Counter(children_cpu() - cpu0, benchmark::Counter::kAvgIterations);
 }
 
 void BM_MergeMainJobIn100Shards(benchmark::State& state) {
@@ -99,6 +100,9 @@ BENCHMARK(BM_MergeMainJobIn100Shards)->Unit(benchmark::kMillisecond)->UseRealTim
 void BM_MergeOneMainJobRunPerShard(benchmark::State& state) {
   merge(state, "one_run_per_shard", "1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17");
 }
-BENCHMARK(BM_MergeOneMainJobRunPerShard)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_MergeOneMainJobRunPerShard)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
 
 }  // namespace

@@ -10,8 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const dsc::Config c =
-        dsc::parse_config(dsc::fuzz::as_text(data, size), dsc::fuzz::scratch().path() / "fuzz.yaml");
+    const dsc::Config c = dsc::parse_config(dsc::fuzz::as_text(data, size),
+                                            dsc::fuzz::scratch().path() / "fuzz.yaml");
     (void)c;
   } catch (const dsc::Error&) {
     // The documented answer to bad input.

@@ -5,8 +5,8 @@
 #include <memory>
 #include <sstream>
 
-#include "dsc/own_log.hpp"
 #include "dsc/error.hpp"
+#include "dsc/own_log.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

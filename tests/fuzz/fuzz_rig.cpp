@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "dsc/rig.hpp"
 #include "dsc/error.hpp"
+#include "dsc/rig.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dsc/error.hpp"
 #include "dsc/sim/simulator.hpp"
 #include "dsc/sim/world.hpp"
-#include "dsc/error.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

@@ -105,8 +105,10 @@ int main(int argc, char** argv) {
     const std::string sep(dsc::fuzz::kMapImageSeparator);
     put(out / "fuzz_map_pgm/truth.pgm", pgm);
     put(out / "fuzz_map_pgm/truth-yaml.map", yaml + sep + pgm);
-    put(out / "fuzz_map_pgm/ascii.pgm", "P2\n# a comment\n4 3\n255\n0 254 205 0\n1 2 3 4\n255 0 0 9\n");
-    put(out / "fuzz_map_pgm/16bit.pgm", std::string("P5 2 2 65535\n\xff\xff\x00\x00\x80\x00\x00\x01", 21));
+    put(out / "fuzz_map_pgm/ascii.pgm",
+        "P2\n# a comment\n4 3\n255\n0 254 205 0\n1 2 3 4\n255 0 0 9\n");
+    put(out / "fuzz_map_pgm/16bit.pgm",
+        std::string("P5 2 2 65535\n\xff\xff\x00\x00\x80\x00\x00\x01", 21));
     dsc::write_png(tmp / "map.png", dsc::render_truth(truth));
     const std::string png = slurp(tmp / "map.png");
     const std::size_t at = yaml.find("map.pgm");

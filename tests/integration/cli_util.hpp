@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-
 #include <array>
 #include <cstdio>
 #include <filesystem>

@@ -60,8 +60,9 @@ TEST(Cli, ValidateRejectsABrokenConfigWithFileLineColumn) {
   const auto r = run_cli("validate '" + cfg.string() + "'");
   EXPECT_EQ(r.status, 2) << r.output;
   // The value -3 is at line 2, column 59 (1-based).
-  EXPECT_NE(r.output.find("broken.yaml:2:59: sensors[0].params.max_range: value -3 is out of the range"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("broken.yaml:2:59: sensors[0].params.max_range: value -3 is out of the range"),
+      std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line: " << r.output;
 }
@@ -93,8 +94,8 @@ TEST(Cli, RunWithBadInputLeavesNoResultFolder) {
 }
 
 TEST(Cli, ValidateAcceptsTheExampleConfig) {
-  const auto r = run_cli(std::string("validate '") + DSC_SOURCE_DIR +
-                         "/configs/examples/hallways.yaml'");
+  const auto r =
+      run_cli(std::string("validate '") + DSC_SOURCE_DIR + "/configs/examples/hallways.yaml'");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("ok"), std::string::npos) << r.output;
 }

@@ -23,9 +23,9 @@ namespace {
 
 const fs::path kData = DSC_SHARED_DATA_DIR;
 
-#define SKIP_WITHOUT(path)                                                              \
-  if (!fs::exists(path)) GTEST_SKIP() << "the shared robot logs are absent: no " << (path) \
-                                      << " (docs/real-data.md)"
+#define SKIP_WITHOUT(path) \
+  if (!fs::exists(path))   \
+  GTEST_SKIP() << "the shared robot logs are absent: no " << (path) << " (docs/real-data.md)"
 
 // One sample row of samples.csv at one indicator point.
 struct Row {
@@ -39,7 +39,9 @@ std::map<std::string, std::vector<Row>> samples(const fs::path& dir, const std::
                                                 const std::string& point) {
   std::istringstream in(dsc::test::slurp(dir / "samples.csv"));
   std::string line;
-  std::getline(in, line);  // run,entry,sensors,seed,sample,distance_m,scans,...,error,indicator,point,score,...
+  std::getline(
+      in,
+      line);  // run,entry,sensors,seed,sample,distance_m,scans,...,error,indicator,point,score,...
   std::map<std::string, std::vector<Row>> out;
   while (std::getline(in, line)) {
     std::vector<std::string> f;
@@ -78,8 +80,9 @@ TEST(RealStudies, CsailRawOdometryDriftsFromTheReferenceMap) {
           "ignore, max_used_range: 15.0}}]\n"
           "indicators: [{plugin: gambino, params: {threshold: 2.0}}]\n"
           "runs:\n"
-          "  - {name: csail, log: '" + (kData / "mit-csail/mit-csail.clf").string() +
-              "', corrected: '" + (kData / "mit-csail/csail-corrected.log.gz").string() +
+          "  - {name: csail, log: '" +
+              (kData / "mit-csail/mit-csail.clf").string() + "', corrected: '" +
+              (kData / "mit-csail/csail-corrected.log.gz").string() +
               "', truth: reference, segments: {length_m: 6.0, count: 2}, poses: [corrected, "
               "odometry]}\n"
               "sampling: {first_m: 1.0, every_m: 0.5, count: 10}\n"
@@ -92,8 +95,8 @@ TEST(RealStudies, CsailRawOdometryDriftsFromTheReferenceMap) {
   const dsc::MapServerMap ref = dsc::read_map_server(out / "reference" / "csail.yaml");
   const double occ = static_cast<double>(ref.map.count(dsc::CellLabel::occupied));
   const double fre = static_cast<double>(ref.map.count(dsc::CellLabel::free));
-  EXPECT_GT(occ, 2000.0);                        // walls of a whole floor at 0.1 m
-  EXPECT_GT(fre, 5.0 * occ);                     // rooms and corridors
+  EXPECT_GT(occ, 2000.0);                             // walls of a whole floor at 0.1 m
+  EXPECT_GT(fre, 5.0 * occ);                          // rooms and corridors
   EXPECT_LT(occ + fre, 0.9 * ref.map.labels.size());  // beyond the walls: unlabelled
   // Segments 0 and 56 (first and last of 57), each with both pose modes; the
   // same scans at each sample; raw odometry ends with the larger Error.
@@ -121,7 +124,8 @@ TEST(RealStudies, RadishNoiseRaisesTheError) {
           "ignore, max_used_range: 15.0}}]\n"
           "indicators: [{plugin: total, params: {threshold: 1.0}}]\n"
           "runs:\n"
-          "  - {name: orebro, log: '" + log.string() +
+          "  - {name: orebro, log: '" +
+              log.string() +
               "', log_poses: corrected, truth: reference, poses: corrected, segments: "
               "{length_m: 6.0, count: 1}, odometry_noise: {alpha: [0.05, 0.002, 0.01, 0.001], "
               "severities: [0, 4]}}\n"

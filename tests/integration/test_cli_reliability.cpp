@@ -19,10 +19,11 @@ namespace {
 std::string long_config() {
   std::string seeds = "[1";
   for (int i = 2; i <= 80; ++i) seeds.append(", ").append(std::to_string(i));
-  return std::string("name: long\n"
-                     "sensors: [{name: sonar, plugin: sonar_cone}]\n"
-                     "indicators: [{plugin: total}]\n"
-                     "runs: [{name: narrow, world: '") +
+  return std::string(
+             "name: long\n"
+             "sensors: [{name: sonar, plugin: sonar_cone}]\n"
+             "indicators: [{plugin: total}]\n"
+             "runs: [{name: narrow, world: '") +
          DSC_SOURCE_DIR + "/configs/worlds/narrow.yaml', seeds: " + seeds + "]}]\n" +
          "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\noutput: {dir: out}\n";
 }
@@ -31,8 +32,8 @@ std::string long_config() {
 // returns its exit status (-1 if it died of a signal).
 int run_and_signal(const fs::path& dir, const std::string& args, const char* sig,
                    const char* delay) {
-  const std::string cmd = "cd '" + dir.string() + "' && sh -c \"'" + std::string(DSC_CLI) +
-                          "' " + args + " & p=\\$!; sleep " + delay + "; kill -" + sig +
+  const std::string cmd = "cd '" + dir.string() + "' && sh -c \"'" + std::string(DSC_CLI) + "' " +
+                          args + " & p=\\$!; sleep " + delay + "; kill -" + sig +
                           R"( \$p; wait \$p" >/dev/null 2>&1)";
   const int st = std::system(cmd.c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;

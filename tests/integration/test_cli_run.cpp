@@ -15,17 +15,19 @@ using dsc::test::TempFolder;
 namespace {
 
 std::string config_text(const std::string& out) {
-  return std::string("name: small\n"
-                     "sensors:\n"
-                     "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
-                     "indicators:\n"
-                     "  - {plugin: total}\n"
-                     "  - {plugin: gambino, params: {threshold: [1, 2]}}\n"
-                     "runs:\n"
-                     "  - {name: narrow, world: '") +
+  return std::string(
+             "name: small\n"
+             "sensors:\n"
+             "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
+             "indicators:\n"
+             "  - {plugin: total}\n"
+             "  - {plugin: gambino, params: {threshold: [1, 2]}}\n"
+             "runs:\n"
+             "  - {name: narrow, world: '") +
          DSC_SOURCE_DIR + "/configs/worlds/narrow.yaml', seeds: [1, 2]}\n" +
          "sampling: {first_m: 1.0, every_m: 0.5, count: 3}\n"
-         "output: {dir: " + out + "}\n";
+         "output: {dir: " +
+         out + "}\n";
 }
 
 TEST(CliRun, WritesTheResultFolder) {
@@ -34,8 +36,8 @@ TEST(CliRun, WritesTheResultFolder) {
   const auto r = run_cli("run --quiet '" + cfg.string() + "'", t.path());
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path out = t.path() / "out";
-  for (const char* f : {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json",
-                        "config.yaml"}) {
+  for (const char* f :
+       {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json", "config.yaml"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   // 2 runs (seeds 1, 2; one sensor) × 3 samples × (20 total + 2 gambino points).
@@ -75,18 +77,22 @@ TEST(CliRun, AnalyzeReproducesTheRunsFiles) {
   const fs::path cfg = t.write("small.yaml", config_text("out"));
   ASSERT_EQ(run_cli("run --quiet '" + cfg.string() + "'", t.path()).status, 0);
   const fs::path out = t.path() / "out";
-  const char* files[] = {"samples.csv", "points.csv", "summary.csv", "summary.md", "manifest.json",
-                         "report.html"};
+  const char* files[] = {"samples.csv", "points.csv",    "summary.csv",
+                         "summary.md",  "manifest.json", "report.html"};
   std::vector<std::string> before;
   for (const char* f : files) before.push_back(slurp(out / f));
   const auto r = run_cli("analyze --quiet '" + out.string() + "'", t.path());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
-  ASSERT_EQ(run_cli("analyze --quiet --error-threshold 1 '" + out.string() + "'", t.path()).status, 0);
+  for (std::size_t i = 0; i < std::size(files); ++i)
+    EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
+  ASSERT_EQ(run_cli("analyze --quiet --error-threshold 1 '" + out.string() + "'", t.path()).status,
+            0);
   EXPECT_NE(slurp(out / "summary.md"), before[3]);
   EXPECT_NE(slurp(out / "summary.md").find("Error ≥ 1 (fixed threshold)"), std::string::npos);
-  ASSERT_EQ(run_cli("analyze --quiet --error-threshold 300 '" + out.string() + "'", t.path()).status, 0);
-  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
+  ASSERT_EQ(
+      run_cli("analyze --quiet --error-threshold 300 '" + out.string() + "'", t.path()).status, 0);
+  for (std::size_t i = 0; i < std::size(files); ++i)
+    EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
   // Bad input: exit 2, the folder unchanged.
   const auto bad = run_cli("analyze --error-threshold much '" + out.string() + "'", t.path());
   EXPECT_EQ(bad.status, 2);
@@ -94,7 +100,8 @@ TEST(CliRun, AnalyzeReproducesTheRunsFiles) {
   const auto not_results = run_cli("analyze '" + t.path().string() + "'", t.path());
   EXPECT_EQ(not_results.status, 2);
   EXPECT_NE(not_results.output.find("manifest.json"), std::string::npos) << not_results.output;
-  for (std::size_t i = 0; i < std::size(files); ++i) EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
+  for (std::size_t i = 0; i < std::size(files); ++i)
+    EXPECT_EQ(slurp(out / files[i]), before[i]) << files[i];
 }
 
 TEST(CliRun, RerunReplacesTheOldResults) {
@@ -129,8 +136,8 @@ TEST(CliRun, RefusesToReplaceAFolderThatIsNotAResultFolder) {
   t.write("mine/thesis.tex", "precious");
   t.write("victim.txt", "precious");
   for (const char* out : {"mine", "victim.txt"}) {
-    const auto r = run_cli("run --quiet --out " + std::string(out) + " '" + cfg.string() + "'",
-                           t.path());
+    const auto r =
+        run_cli("run --quiet --out " + std::string(out) + " '" + cfg.string() + "'", t.path());
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("is not a dsconflict result folder"), std::string::npos) << r.output;
   }
@@ -157,7 +164,8 @@ TEST(CliRun, InterruptLeavesNoResultFolder) {
   const fs::path file = t.write("long.yaml", cfg);
   const std::string cmd = "sh -c \"'" + std::string(DSC_CLI) + "' run --quiet --jobs 1 '" +
                           file.string() + R"(' & p=\$!; sleep 0.5; kill -INT \$p; wait \$p")";
-  const int st = std::system(("cd '" + t.path().string() + "' && " + cmd + " >/dev/null 2>&1").c_str());
+  const int st =
+      std::system(("cd '" + t.path().string() + "' && " + cmd + " >/dev/null 2>&1").c_str());
   const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   if (code == 0) GTEST_SKIP() << "the run finished within 0.5 s; nothing to interrupt";
   EXPECT_EQ(code, 130);

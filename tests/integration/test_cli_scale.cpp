@@ -49,14 +49,13 @@ std::string building_world() {
     w += "  - {from: [" + std::to_string(x) + ", -100], to: [" + std::to_string(x) +
          ", -1], material: wall}\n";
   }
-  w +=
-      "free:\n"
-      "  - [[-100, -1], [100, -1], [100, 1], [-100, 1]]\n"
-      "trajectory:\n"
-      "  start: [-3.0, 0.0]\n"
-      "  heading_deg: 0\n"
-      "  distance_m: 6.0\n"
-      "  speed_mps: 0.3\n";
+  w += "free:\n"
+       "  - [[-100, -1], [100, -1], [100, 1], [-100, 1]]\n"
+       "trajectory:\n"
+       "  start: [-3.0, 0.0]\n"
+       "  heading_deg: 0\n"
+       "  distance_m: 6.0\n"
+       "  speed_mps: 0.3\n";
   return w;
 }
 

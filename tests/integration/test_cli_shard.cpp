@@ -27,19 +27,19 @@ std::string cat(const T&... parts) {
 
 // Six runs: two narrow seeds and one window seed, each with sonar and laser.
 std::string config_text(int samples = 3) {
-  return cat("name: shards\n"
-             "sensors:\n"
-             "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
-             "  - {name: laser, plugin: laser_beam, params: {max_range: 8.0}}\n"
-             "indicators:\n"
-             "  - {plugin: total}\n"
-             "  - {plugin: gambino, params: {threshold: [1, 2]}}\n"
-             "runs:\n"
-             "  - {name: narrow, world: '",
-             DSC_SOURCE_DIR, "/configs/worlds/narrow.yaml', seeds: [1, 2]}\n",
-             "  - {name: window, world: '", DSC_SOURCE_DIR,
-             "/configs/worlds/window.yaml', seeds: [1]}\n",
-             "sampling: {first_m: 1.0, every_m: 0.5, count: ", std::to_string(samples), "}\n");
+  return cat(
+      "name: shards\n"
+      "sensors:\n"
+      "  - {name: sonar, plugin: sonar_cone, params: {max_range: 6.5}}\n"
+      "  - {name: laser, plugin: laser_beam, params: {max_range: 8.0}}\n"
+      "indicators:\n"
+      "  - {plugin: total}\n"
+      "  - {plugin: gambino, params: {threshold: [1, 2]}}\n"
+      "runs:\n"
+      "  - {name: narrow, world: '",
+      DSC_SOURCE_DIR, "/configs/worlds/narrow.yaml', seeds: [1, 2]}\n",
+      "  - {name: window, world: '", DSC_SOURCE_DIR, "/configs/worlds/window.yaml', seeds: [1]}\n",
+      "sampling: {first_m: 1.0, every_m: 0.5, count: ", std::to_string(samples), "}\n");
 }
 
 // Every file under `dir`, relative, sorted.
@@ -58,7 +58,8 @@ std::string without_wall_times(const std::string& file, std::string text) {
     return std::regex_replace(text, std::regex(R"("seconds": [-0-9.e+]+)"), "\"seconds\": S");
   }
   if (file == "report.html") {
-    return std::regex_replace(text, std::regex(R"(runs took [0-9.]+ s in all)"), "runs took S s in all");
+    return std::regex_replace(text, std::regex(R"(runs took [0-9.]+ s in all)"),
+                              "runs took S s in all");
   }
   return text;
 }
@@ -74,7 +75,9 @@ void expect_same_folder(const fs::path& whole, const fs::path& merged, std::size
   }
 }
 
-nlohmann::json manifest(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "manifest.json")); }
+nlohmann::json manifest(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "manifest.json"));
+}
 
 class CliShard : public ::testing::Test {
  protected:
@@ -90,8 +93,8 @@ class CliShard : public ::testing::Test {
   static const fs::path& path() { return folder_->path(); }
   // Runs shard i/n into <name>; returns its folder.
   static fs::path shard(std::size_t i, std::size_t n, const std::string& name) {
-    const auto r = run_cli(cat("run --quiet '", config_.string(), "' --shard ", std::to_string(i), "/",
-                               std::to_string(n), " --out ", name),
+    const auto r = run_cli(cat("run --quiet '", config_.string(), "' --shard ", std::to_string(i),
+                               "/", std::to_string(n), " --out ", name),
                            path());
     EXPECT_EQ(r.status, 0) << r.output;
     return path() / name;
@@ -127,7 +130,8 @@ TEST_F(CliShard, MergedShardsEqualTheWholeRunInAnyOrder) {
     // The merged manifest carries each run's seconds from its shard.
     const nlohmann::json merged = manifest(path() / out);
     for (const std::size_t i : order) {
-      const nlohmann::json part = manifest(path() / cat("s", std::to_string(n), "_", std::to_string(i)));
+      const nlohmann::json part =
+          manifest(path() / cat("s", std::to_string(n), "_", std::to_string(i)));
       for (const auto& run : part["runs"]) {
         bool found = false;
         for (const auto& m : merged["runs"]) {
@@ -192,7 +196,8 @@ TEST_F(CliShard, MergeRefusesMissingDuplicatedAndForeignShards) {
 
   // A shard of another config (one more sample): another hash.
   const fs::path other_cfg = folder_->write("other.yaml", config_text(4));
-  ASSERT_EQ(run_cli(cat("run --quiet '", other_cfg.string(), "' --shard 1/3 --out other1"), path()).status,
+  ASSERT_EQ(run_cli(cat("run --quiet '", other_cfg.string(), "' --shard 1/3 --out other1"), path())
+                .status,
             0);
   r = merge(q(a) + q(path() / "other1") + q(c));
   EXPECT_EQ(r.status, 2);
@@ -251,8 +256,8 @@ TEST_F(CliShard, ResumeSkipsACompleteShardOnly) {
 TEST(CliShardStudy, RealStudyShardsMergeToTheWholeRun) {
   const fs::path data = DSC_SHARED_DATA_DIR;
   if (!fs::exists(data / "mit-csail" / "mit-csail.clf")) {
-    GTEST_SKIP() << "the shared robot logs are absent: no " << (data / "mit-csail" / "mit-csail.clf")
-                 << " (docs/real-data.md)";
+    GTEST_SKIP() << "the shared robot logs are absent: no "
+                 << (data / "mit-csail" / "mit-csail.clf") << " (docs/real-data.md)";
   }
   TempFolder t("shard_study");
   t.write("c.yaml",
@@ -270,7 +275,8 @@ TEST(CliShardStudy, RealStudyShardsMergeToTheWholeRun) {
               "sampling: {first_m: 1.0, every_m: 0.5, count: 4}\n"));
   ASSERT_EQ(run_cli("run --quiet c.yaml --out whole", t.path()).status, 0);
   for (const char* s : {"0/2", "1/2"}) {
-    const auto r = run_cli(cat("run --quiet c.yaml --shard ", s, " --out part", std::string(1, s[0])), t.path());
+    const auto r = run_cli(
+        cat("run --quiet c.yaml --shard ", s, " --out part", std::string(1, s[0])), t.path());
     ASSERT_EQ(r.status, 0) << r.output;
   }
   EXPECT_TRUE(fs::exists(t.path() / "part1/reference/csail.yaml"));

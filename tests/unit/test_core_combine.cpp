@@ -125,8 +125,8 @@ TEST(Smets, MurphyConflictingKeepsTheConflictOnTheEmptySet) {
 
 TEST(Con, OfKIsLnOneOverOneMinusK) {
   EXPECT_EQ(dsc::con_of_k(0.0), 0.0);
-  EXPECT_NEAR(dsc::con_of_k(0.5), std::log(2.0), kTol);           // ln 2 = .693147...
-  EXPECT_NEAR(dsc::con_of_k(0.75), 2.0 * std::log(2.0), kTol);    // ln 4
+  EXPECT_NEAR(dsc::con_of_k(0.5), std::log(2.0), kTol);         // ln 2 = .693147...
+  EXPECT_NEAR(dsc::con_of_k(0.75), 2.0 * std::log(2.0), kTol);  // ln 4
   EXPECT_NEAR(dsc::con_of_k(1.0 - 1e-6), 6.0 * std::log(10.0), 1e-9);
   // Total conflict: 1 − k is clamped at 1e-12, Con = ln(1e12) = 12·ln 10.
   EXPECT_NEAR(dsc::con_of_k(1.0), 27.631021115928547, 1e-12);

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
+#include "dsc/resolved_plugins.hpp"
 
 namespace fs = std::filesystem;
 
@@ -116,9 +116,9 @@ TEST_F(ConfigTest, RunNeedsExactlyOneSource) {
 }
 
 TEST_F(ConfigTest, RunSensorsMustBeConfigured) {
-  const std::string msg =
-      error_of("sensors: [{name: laser, plugin: fixture_point}]\n"
-               "runs: [{log: log.dsclog, sensors: [sonar]}]\n");
+  const std::string msg = error_of(
+      "sensors: [{name: laser, plugin: fixture_point}]\n"
+      "runs: [{log: log.dsclog, sensors: [sonar]}]\n");
   EXPECT_NE(msg.find("no sensor named 'sonar'"), std::string::npos) << msg;
 }
 
@@ -135,8 +135,8 @@ TEST_F(ConfigTest, DataDirVariableNeedsAValue) {
       error_of("sensors: [{plugin: fixture_point}]\nruns: [{log: '${data_dir}/a.clf'}]\n");
   EXPECT_NE(msg.find("${data_dir} is used but not set"), std::string::npos) << msg;
   // With data_dir set (relative to the config), it expands.
-  const dsc::Config c = dsc::load_config(
-      write("data_dir: data\nsensors: [{plugin: fixture_point}]\nruns: [{log: '${data_dir}/a.clf'}]\n"));
+  const dsc::Config c = dsc::load_config(write(
+      "data_dir: data\nsensors: [{plugin: fixture_point}]\nruns: [{log: '${data_dir}/a.clf'}]\n"));
   EXPECT_EQ(c.runs[0].path, (dir_ / "data" / "a.clf").lexically_normal());
   // The command-line override wins.
   dsc::LoadOptions opt;
@@ -157,12 +157,13 @@ TEST_F(ConfigTest, WorldRunsExpandSeeds) {
 class ResolveTest : public ConfigTest {
  protected:
   dsc::ResolvedPlugins resolve(const std::string& indicators) {
-    const std::string text = "plugin_paths: ['" + std::string(DSC_TEST_FIXTURE_DIR) + "', '" +
-                             std::string(DSC_TEST_PLUGIN_DIR) +
-                             "']\n"
-                             "sensors: [{name: laser, plugin: fixture_point, params: {occupied: 0.7}}]\n"
-                             "runs: [{log: log.dsclog}]\n" +
-                             indicators;
+    const std::string text =
+        "plugin_paths: ['" + std::string(DSC_TEST_FIXTURE_DIR) + "', '" +
+        std::string(DSC_TEST_PLUGIN_DIR) +
+        "']\n"
+        "sensors: [{name: laser, plugin: fixture_point, params: {occupied: 0.7}}]\n"
+        "runs: [{log: log.dsclog}]\n" +
+        indicators;
     return dsc::resolve_plugins(dsc::load_config(write(text)), dsc::PluginRegistry::instance());
   }
   std::string resolve_error(const std::string& indicators) {

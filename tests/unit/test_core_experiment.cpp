@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/experiment.hpp"
 #include "dsc/registry.hpp"
+#include "dsc/resolved_plugins.hpp"
 
 namespace {
 

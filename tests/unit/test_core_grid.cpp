@@ -127,7 +127,9 @@ TEST(GridGeometry, FarAwayAndNanPointsAreOutsideWithoutUndefinedBehaviour) {
   const GridGeometry g = small();
   const double nan = std::nan("");
   for (const Point2 p : {Point2{1e300, 0.0}, Point2{-1e300, 0.0}, Point2{0.0, 1e300},
-                         Point2{nan, 0.0}, Point2{0.0, nan}, Point2{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}}) {
+                         Point2{nan, 0.0}, Point2{0.0, nan},
+                         Point2{std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity()}}) {
     EXPECT_FALSE(g.contains(g.cell_of(p)));
     EXPECT_FALSE(g.index_of(p).has_value());
   }

@@ -60,7 +60,9 @@ TEST(SweepValues, PaperTable1Has355ParameterPoints) {
   // docs/design.md §4: total, angular_resolution, range_resolution, update_rate,
   // maximum_increase, average, average_sequence, frequency,
   // increase_frequency (× magnitude), gambino, area (× size) = 355 points.
-  const auto n = [](double lo, double hi, double step) { return sweep_values(lo, hi, step).size(); };
+  const auto n = [](double lo, double hi, double step) {
+    return sweep_values(lo, hi, step).size();
+  };
   const std::size_t points = n(0.25, 5.0, 0.25) + n(0.025, 0.5, 0.025) + n(0.25, 5.0, 0.25) +
                              n(0.025, 0.5, 0.025) + n(0.1, 2.0, 0.1) + n(0.025, 0.5, 0.025) +
                              n(0.05, 1.0, 0.05) + n(0.05, 0.95, 0.05) +
@@ -118,8 +120,8 @@ TEST(ParamSpecBuilders, FieldsAreSet) {
   EXPECT_EQ(b.max, 1.0);
   EXPECT_EQ(dsc::bool_param("x", false, "").default_value, 0.0);
 
-  const dsc::ParamSpec c = dsc::choice_param("score", {"mean_suspect", "mean_grid", "mean_observed"},
-                                             1, "aggregate");
+  const dsc::ParamSpec c =
+      dsc::choice_param("score", {"mean_suspect", "mean_grid", "mean_observed"}, 1, "aggregate");
   EXPECT_EQ(c.type, dsc::ParamType::kChoice);
   EXPECT_EQ(c.default_value, 1.0);  // index of "mean_grid"
   EXPECT_EQ(c.min, 0.0);

@@ -25,9 +25,9 @@ dsc::PosedLog straight_log(int n, int every, double y_true = 0.0) {
   log.devices.push_back(dsc::Device{"laser", "laser", {dsc::Pose2{}}, 10.0, 0.0});
   for (int k = 0; k < n; ++k) {
     const dsc::Pose2 p{static_cast<double>(k), 0.0, 0.0};
-    log.scans.push_back(scan(p, k % every == 0 ? std::optional<dsc::Pose2>(
-                                                     dsc::Pose2{p.x, y_true, 0.0})
-                                               : std::nullopt));
+    log.scans.push_back(scan(p, k % every == 0
+                                    ? std::optional<dsc::Pose2>(dsc::Pose2{p.x, y_true, 0.0})
+                                    : std::nullopt));
   }
   log.truth = dsc::corrected_path(log.scans);
   log.description = "test";

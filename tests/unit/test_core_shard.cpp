@@ -21,8 +21,8 @@ TEST(Shard, ParsesIOverN) {
   EXPECT_EQ(s.count, 5U);
   EXPECT_EQ(dsc::to_string(s), "2/5");
   EXPECT_EQ(dsc::parse_shard("0/1", "--shard").count, 1U);
-  for (const char* bad : {"5/5", "1/0", "0/0", "a/b", "1", "/3", "1/", "-1/3", "1/3x", " 1/3",
-                          "0/100001"}) {
+  for (const char* bad :
+       {"5/5", "1/0", "0/0", "a/b", "1", "/3", "1/", "-1/3", "1/3x", " 1/3", "0/100001"}) {
     try {
       (void)dsc::parse_shard(bad, "--shard");
       ADD_FAILURE() << bad << " was accepted";
@@ -102,8 +102,8 @@ TEST(Shard, ExpectedWorkIsScansTimesSensors) {
     j.sensors = std::move(sensors);
     return j;
   };
-  std::vector<dsc::RunJob> jobs = {job(0, 1, {0}), job(0, 1, {1}), job(0, 2, {0, 1}), job(1, 0, {0}),
-                                   job(2, 0, {0}), job(0, 0, {0, 1})};
+  std::vector<dsc::RunJob> jobs = {job(0, 1, {0}), job(0, 1, {1}), job(0, 2, {0, 1}),
+                                   job(1, 0, {0}), job(2, 0, {0}), job(0, 0, {0, 1})};
   // The last: a study run of scans [10, 35) of entry a's log, two sensors.
   jobs.back().variant.active = true;
   jobs.back().variant.first_scan = 10;
@@ -176,10 +176,10 @@ TEST(FinalCells, RejectsBadFilesNamingThem) {
   head += '\x00';
   head += '\x01';
   head += '\x01';
-  expect_error(head + '\x01' + '\x04', "outside the grid");              // cell 4 of 4
-  expect_error(head + '\x02' + '\x01' + '\x00', "not ascending");        // 1, then 1 again
-  expect_error(head + '\x02' + '\x01', "ends early");                    // one of two cells
-  expect_error(head + '\x01' + '\x01' + '\x00', "trailing bytes");       // one cell, one byte more
+  expect_error(head + '\x01' + '\x04', "outside the grid");         // cell 4 of 4
+  expect_error(head + '\x02' + '\x01' + '\x00', "not ascending");   // 1, then 1 again
+  expect_error(head + '\x02' + '\x01', "ends early");               // one of two cells
+  expect_error(head + '\x01' + '\x01' + '\x00', "trailing bytes");  // one cell, one byte more
   fs::remove(f);
   EXPECT_THROW((void)dsc::read_final_cells(f), dsc::DataError);  // missing
 }

@@ -74,8 +74,8 @@ TEST(IndicatorArea, ConflictInARowBandAndStaleCellsElsewhere) {
   auto ind = make("area");
   ind->reset(context(kW, kH));
   std::vector<CellUpdate> u;
-  block(u, 0, 10, 7, 7, 0.25);   // 49 cells, rows 10–16
-  block(u, 20, 12, 3, 1, 1.0);   // 3 cells, row 12
+  block(u, 0, 10, 7, 7, 0.25);  // 49 cells, rows 10–16
+  block(u, 20, 12, 3, 1, 1.0);  // 3 cells, row 12
   ind->observe(u);
   IndicatorMap m;
   m.resize(kW * kH);

@@ -150,8 +150,9 @@ TEST(OwnLog, MalformedInputNamesFileAndLine) {
 
 // The stream constructor (in-memory logs, fuzz_dsclog) reads the same as a file.
 TEST(OwnLog, StreamConstructorNamesItsSource) {
-  dsc::OwnLogReader r(std::make_unique<std::istringstream>(kHeader + "scan 0.5 s 1 2 0.5 - - - 1 2\n"),
-                      "mem.dsclog");
+  dsc::OwnLogReader r(
+      std::make_unique<std::istringstream>(kHeader + "scan 0.5 s 1 2 0.5 - - - 1 2\n"),
+      "mem.dsclog");
   EXPECT_EQ(r.description(), "mem.dsclog");
   ASSERT_EQ(r.devices().size(), 1U);
   dsc::Scan s;

@@ -317,10 +317,9 @@ TEST(SonarConeTraits, FromParameters) {
   EXPECT_DOUBLE_EQ(find("max_range").default_value, 10.0);
   EXPECT_DOUBLE_EQ(find("angular_resolution").default_value, 0.0);  // 0 = 2β
   // An explicit angular resolution replaces 2β (e.g. a ring's 22.5° spacing).
-  EXPECT_DOUBLE_EQ(make_sonar({{"beta", 12.5}, {"angular_resolution", 22.5}})
-                       ->traits()
-                       .angular_resolution_deg,
-                   22.5);
+  EXPECT_DOUBLE_EQ(
+      make_sonar({{"beta", 12.5}, {"angular_resolution", 22.5}})->traits().angular_resolution_deg,
+      22.5);
 }
 
 TEST(Raster, AtanMatchesStd) {

@@ -65,9 +65,10 @@ void analyze_folder(const AnalyzeArgs& args) {
     const auto how = try_parse_score_aggregation(args.score);
     if (!how || std::find(table.scores.begin(), table.scores.end(), *how) == table.scores.end()) {
       std::string have;
-      for (ScoreAggregation s : table.scores) have += (have.empty() ? "" : ", ") + std::string(to_string(s));
-      throw ConfigError("--score: '" + args.score + "' is not a conflict score of this folder (it has: " +
-                        have + ")");
+      for (ScoreAggregation s : table.scores)
+        have += (have.empty() ? "" : ", ") + std::string(to_string(s));
+      throw ConfigError("--score: '" + args.score +
+                        "' is not a conflict score of this folder (it has: " + have + ")");
     }
     options.score = how;
   }

@@ -19,8 +19,8 @@
 namespace dsc::cli {
 
 void add_check_plugin_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "check-plugin", "Check indicator plugin libraries against the indicator contract");
+  auto* cmd = app.add_subcommand("check-plugin",
+                                 "Check indicator plugin libraries against the indicator contract");
   auto files = std::make_shared<std::vector<std::string>>();
   cmd->add_option("plugin", *files, "Plugin library (.so) to check (one or more)")->required();
   cmd->callback([files]() {

@@ -60,7 +60,8 @@ report::Folder load_folder(const fs::path& dir) {
 }
 
 void compare_inputs(const CompareArgs& args) {
-  if (args.inputs.size() < 2) throw ConfigError("compare: give at least two result folders or configs");
+  if (args.inputs.size() < 2)
+    throw ConfigError("compare: give at least two result folders or configs");
   const Scratch scratch(fs::temp_directory_path() /
                         ("dsconflict-compare-" + std::to_string(::getpid())));
   std::vector<report::Folder> folders;
@@ -98,8 +99,9 @@ void compare_inputs(const CompareArgs& args) {
     std::error_code ec;
     fs::create_directories(args.out, ec);
     if (ec) throw DataError(Location{args.out}, "cannot create folder: " + ec.message());
-    for (const auto& [name, text] : {std::pair<const char*, const std::string&>{"compare.md", c.markdown},
-                                     {"compare.html", c.html}}) {
+    for (const auto& [name, text] :
+         {std::pair<const char*, const std::string&>{"compare.md", c.markdown},
+          {"compare.html", c.html}}) {
       const fs::path file = fs::path(args.out) / name;
       const fs::path tmp = fs::path(args.out) / (std::string(".") + name + ".tmp");
       {
@@ -117,8 +119,8 @@ void compare_inputs(const CompareArgs& args) {
 }  // namespace
 
 void add_compare_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("compare",
-                                 "Compare the three tests of result folders (or configs) side by side");
+  auto* cmd = app.add_subcommand(
+      "compare", "Compare the three tests of result folders (or configs) side by side");
   auto args = std::make_shared<CompareArgs>();
   cmd->add_option("inputs", args->inputs, "Result folders or configs (at least two)")->required();
   cmd->add_option("--out", args->out, "Also write compare.html and compare.md into this folder");

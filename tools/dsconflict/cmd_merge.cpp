@@ -35,7 +35,8 @@ void merge_folders(const MergeArgs& args) {
     parts.emplace_back(p);
     std::error_code ec;
     if (fs::equivalent(out, p, ec)) {
-      throw ConfigError(fmt::format("merge: the output folder '{}' is one of the shards", args.out));
+      throw ConfigError(
+          fmt::format("merge: the output folder '{}' is one of the shards", args.out));
     }
   }
   PendingResultFolder folder(out);
@@ -43,11 +44,12 @@ void merge_folders(const MergeArgs& args) {
   report::write_report(folder.tmp(), written.table, written.analysis);
   folder.commit();
   if (!args.quiet) {
-    fmt::print("{}{}\nResults: {} (merged from {} shard{}: report.html, summary.md, points.csv, "
-               "samples.csv)\n",
-               format_tables(written.table, written.analysis),
-               format_held_out_section(written.table, written.analysis),
-               folder.final_dir().string(), parts.size(), parts.size() == 1 ? "" : "s");
+    fmt::print(
+        "{}{}\nResults: {} (merged from {} shard{}: report.html, summary.md, points.csv, "
+        "samples.csv)\n",
+        format_tables(written.table, written.analysis),
+        format_held_out_section(written.table, written.analysis), folder.final_dir().string(),
+        parts.size(), parts.size() == 1 ? "" : "s");
   }
 }
 

@@ -38,10 +38,14 @@ nlohmann::json to_json(const LoadedPlugin& lp) {
   const PluginInfo& info = *lp.info;
   nlohmann::json params = nlohmann::json::array();
   for (const ParamSpec& p : info.schema.params) {
-    nlohmann::json j{{"name", p.name},       {"type", type_name(p.type)},
-                     {"default", p.default_value}, {"min", p.min},
-                     {"max", p.max},         {"unit", p.unit},
-                     {"description", p.description}, {"swept", p.swept}};
+    nlohmann::json j{{"name", p.name},
+                     {"type", type_name(p.type)},
+                     {"default", p.default_value},
+                     {"min", p.min},
+                     {"max", p.max},
+                     {"unit", p.unit},
+                     {"description", p.description},
+                     {"swept", p.swept}};
     if (!p.choices.empty()) j["choices"] = p.choices;
     if (p.swept) {
       j["sweep"] = {{"min", p.sweep_min},
@@ -77,17 +81,18 @@ void print_text(const LoadedPlugin& lp) {
   for (const ParamSpec& p : info.schema.params) {
     std::string unit = p.unit.empty() ? "" : " " + p.unit;
     if (p.swept) {
-      fmt::print("    {:<20} {:<8} sweep {:g}..{:g} step {:g} ({} values), allowed [{:g}, {:g}]{}\n",
-                 p.name, type_name(p.type), p.sweep_min, p.sweep_max, p.sweep_step,
-                 default_sweep(p).size(), p.min, p.max, unit);
+      fmt::print(
+          "    {:<20} {:<8} sweep {:g}..{:g} step {:g} ({} values), allowed [{:g}, {:g}]{}\n",
+          p.name, type_name(p.type), p.sweep_min, p.sweep_max, p.sweep_step,
+          default_sweep(p).size(), p.min, p.max, unit);
     } else if (p.type == ParamType::kChoice) {
       std::string choices;
       for (const auto& c : p.choices) choices += (choices.empty() ? "" : "|") + c;
       fmt::print("    {:<20} {:<8} default {} ({})\n", p.name, type_name(p.type),
                  value_text(p, p.default_value), choices);
     } else {
-      fmt::print("    {:<20} {:<8} default {}, allowed [{:g}, {:g}]{}\n", p.name,
-                 type_name(p.type), value_text(p, p.default_value), p.min, p.max, unit);
+      fmt::print("    {:<20} {:<8} default {}, allowed [{:g}, {:g}]{}\n", p.name, type_name(p.type),
+                 value_text(p, p.default_value), p.min, p.max, unit);
     }
     if (!p.description.empty()) fmt::print("    {:<20} {}\n", "", p.description);
   }

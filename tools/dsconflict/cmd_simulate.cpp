@@ -4,7 +4,6 @@
 // paper's grid (28 m square, 0.1016 m cells, centred on the start). Files are
 // written under temporary names and renamed at the end.
 #include <fmt/core.h>
-
 #include <unistd.h>
 
 #include <csignal>

@@ -3,11 +3,11 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/config.hpp"
 #include "dsc/error.hpp"
 #include "dsc/experiment.hpp"
 #include "dsc/reference_map.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "sources.hpp"
 
 namespace dsc::cli {

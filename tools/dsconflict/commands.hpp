@@ -16,9 +16,9 @@ void add_simulate_command(CLI::App& app);       // cmd_simulate.cpp
 void add_analyze_command(CLI::App& app);        // cmd_analyze.cpp
 void add_learn_command(CLI::App& app);          // cmd_learn.cpp
 
-void add_compare_command(CLI::App& app);        // cmd_compare.cpp
-void add_check_plugin_command(CLI::App& app);   // cmd_check_plugin.cpp
-void add_merge_command(CLI::App& app);          // cmd_merge.cpp
+void add_compare_command(CLI::App& app);       // cmd_compare.cpp
+void add_check_plugin_command(CLI::App& app);  // cmd_check_plugin.cpp
+void add_merge_command(CLI::App& app);         // cmd_merge.cpp
 
 // `run` as a function (compare runs configs with it).
 struct RunArgs {

@@ -20,8 +20,8 @@ namespace {
 // What a run (and `analyze`, `learn`) writes into a result folder: nothing
 // else may be in a folder that is replaced.
 constexpr std::array<const char*, 13> kResultEntries = {
-    "config.yaml", "manifest.json", "samples.csv", "points.csv",  "summary.csv",
-    "summary.md",  "report.html",   "runs",        "reference",   "learned.csv",
+    "config.yaml", "manifest.json",   "samples.csv",   "points.csv", "summary.csv",
+    "summary.md",  "report.html",     "runs",          "reference",  "learned.csv",
     "learned.md",  "attribution.csv", "attribution.md"};
 
 }  // namespace
@@ -69,10 +69,13 @@ PendingResultFolder::PendingResultFolder(const fs::path& final_dir) {
   const fs::path parent = final_.parent_path();
   tmp_ = parent / fmt::format(".{}.partial-{}", final_.filename().string(), ::getpid());
   fs::create_directories(parent, ec);
-  if (ec) throw DataError(Location{parent.string()}, fmt::format("cannot create folder: {}", ec.message()));
+  if (ec)
+    throw DataError(Location{parent.string()},
+                    fmt::format("cannot create folder: {}", ec.message()));
   fs::remove_all(tmp_, ec);
   fs::create_directories(tmp_, ec);
-  if (ec) throw DataError(Location{tmp_.string()}, fmt::format("cannot create folder: {}", ec.message()));
+  if (ec)
+    throw DataError(Location{tmp_.string()}, fmt::format("cannot create folder: {}", ec.message()));
 }
 
 PendingResultFolder::~PendingResultFolder() {
@@ -89,7 +92,8 @@ void PendingResultFolder::commit() {
   const bool had_old = fs::exists(final_, ec);
   if (had_old) {
     fs::rename(final_, old, ec);
-    if (ec) throw DataError(where, fmt::format("cannot move the old results aside: {}", ec.message()));
+    if (ec)
+      throw DataError(where, fmt::format("cannot move the old results aside: {}", ec.message()));
   }
   fs::rename(tmp_, final_, ec);
   if (ec) {

@@ -57,8 +57,8 @@ class RiggedSource final : public ScanSource {
         found = true;
       }
       if (!found) {
-        throw ConfigError(entry.where, "rig device '" + r.name + "' is not in the log " +
-                                           inner_->description());
+        throw ConfigError(entry.where,
+                          "rig device '" + r.name + "' is not in the log " + inner_->description());
       }
     }
   }
@@ -164,7 +164,8 @@ std::unique_ptr<ScanSource> open_log(const RunConfig& entry) {
   } else {
     source = std::make_unique<CarmenReader>(entry.path);
   }
-  if (entry.rig) source = std::make_unique<RiggedSource>(std::move(source), load_rig(*entry.rig), entry);
+  if (entry.rig)
+    source = std::make_unique<RiggedSource>(std::move(source), load_rig(*entry.rig), entry);
   return source;
 }
 
@@ -232,7 +233,8 @@ RunInputs make_run_inputs(const Config& /*config*/) {
       return source;
     }
     if (entry.kind == RunConfig::Kind::kWorld) {
-      const sim::SimOptions options = entry.sim ? sim::read_sim_options(*entry.sim) : sim::SimOptions{};
+      const sim::SimOptions options =
+          entry.sim ? sim::read_sim_options(*entry.sim) : sim::SimOptions{};
       return sim::make_source(sim::load_world(entry.path), options, seed);
     }
     return open_log(entry);

@@ -37,12 +37,12 @@ struct AnalysisOptions {
 
 // One indicator point under one aggregation (a row of points.csv).
 struct PointStats {
-  std::size_t point = 0;  // global point of the table
-  std::size_t score = 0;  // index into SampleTable::scores
-  std::size_t n = 0;      // samples with an Error
-  std::optional<double> r;  // Pearson r of conflict score and Error
-  std::size_t n_eff = 0;    // Meko's effective sample size
-  std::optional<double> p;  // two-sided p of r with n_eff
+  std::size_t point = 0;                // global point of the table
+  std::size_t score = 0;                // index into SampleTable::scores
+  std::size_t n = 0;                    // samples with an Error
+  std::optional<double> r;              // Pearson r of conflict score and Error
+  std::size_t n_eff = 0;                // Meko's effective sample size
+  std::optional<double> p;              // two-sided p of r with n_eff
   bool significant = false;             // p < alpha
   bool significant_bonferroni = false;  // p < alpha / points
   std::optional<double> fld;            // Eq. 5, normal vs degraded scores
@@ -56,12 +56,12 @@ struct TestSummary {
   std::size_t indicator = 0;
   std::size_t score = 0;
   EvalTest test = EvalTest::kEstimation;
-  std::size_t n = 0;         // points where the statistic is defined
-  std::size_t n_points = 0;  // points of the indicator
-  std::optional<double> mean, variance;  // over the n points (population variance)
-  std::optional<double> best;            // largest r (|r| if bounded), smallest Δ², largest FLD
+  std::size_t n = 0;                      // points where the statistic is defined
+  std::size_t n_points = 0;               // points of the indicator
+  std::optional<double> mean, variance;   // over the n points (population variance)
+  std::optional<double> best;             // largest r (|r| if bounded), smallest Δ², largest FLD
   std::optional<std::size_t> best_point;  // the indicator's point index of the best
-  bool best_significant = false;           // estimation: the best r's significance
+  bool best_significant = false;          // estimation: the best r's significance
   bool best_significant_bonferroni = false;
 };
 
@@ -78,13 +78,13 @@ struct GroupSummary {
 
 struct Analysis {
   AnalysisOptions options;
-  std::optional<double> threshold;      // the degraded threshold used
-  std::vector<eval::Cluster> clusters;  // k-means clusters (k-means rule only)
+  std::optional<double> threshold;            // the degraded threshold used
+  std::vector<eval::Cluster> clusters;        // k-means clusters (k-means rule only)
   std::vector<std::optional<bool>> degraded;  // per sample; none without Error
   std::vector<std::size_t> scores;            // the analysed aggregations (table indices)
-  std::vector<PointStats> points;   // per analysed aggregation, every global point
-  std::vector<TestSummary> summary;  // per analysed aggregation × indicator × test
-  std::vector<GroupSummary> groups;  // in order of first appearance
+  std::vector<PointStats> points;             // per analysed aggregation, every global point
+  std::vector<TestSummary> summary;           // per analysed aggregation × indicator × test
+  std::vector<GroupSummary> groups;           // in order of first appearance
   double alpha_bonferroni = 0.0;
 };
 

@@ -116,8 +116,8 @@ class CarmenReader final : public ScanSource {
   std::size_t cursor_ = 0;
   bool streaming_ = false;
   std::unique_ptr<Stream> stream_;
-  std::array<int, 5> chosen_{};     // message family per laser 1..4 (-1: none)
-  std::array<int, 5> device_of_{};  // device index per laser (-1: none yet)
+  std::array<int, 5> chosen_{};                     // message family per laser 1..4 (-1: none)
+  std::array<int, 5> device_of_{};                  // device index per laser (-1: none yet)
   std::array<std::array<double, 3>, 5> configs_{};  // beams, start, increment
 };
 

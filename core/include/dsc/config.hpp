@@ -24,7 +24,7 @@ namespace dsc {
 
 // Limits of a config (docs/config.md, Limits); each is enforced by
 // load_config with a ConfigError at the offending key.
-inline constexpr long long kMaxRuns = 10000;       // runs after expanding seeds × sensors
+inline constexpr long long kMaxRuns = 10000;  // runs after expanding seeds × sensors
 inline constexpr long long kMaxSensors = 64;
 inline constexpr long long kMaxIndicators = 256;
 inline constexpr int kMaxNameLength = 100;
@@ -64,10 +64,11 @@ struct EvaluationConfig {
   // Conflict-score aggregations, in the order listed (at least one, no
   // duplicates); the first is the primary one.
   std::vector<ScoreAggregation> scores{kDefaultScoreAggregation};
-  std::optional<double> error_threshold = 300.0;  // degraded: Error >= this; nothing = k-means (k = 3)
+  std::optional<double> error_threshold =
+      300.0;  // degraded: Error >= this; nothing = k-means (k = 3)
   enum class Binarize { kOtsu, kLevel } binarize = Binarize::kOtsu;  // the error image
-  double binarize_level = 0.5;       // kLevel: error > this is highlighted
-  double baddeley_c = 100.0;         // Δ² cut-off, cells
+  double binarize_level = 0.5;  // kLevel: error > this is highlighted
+  double baddeley_c = 100.0;    // Δ² cut-off, cells
   eval::BaddeleyX baddeley_x = eval::BaddeleyX::kUnion;
 };
 
@@ -124,15 +125,15 @@ struct RunConfig {
   std::string name;
   Location where;
   enum class Kind { kLog, kWorld } kind = Kind::kLog;
-  std::filesystem::path path;     // log file or world file (absolute after loading)
-  std::string format = "auto";    // logs: auto | carmen | dsclog | udacity
+  std::filesystem::path path;                  // log file or world file (absolute after loading)
+  std::string format = "auto";                 // logs: auto | carmen | dsclog | udacity
   std::optional<std::filesystem::path> rig;    // devices for formats without them
   std::optional<std::filesystem::path> truth;  // map_server YAML of the truth map
   std::vector<std::uint64_t> seeds;            // worlds: one run per seed
   std::vector<std::string> sensors;            // configured sensors used (empty = all)
   bool fuse = false;  // false: one run per sensor; true: all sensors into one grid
-  std::optional<double> max_distance_m;        // stop after this much travel
-  std::optional<long long> max_scans;          // stop after this many scans
+  std::optional<double> max_distance_m;  // stop after this much travel
+  std::optional<long long> max_scans;    // stop after this many scans
   // Worlds: simulator options as YAML (read by the simulator, which checks
   // them strictly: docs/simulator.md). Absent = the simulator's defaults.
   std::optional<yaml::Value> sim;
@@ -161,7 +162,7 @@ struct Config {
   std::filesystem::path file;  // the config file itself
   std::string name;
   std::vector<std::filesystem::path> plugin_paths;  // absolute
-  std::optional<std::filesystem::path> data_dir;   // absolute
+  std::optional<std::filesystem::path> data_dir;    // absolute
   GridConfig grid;
   std::vector<SensorConfig> sensors;
   bool all_indicators = false;  // `indicators: all`
@@ -181,7 +182,8 @@ struct LoadOptions {
 };
 
 // Reads and structurally validates a config. Throws ConfigError.
-[[nodiscard]] Config load_config(const std::filesystem::path& file, const LoadOptions& options = {});
+[[nodiscard]] Config load_config(const std::filesystem::path& file,
+                                 const LoadOptions& options = {});
 // The same from the config's text: `file` names it in messages and anchors
 // its relative paths; it is not read (the file size limit is load_config's).
 // Throws ConfigError.

@@ -39,8 +39,7 @@ struct RunInputs {
   // Opens the scans of a run entry (seed: the world seed; 0 for logs).
   std::function<std::unique_ptr<ScanSource>(const RunConfig&, std::uint64_t seed)> open_source;
   // The truth map of a run entry on the run's grid, if it has one.
-  std::function<std::optional<LabelMap>(const RunConfig&, std::uint64_t seed,
-                                        const GridGeometry&)>
+  std::function<std::optional<LabelMap>(const RunConfig&, std::uint64_t seed, const GridGeometry&)>
       truth;
   // The geometry of an entry's truth map as given (before resampling), for
   // the check that it covers every run's grid (plan_runs). Empty, or nothing
@@ -55,8 +54,8 @@ struct RunInputs {
 // What a run of a real-data study takes from its entry's log
 // (docs/real-data.md, pose_variants.hpp): a piece of it, with which poses.
 struct RunVariant {
-  bool active = false;  // false: the source as it is (every entry that is not a study)
-  int segment = -1;     // segment index in the log, -1 = the whole log
+  bool active = false;         // false: the source as it is (every entry that is not a study)
+  int segment = -1;            // segment index in the log, -1 = the whole log
   std::size_t first_scan = 0;  // the scans [first_scan, end_scan) of the source
   std::size_t end_scan = 0;
   PoseMode poses = PoseMode::kLog;
@@ -65,8 +64,8 @@ struct RunVariant {
 };
 
 struct RunJob {
-  std::size_t entry = 0;         // index into Config::runs
-  std::string name;              // e.g. "narrow-s3-sonar", "csail-seg03-odometry-laser"
+  std::size_t entry = 0;  // index into Config::runs
+  std::string name;       // e.g. "narrow-s3-sonar", "csail-seg03-odometry-laser"
   std::uint64_t seed = 0;
   std::vector<std::size_t> sensors;  // indices into Config::sensors
   RunVariant variant;
@@ -117,10 +116,10 @@ struct Sample {
   std::uint64_t scans = 0;
   std::uint64_t readings = 0;
   std::uint64_t cell_updates = 0;
-  std::uint64_t observed_cells = 0;  // cells updated at least once
-  std::optional<double> error;       // Eq. 2, if the run has a truth map
-  std::uint64_t truth_cells = 0;     // cells counted by Error
-  std::vector<IndicatorSample> indicators;  // parallel to ResolvedPlugins::indicators
+  std::uint64_t observed_cells = 0;              // cells updated at least once
+  std::optional<double> error;                   // Eq. 2, if the run has a truth map
+  std::uint64_t truth_cells = 0;                 // cells counted by Error
+  std::vector<IndicatorSample> indicators;       // parallel to ResolvedPlugins::indicators
   std::optional<SampleAttribution> attribution;  // config.attribution on, ≥ 2 sensors
 };
 
@@ -155,7 +154,7 @@ struct RunProgress {
   int samples = 0;        // samples taken so far
   bool finished = false;  // the run has ended (failed: with an error)
   bool failed = false;
-  double seconds = 0.0;   // wall time since the run started
+  double seconds = 0.0;  // wall time since the run started
 };
 
 struct RunOptions {
@@ -209,8 +208,7 @@ void write_best_maps(const std::filesystem::path& image_dir, const Config& confi
 // null): what write_best_maps and the merge of sharded runs draw with.
 void write_run_best_maps(const std::filesystem::path& dir, const GridGeometry& geometry,
                          const std::vector<std::vector<std::vector<std::uint32_t>>>& final_maps,
-                         const LabelMap* truth, const SampleTable& table,
-                         const Analysis& analysis);
+                         const LabelMap* truth, const SampleTable& table, const Analysis& analysis);
 
 // The sample table of a finished experiment (sample_table.hpp).
 [[nodiscard]] SampleTable make_sample_table(const Config& config, const ResolvedPlugins& plugins,

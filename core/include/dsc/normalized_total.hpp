@@ -30,7 +30,8 @@ class NormalizedTotal : public Indicator {
     double to;
     double step;
   };
-  static PluginSchema normalized_schema(std::string description, const std::string& unit, Sweep sweep) {
+  static PluginSchema normalized_schema(std::string description, const std::string& unit,
+                                        Sweep sweep) {
     PluginSchema s;
     s.version = "1.0";
     s.description = std::move(description);

@@ -46,8 +46,8 @@ namespace dsc {
 // A log held in memory, with its corrected path.
 struct PosedLog {
   std::vector<Device> devices;
-  std::vector<Scan> scans;                   // file order; robot_true where corrected
-  std::vector<std::optional<Pose2>> truth;   // the corrected path (interpolated), per scan
+  std::vector<Scan> scans;                  // file order; robot_true where corrected
+  std::vector<std::optional<Pose2>> truth;  // the corrected path (interpolated), per scan
   std::string description;
 };
 
@@ -60,7 +60,7 @@ struct PosedLog {
 struct LogSegment {
   std::size_t first = 0;  // scans [first, end)
   std::size_t end = 0;
-  int index = -1;         // position among all the log's segments; -1 = not a segment
+  int index = -1;  // position among all the log's segments; -1 = not a segment
 };
 
 // The segments of a log (above). Empty if the corrected path is shorter than

@@ -46,10 +46,10 @@ inline constexpr double kReferenceFree = 0.196;
 [[nodiscard]] CellLabel reference_label(const Mass& m, std::uint32_t updates) noexcept;
 
 struct ReferenceMap {
-  std::string entry;        // the run entry's name
-  std::string sensor;       // the sensor it was built with
+  std::string entry;   // the run entry's name
+  std::string sensor;  // the sensor it was built with
   LabelMap map;
-  std::size_t scans = 0;    // corrected scans replayed
+  std::size_t scans = 0;  // corrected scans replayed
 };
 
 // The reference map of entry `e` (which has truth: reference).

@@ -20,8 +20,8 @@ namespace dsc {
 struct LoadedPlugin {
   std::filesystem::path path;
   const PluginInfo* info = nullptr;
-  IndicatorFactory create_indicator = nullptr;   // set for indicators
-  SensorModelFactory create_sensor = nullptr;    // set for sensor models
+  IndicatorFactory create_indicator = nullptr;  // set for indicators
+  SensorModelFactory create_sensor = nullptr;   // set for sensor models
 };
 
 // A library in a searched folder that could not be used, and why.

@@ -24,10 +24,10 @@ namespace dsc {
 
 // An indicator as the results know it.
 struct TableIndicator {
-  std::string name;     // label in outputs (config name)
-  std::string plugin;   // plugin name
-  std::string version;  // plugin version
-  bool bounded = false;  // conflict score bounded: best correlation = largest |r|
+  std::string name;                        // label in outputs (config name)
+  std::string plugin;                      // plugin name
+  std::string version;                     // plugin version
+  bool bounded = false;                    // conflict score bounded: best correlation = largest |r|
   std::vector<std::string> swept;          // swept parameter names, schema order
   std::vector<std::vector<double>> sweep;  // the values of each swept parameter
   std::size_t default_point = 0;
@@ -83,7 +83,7 @@ struct TableSample {
   std::uint64_t cell_updates = 0;
   std::uint64_t observed_cells = 0;
   std::uint64_t truth_cells = 0;
-  std::optional<double> error;  // Eq. 2; none without a truth map
+  std::optional<double> error;   // Eq. 2; none without a truth map
   TableAttribution attribution;  // when SampleTable::attribution_sensors is not empty
 };
 

@@ -49,9 +49,9 @@ inline constexpr ScoreAggregation kDefaultScoreAggregation = ScoreAggregation::k
 // The sums a score is made of, taken in one pass over a map, so that every
 // aggregation of one map costs one pass (the sampler computes several).
 struct MapTotals {
-  double sum = 0.0;          // Σ value
-  std::size_t suspect = 0;   // #suspect cells
-  std::size_t cells = 0;     // #cells of the grid
+  double sum = 0.0;         // Σ value
+  std::size_t suspect = 0;  // #suspect cells
+  std::size_t cells = 0;    // #cells of the grid
 };
 [[nodiscard]] MapTotals map_totals(const IndicatorMap& map) noexcept;
 

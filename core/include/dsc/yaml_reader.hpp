@@ -55,7 +55,7 @@ struct Value {
   [[nodiscard]] bool is_null() const { return !node.IsDefined() || node.IsNull(); }
 
   // Typed conversions; each fails with "expected ..., got '...'".
-  [[nodiscard]] double as_double() const;  // finite numbers only
+  [[nodiscard]] double as_double() const;                           // finite numbers only
   [[nodiscard]] double as_double_in(double min, double max) const;  // inclusive range
   [[nodiscard]] long long as_int() const;
   [[nodiscard]] long long as_int_in(long long min, long long max) const;

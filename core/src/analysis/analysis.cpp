@@ -92,8 +92,7 @@ PointInputs point_inputs(const SampleTable& table, std::span<const std::size_t> 
   PointInputs in;
   for (const std::size_t s : subset) {
     if (!table.samples[s].error) continue;
-    if (in.with_error.empty() ||
-        table.samples[in.with_error.back()].run != table.samples[s].run) {
+    if (in.with_error.empty() || table.samples[in.with_error.back()].run != table.samples[s].run) {
       in.starts.push_back(in.with_error.size());
     }
     in.with_error.push_back(s);
@@ -128,8 +127,8 @@ PointStats point_stats(const SampleTable& table, const std::vector<std::optional
     }
   }
   ps.r = eval::pearson(scores, in.errors);
-  ps.n_eff = eval::meko_effective_n(ps.n, eval::lag1_autocorrelation(scores, in.starts),
-                                    in.error_r1);
+  ps.n_eff =
+      eval::meko_effective_n(ps.n, eval::lag1_autocorrelation(scores, in.starts), in.error_r1);
   if (ps.r) {
     ps.p = eval::correlation_p(*ps.r, ps.n_eff);
     ps.significant = ps.p && *ps.p < alpha;
@@ -172,8 +171,8 @@ std::vector<PointStats> point_statistics(const SampleTable& table,
   std::vector<PointStats> out;
   out.reserve(table.point_count());
   for (std::size_t g = 0; g < table.point_count(); ++g) {
-    out.push_back(point_stats(table, degraded, alpha, alpha_bonferroni, in, g, k, scores, normal,
-                              bad));
+    out.push_back(
+        point_stats(table, degraded, alpha, alpha_bonferroni, in, g, k, scores, normal, bad));
   }
   return out;
 }
@@ -225,7 +224,8 @@ Analysis analyze(const SampleTable& table, const AnalysisOptions& options) {
     std::vector<PointStats> points =
         point_statistics(table, all, a.degraded, k, options.alpha, a.alpha_bonferroni);
     for (std::size_t i = 0; i < table.indicators.size(); ++i) {
-      for (const EvalTest test : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
+      for (const EvalTest test :
+           {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
         a.summary.push_back(summarize_points(table, points, i, test));
       }
     }

@@ -73,9 +73,10 @@ std::string rule_description(const SampleTable& t, const Analysis& a) {
     s = fmt::format("A sample is *degraded* when its Error ≥ {} (fixed threshold).",
                     *a.options.error_threshold);
   } else if (a.threshold) {
-    s = fmt::format("A sample is *degraded* when its Error ≥ {:.1f}, the threshold of the 1-D "
-                    "k-means (k = 3) of the Errors: clusters",
-                    *a.threshold);
+    s = fmt::format(
+        "A sample is *degraded* when its Error ≥ {:.1f}, the threshold of the 1-D "
+        "k-means (k = 3) of the Errors: clusters",
+        *a.threshold);
     for (const eval::Cluster& c : a.clusters) {
       s += fmt::format(" [{:.1f}, {:.1f}] ({} samples)", c.lo, c.hi, c.size);
     }
@@ -84,26 +85,28 @@ std::string rule_description(const SampleTable& t, const Analysis& a) {
     s = "The k-means (k = 3) of the Errors put the largest cluster at the top: no sample is "
         "degraded.";
   }
-  s += fmt::format(" Significance: * p < {} , ** p < {:.3G} (Bonferroni over {} points), two-sided "
-                   "t test with Meko's effective sample size.",
-                   a.options.alpha, a.alpha_bonferroni, t.point_count());
+  s += fmt::format(
+      " Significance: * p < {} , ** p < {:.3G} (Bonferroni over {} points), two-sided "
+      "t test with Meko's effective sample size.",
+      a.options.alpha, a.alpha_bonferroni, t.point_count());
   return s;
 }
 
 namespace {
 
 std::string group_block(const Analysis& a) {
-  std::string s = "| environment | sensors | runs | samples | degraded | mean Error |\n"
-                  "|---|---|---|---|---|---|\n";
+  std::string s =
+      "| environment | sensors | runs | samples | degraded | mean Error |\n"
+      "|---|---|---|---|---|---|\n";
   for (const GroupSummary& g : a.groups) {
-    const std::string degraded =
-        g.with_error == 0
-            ? "—"
-            : fmt::format("{}/{} ({:.0f} %)", g.degraded, g.with_error,
-                          100.0 * static_cast<double>(g.degraded) / static_cast<double>(g.with_error));
-    s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", g.environment, g.sensors, g.runs,
-                     g.samples, degraded,
-                     g.mean_error ? fmt::format("{:.1f}", *g.mean_error) : "—");
+    const std::string degraded = g.with_error == 0
+                                     ? "—"
+                                     : fmt::format("{}/{} ({:.0f} %)", g.degraded, g.with_error,
+                                                   100.0 * static_cast<double>(g.degraded) /
+                                                       static_cast<double>(g.with_error));
+    s +=
+        fmt::format("| {} | {} | {} | {} | {} | {} |\n", g.environment, g.sensors, g.runs,
+                    g.samples, degraded, g.mean_error ? fmt::format("{:.1f}", *g.mean_error) : "—");
   }
   return s;
 }
@@ -123,19 +126,21 @@ std::string test_table(const SampleTable& t, const Analysis& a, std::size_t k, E
     if (ts == nullptr) continue;
     const TableIndicator& ind = t.indicators[i];
     const std::string best =
-        format_statistic(ts->best, test) + significance_stars(ts->best_significant, ts->best_significant_bonferroni);
+        format_statistic(ts->best, test) +
+        significance_stars(ts->best_significant, ts->best_significant_bonferroni);
     const std::string point = ts->best_point ? ind.point_label(*ts->best_point) : "—";
     const auto paper = paper_row(ind.plugin, test);
     std::string pm = "", pv = "", pb = "", pn = "";
     if (paper) {
       pm = format_statistic(paper->mean, test);
       pv = format_variance(paper->variance, test);
-      pb = format_statistic(paper->best, test) + significance_stars(paper->stars >= 1, paper->stars >= 2);
+      pb = format_statistic(paper->best, test) +
+           significance_stars(paper->stars >= 1, paper->stars >= 2);
       pn = std::to_string(paper->n);
     }
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", ind.name,
-                     format_statistic(ts->mean, test), format_variance(ts->variance, test), best, point, ts->n,
-                     ts->n_points, pm, pv, pb, pn);
+                     format_statistic(ts->mean, test), format_variance(ts->variance, test), best,
+                     point, ts->n, ts->n_points, pm, pv, pb, pn);
   }
   return s + "\n";
 }
@@ -170,7 +175,7 @@ std::string findings_paragraph(const SampleTable& t, const Analysis& a, std::siz
     const char* env;
     const char* sensor;
     bool poor;
-  } kPattern[] = {{"narrow", "sonar", true}, {"wide", "sonar", true},  {"window", "sonar", true},
+  } kPattern[] = {{"narrow", "sonar", true},  {"wide", "sonar", true},  {"window", "sonar", true},
                   {"narrow", "laser", false}, {"wide", "laser", false}, {"window", "laser", true}};
   int matched = 0, found = 0;
   std::string misses;
@@ -188,10 +193,11 @@ std::string findings_paragraph(const SampleTable& t, const Analysis& a, std::siz
     }
   }
   if (found > 0) {
-    s += fmt::format("The paper's Table 2 sensing pattern (sonar poor in all three hallways; laser "
-                     "good in narrow and wide, poor in window; poor = at least half the samples "
-                     "degraded): {} of {} environment × sensor groups agree{}. ",
-                     matched, found, misses.empty() ? "" : " (" + misses + ")");
+    s += fmt::format(
+        "The paper's Table 2 sensing pattern (sonar poor in all three hallways; laser "
+        "good in narrow and wide, poor in window; poor = at least half the samples "
+        "degraded): {} of {} environment × sensor groups agree{}. ",
+        matched, found, misses.empty() ? "" : " (" + misses + ")");
   } else {
     s += "The paper's hallway groups (narrow, wide, window × sonar, laser) are not in this "
          "experiment, so its Table 2 pattern is not checked. ";
@@ -200,10 +206,10 @@ std::string findings_paragraph(const SampleTable& t, const Analysis& a, std::siz
   std::size_t gi = 0;
   if (const auto g = point_at(t, "gambino", 2.0, gi)) {
     if (const PointStats* ps = find_point(a, k, *g)) {
-      s += fmt::format("Gambino at threshold 2.0: r = {} (paper 0.77), false positives {} (paper "
-                       "0 %), false negatives {} (paper 7 %). ",
-                       ps->r ? fmt::format("{:.2f}", *ps->r) : "undefined", pct(ps->fp_rate),
-                       pct(ps->fn_rate));
+      s += fmt::format(
+          "Gambino at threshold 2.0: r = {} (paper 0.77), false positives {} (paper "
+          "0 %), false negatives {} (paper 7 %). ",
+          ps->r ? fmt::format("{:.2f}", *ps->r) : "undefined", pct(ps->fp_rate), pct(ps->fn_rate));
     }
   }
   // The best indicator of each test.
@@ -224,7 +230,8 @@ std::string findings_paragraph(const SampleTable& t, const Analysis& a, std::siz
     }
     if (best != nullptr) {
       s += fmt::format("Best on {}: {} ({}; paper: {}). ", to_string(b.test),
-                       t.indicators[best->indicator].name, format_statistic(best->best, b.test), b.paper);
+                       t.indicators[best->indicator].name, format_statistic(best->best, b.test),
+                       b.paper);
     }
   }
   return s;
@@ -274,11 +281,13 @@ void write_file(const fs::path& file, F&& body) {
 }  // namespace
 
 std::string format_tables(const SampleTable& t, const Analysis& a) {
-  std::string s = rule_description(t, a) + "\n\n## Samples by environment and sensor\n\n" + group_block(a);
+  std::string s =
+      rule_description(t, a) + "\n\n## Samples by environment and sensor\n\n" + group_block(a);
   for (const std::size_t k : a.scores) {
     s += fmt::format("\n## Conflict score `{}`\n\n", to_string(t.scores[k]));
     s += "**Findings against the paper.** " + findings_paragraph(t, a, k) + "\n\n";
-    for (const EvalTest test : {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
+    for (const EvalTest test :
+         {EvalTest::kEstimation, EvalTest::kIsolation, EvalTest::kClassification}) {
       s += test_table(t, a, k, test);
     }
   }
@@ -287,16 +296,17 @@ std::string format_tables(const SampleTable& t, const Analysis& a) {
 
 void write_analysis(const fs::path& dir, const SampleTable& t, const Analysis& a) {
   write_file(dir / "points.csv", [&](fmt::ostream& out) {
-    out.print("indicator,point,score,n,r,p,n_eff,significant,significant_bonferroni,fld,fp_rate,"
-              "fn_rate,delta2_mean\n");
+    out.print(
+        "indicator,point,score,n,r,p,n_eff,significant,significant_bonferroni,fld,fp_rate,"
+        "fn_rate,delta2_mean\n");
     for (const PointStats& p : a.points) {
       const std::size_t i = t.indicator_of(p.point);
       const TableIndicator& ind = t.indicators[i];
       out.print("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(ind.name),
                 csv_field(ind.point_label(p.point - t.offset(i))), to_string(t.scores[p.score]),
                 p.n, csv_value(p.r), csv_value(p.p), p.n_eff, p.significant ? 1 : 0,
-                p.significant_bonferroni ? 1 : 0, csv_value(p.fld), csv_value(p.fp_rate), csv_value(p.fn_rate),
-                csv_value(p.delta2_mean));
+                p.significant_bonferroni ? 1 : 0, csv_value(p.fld), csv_value(p.fp_rate),
+                csv_value(p.fn_rate), csv_value(p.delta2_mean));
     }
   });
   write_file(dir / "summary.csv", [&](fmt::ostream& out) {
@@ -309,9 +319,10 @@ void write_analysis(const fs::path& dir, const SampleTable& t, const Analysis& a
     }
   });
   write_file(dir / "summary.md", [&](fmt::ostream& out) {
-    out.print("# {}\n\n{}{}\n## Runs\n\nSuspect cells per indicator at its default parameter "
-              "point, final grid state of each run.\n\n{}",
-              t.name, format_tables(t, a), format_held_out_section(t, a), runs_table(t));
+    out.print(
+        "# {}\n\n{}{}\n## Runs\n\nSuspect cells per indicator at its default parameter "
+        "point, final grid state of each run.\n\n{}",
+        t.name, format_tables(t, a), format_held_out_section(t, a), runs_table(t));
   });
 }
 

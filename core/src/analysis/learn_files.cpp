@@ -220,9 +220,10 @@ std::string learned_csv(const SampleTable& t, const Learning& l) {
                      csv_field(f.held_out), csv_field(t.indicators[c.indicator].name),
                      to_string(t.scores[c.score]), to_string(c.test),
                      c.point ? csv_field(t.indicators[c.indicator].point_label(*c.point)) : "",
-                     csv_value(c.threshold), csv_value(c.train_value), csv_value(c.test_value), csv_value(c.test_r),
-                     csv_value(c.test_fld), csv_value(c.test_delta2), csv_value(c.test_fp_rate), csv_value(c.test_fn_rate),
-                     f.train.size(), f.train_degraded, f.test.size(), f.test_degraded);
+                     csv_value(c.threshold), csv_value(c.train_value), csv_value(c.test_value),
+                     csv_value(c.test_r), csv_value(c.test_fld), csv_value(c.test_delta2),
+                     csv_value(c.test_fp_rate), csv_value(c.test_fn_rate), f.train.size(),
+                     f.train_degraded, f.test.size(), f.test_degraded);
   }
   return s;
 }

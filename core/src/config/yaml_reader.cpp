@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <map>
-#include <string_view>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string_view>
 
 namespace dsc::yaml {
 
@@ -86,10 +86,10 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& name, int d
         const auto [at, fresh] = seen.emplace(it->first.Scalar(), it->first.Mark());
         if (!fresh) {
           const Location first = mark_location(at->second, name);
-          throw ConfigError(location_of(it->first, name),
-                            "duplicate key '" + it->first.Scalar() + "' (first given at line " +
-                                std::to_string(first.line) + ":" + std::to_string(first.column) +
-                                ")");
+          throw ConfigError(location_of(it->first, name), "duplicate key '" + it->first.Scalar() +
+                                                              "' (first given at line " +
+                                                              std::to_string(first.line) + ":" +
+                                                              std::to_string(first.column) + ")");
         }
       }
       check_duplicate_keys(it->second, name, depth + 1);
@@ -126,10 +126,12 @@ std::string read_regular_file(const std::filesystem::path& path, std::uintmax_t 
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw ConfigError(where, "cannot open file: no such file");
-  if (fs::is_directory(st)) throw ConfigError(where, std::string("is a folder, expected a ") + what + " file");
+  if (fs::is_directory(st))
+    throw ConfigError(where, std::string("is a folder, expected a ") + what + " file");
   if (!fs::is_regular_file(st)) {
-    throw ConfigError(where, std::string("is not a regular file (device, FIFO or socket); expected a ") +
-                                 what + " file");
+    throw ConfigError(
+        where, std::string("is not a regular file (device, FIFO or socket); expected a ") + what +
+                   " file");
   }
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw ConfigError(where, "cannot open file: " + ec.message());
@@ -314,8 +316,8 @@ void MapReader::finish(const std::vector<std::string>& also_allowed) const {
     std::vector<std::string> allowed(used_.begin(), used_.end());
     allowed.insert(allowed.end(), also_allowed.begin(), also_allowed.end());
     throw ConfigError(location_of(it->first, value_.file),
-                      (value_.path.empty() ? std::string() : value_.path + ": ") +
-                          "unknown key '" + key + "'" +
+                      (value_.path.empty() ? std::string() : value_.path + ": ") + "unknown key '" +
+                          key + "'" +
                           (allowed.empty() ? std::string() : " (allowed: " + join(allowed) + ")"));
   }
 }

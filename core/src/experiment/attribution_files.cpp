@@ -47,11 +47,14 @@ struct Tally {
 };
 
 std::string percent(std::size_t n, std::size_t of) {
-  return of == 0 ? std::string("–") : fmt::format("{:.0f} % ({}/{})", 100.0 * static_cast<double>(n) / static_cast<double>(of), n, of);
+  return of == 0 ? std::string("–")
+                 : fmt::format("{:.0f} % ({}/{})",
+                               100.0 * static_cast<double>(n) / static_cast<double>(of), n, of);
 }
 
 std::string ratio_text(std::uint64_t n, std::uint64_t of) {
-  return of == 0 ? std::string("–") : fmt::format("{:.3f}", static_cast<double>(n) / static_cast<double>(of));
+  return of == 0 ? std::string("–")
+                 : fmt::format("{:.3f}", static_cast<double>(n) / static_cast<double>(of));
 }
 
 }  // namespace

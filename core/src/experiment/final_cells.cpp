@@ -28,7 +28,8 @@ void put_varint(std::string& out, std::uint64_t v) {
 }
 
 void put_double(std::string& out, double d) {
-  static_assert(std::endian::native == std::endian::little, "the file stores little-endian doubles");
+  static_assert(std::endian::native == std::endian::little,
+                "the file stores little-endian doubles");
   char b[sizeof d];
   std::memcpy(b, &d, sizeof d);
   out.append(b, sizeof d);
@@ -119,9 +120,8 @@ void write_final_cells(const fs::path& file, const FinalCells& cells) {
   // Level 1: the varint gaps are already small; speed matters more.
   gzFile f = gzopen(file.c_str(), "wb1");
   if (f == nullptr) throw DataError(Location{file.string()}, "cannot write");
-  const bool ok = out.empty() ||
-                  gzwrite(f, out.data(), static_cast<unsigned>(out.size())) ==
-                      static_cast<int>(out.size());
+  const bool ok = out.empty() || gzwrite(f, out.data(), static_cast<unsigned>(out.size())) ==
+                                     static_cast<int>(out.size());
   if (gzclose(f) != Z_OK || !ok) throw DataError(Location{file.string()}, "cannot write");
 }
 
@@ -138,7 +138,8 @@ FinalCells read_final_cells(const fs::path& file) {
   while ((n = gzread(f, buf, sizeof buf)) > 0) bytes.append(buf, static_cast<std::size_t>(n));
   const bool ok = n == 0;
   gzclose(f);
-  if (!ok) throw DataError(Location{file.string()}, "not a valid final-cells file: corrupt gzip data");
+  if (!ok)
+    throw DataError(Location{file.string()}, "not a valid final-cells file: corrupt gzip data");
   if (bytes.compare(0, kMagic.size(), kMagic) != 0) {
     throw DataError(Location{file.string()},
                     "not a valid final-cells file: it does not start with 'dscfcel1'");
@@ -153,12 +154,13 @@ FinalCells read_final_cells(const fs::path& file) {
   const double resolution = body.real();
   const double ox = body.real();
   const double oy = body.real();
-  if (!(resolution > 0.0) || !std::isfinite(resolution) || !std::isfinite(ox) || !std::isfinite(oy)) {
+  if (!(resolution > 0.0) || !std::isfinite(resolution) || !std::isfinite(ox) ||
+      !std::isfinite(oy)) {
     body.fail("implausible grid resolution or origin");
   }
   FinalCells c;
-  c.geometry = GridGeometry(static_cast<int>(width), static_cast<int>(height), resolution,
-                            Point2{ox, oy});
+  c.geometry =
+      GridGeometry(static_cast<int>(width), static_cast<int>(height), resolution, Point2{ox, oy});
   const std::uint64_t cell_count = width * height;
   const std::uint64_t has_truth = body.varint();
   if (has_truth > 1) body.fail("the truth flag is not 0 or 1");

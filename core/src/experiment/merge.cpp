@@ -159,10 +159,10 @@ std::vector<std::pair<std::size_t, std::size_t>> check_complete(const std::vecto
   }
   if (missing_count > 0) {
     if (missing_count > 20) missing += fmt::format(", … ({} in all)", missing_count);
-    throw DataError(fmt::format("merge: shard{} {} of {} {} missing (every shard 0..{} must be "
-                                "given once)",
-                                missing_count == 1 ? "" : "s", missing, n,
-                                missing_count == 1 ? "is" : "are", n - 1));
+    throw DataError(fmt::format(
+        "merge: shard{} {} of {} {} missing (every shard 0..{} must be "
+        "given once)",
+        missing_count == 1 ? "" : "s", missing, n, missing_count == 1 ? "is" : "are", n - 1));
   }
   const nlohmann::json& plan = parts.front().plan;
   std::vector<double> work;
@@ -176,16 +176,16 @@ std::vector<std::pair<std::size_t, std::size_t>> check_complete(const std::vecto
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const Part& p = parts[k];
     if (p.held != shard_jobs(assignment, p.index)) {
-      throw DataError(Location{(p.dir / "manifest.json").string()},
-                      fmt::format("shard {}/{} does not hold the runs the assignment gives it",
-                                  p.index, n));
+      throw DataError(
+          Location{(p.dir / "manifest.json").string()},
+          fmt::format("shard {}/{} does not hold the runs the assignment gives it", p.index, n));
     }
     for (std::size_t r = 0; r < p.held.size(); ++r) {
       const std::string name = p.runs[r].value("name", "");
       if (name != plan[p.held[r]].value("name", "")) {
         throw DataError(Location{(p.dir / "manifest.json").string()},
-                        fmt::format("run '{}' is not run {} of the plan ('{}')", name,
-                                    p.held[r], plan[p.held[r]].value("name", "")));
+                        fmt::format("run '{}' is not run {} of the plan ('{}')", name, p.held[r],
+                                    plan[p.held[r]].value("name", "")));
       }
       where[p.held[r]] = {k, r};
     }
@@ -244,7 +244,8 @@ void copy_run_folder(const fs::path& from, const fs::path& to) {
   for (const auto& e : fs::directory_iterator(from)) {
     const std::string name = e.path().filename().string();
     if (name == kFinalCellsFile) continue;
-    fs::copy(e.path(), to / name, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    fs::copy(e.path(), to / name,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   }
 }
 
@@ -308,7 +309,7 @@ WrittenResults merge_shards(const fs::path& out, const std::vector<fs::path>& pa
   if (part_dirs.empty()) throw ConfigError("merge: no shard folders given");
   std::vector<Part> parts;
   parts.reserve(part_dirs.size());
-for (const fs::path& d : part_dirs) parts.push_back(read_part(d));
+  for (const fs::path& d : part_dirs) parts.push_back(read_part(d));
   check_same_origin(parts);
   const auto where = check_complete(parts);
   const std::string sha = parts.front().manifest.value("config_sha256", "");
@@ -321,7 +322,7 @@ for (const fs::path& d : part_dirs) parts.push_back(read_part(d));
 
   std::vector<SampleTable> tables;
   tables.reserve(parts.size());
-for (const Part& p : parts) tables.push_back(read_sample_table(p.dir));
+  for (const Part& p : parts) tables.push_back(read_sample_table(p.dir));
   WrittenResults w{merged_table(tables, where), {}};
 
   // The manifest a whole run writes: every shared key, the runs in plan order.
@@ -333,7 +334,8 @@ for (const Part& p : parts) tables.push_back(read_sample_table(p.dir));
   std::error_code ec;
   fs::copy_file(parts.front().dir / "config.yaml", out / "config.yaml",
                 fs::copy_options::overwrite_existing, ec);
-  if (ec) throw DataError(Location{(out / "config.yaml").string()}, "cannot write: " + ec.message());
+  if (ec)
+    throw DataError(Location{(out / "config.yaml").string()}, "cannot write: " + ec.message());
   {
     std::ofstream mout(out / "manifest.json");
     mout << m.dump(2) << '\n';

@@ -51,8 +51,7 @@ std::array<double, 3> step_variances(const OdometryStep& step,
           alpha[0] * r2 * r2 + alpha[1] * t2};
 }
 
-OdometryStep sample_step(const OdometryStep& step, const OdometryAlphas& alpha,
-                         Rng& rng) noexcept {
+OdometryStep sample_step(const OdometryStep& step, const OdometryAlphas& alpha, Rng& rng) noexcept {
   const std::array<double, 3> var = step_variances(step, alpha);
   OdometryStep out = step;
   out.rot1 += std::sqrt(var[0]) * rng.normal();

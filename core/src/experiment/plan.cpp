@@ -49,8 +49,8 @@ std::vector<std::size_t> entry_sensors(const Config& config, const RunConfig& en
 
 // One job per sensor of the entry, or one for all of them fused.
 void add_jobs(const Config& config, const RunConfig& entry, std::size_t e,
-              const std::vector<std::size_t>& sensors, const std::string& base,
-              std::uint64_t seed, const RunVariant& variant, std::vector<RunJob>& jobs) {
+              const std::vector<std::size_t>& sensors, const std::string& base, std::uint64_t seed,
+              const RunVariant& variant, std::vector<RunJob>& jobs) {
   const auto push = [&](std::string name, std::vector<std::size_t> s) {
     if (jobs.size() >= static_cast<std::size_t>(kMaxRuns)) {
       throw ConfigError(entry.where,
@@ -63,7 +63,8 @@ void add_jobs(const Config& config, const RunConfig& entry, std::size_t e,
   };
   if (entry.fuse) {
     std::string label;
-    for (std::size_t s : sensors) label += (label.empty() ? "" : "+") + config.sensors[s].model.name;
+    for (std::size_t s : sensors)
+      label += (label.empty() ? "" : "+") + config.sensors[s].model.name;
     push(base + "-" + label, sensors);
   } else {
     for (std::size_t s : sensors) push(base + "-" + config.sensors[s].model.name, {s});
@@ -89,9 +90,8 @@ void check_truth_covers(const RunConfig& entry, const std::optional<GridGeometry
   if (g.x0 >= t.x0 - eps && g.y0 >= t.y0 - eps && g.x1 <= t.x1 + eps && g.y1 <= t.y1 + eps) {
     return;
   }
-  const std::string what = entry.truth_reference
-                               ? std::string("the reference map")
-                               : "the truth map '" + entry.truth->string() + "'";
+  const std::string what = entry.truth_reference ? std::string("the reference map")
+                                                 : "the truth map '" + entry.truth->string() + "'";
   throw ConfigError(entry.truth_where,
                     fmt::format("truth: {} covers x {:.2f}..{:.2f}, y {:.2f}..{:.2f} m, but the "
                                 "grid of run '{}' spans x {:.2f}..{:.2f}, y {:.2f}..{:.2f} m: a "

@@ -133,10 +133,10 @@ std::vector<LogSegment> cut_segments(const PosedLog& log, double length_m, int c
   std::vector<LogSegment> kept;
   const std::size_t n = all.size();
   for (int i = 0; i < count; ++i) {
-    const std::size_t idx =
-        count == 1 ? 0
-                   : static_cast<std::size_t>(std::lround(static_cast<double>(i) * static_cast<double>(n - 1) /
-                                                          static_cast<double>(count - 1)));
+    const std::size_t idx = count == 1 ? 0
+                                       : static_cast<std::size_t>(std::lround(
+                                             static_cast<double>(i) * static_cast<double>(n - 1) /
+                                             static_cast<double>(count - 1)));
     kept.push_back(all[idx]);
   }
   return kept;
@@ -162,8 +162,7 @@ std::vector<Pose2> variant_poses(const PosedLog& log, const RunVariant& v,
       case PoseMode::kOdometry: {
         const std::size_t first = v.first_scan;
         if (!log.truth[first]) {
-          throw DataError(Location{log.description,
-                                   static_cast<int>(log.scans[first].source_line)},
+          throw DataError(Location{log.description, static_cast<int>(log.scans[first].source_line)},
                           "the run's first scan has no corrected pose (poses: odometry)");
         }
         poses.push_back(compose(*log.truth[first], relative(log.scans[first].robot, s.robot)));
@@ -185,10 +184,10 @@ std::unique_ptr<ScanSource> make_variant_source(std::unique_ptr<ScanSource> inne
   if (!v.active) return inner;
   PosedLog log = load_posed_log(*inner);
   if (v.end_scan > log.scans.size() || v.first_scan >= v.end_scan) {
-    throw DataError(Location{log.description},
-                    "the log changed since the run was planned (scans " +
-                        std::to_string(v.first_scan) + ".." + std::to_string(v.end_scan) +
-                        " of " + std::to_string(log.scans.size()) + ")");
+    throw DataError(Location{log.description}, "the log changed since the run was planned (scans " +
+                                                   std::to_string(v.first_scan) + ".." +
+                                                   std::to_string(v.end_scan) + " of " +
+                                                   std::to_string(log.scans.size()) + ")");
   }
   const OdometryAlphas alpha =
       entry.odometry_noise ? entry.odometry_noise->alpha : OdometryAlphas{};

@@ -5,8 +5,8 @@
 
 #include <exception>
 
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/experiment.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "fork_join_annotation.hpp"
 
 namespace dsc {

@@ -23,8 +23,8 @@ Sample Sampler::take(int index, const FusionGrid& grid, std::vector<IndicatorSta
   if (truth_ != nullptr) {
     s.error = map_error(grid, *truth_);
     error_image(grid, *truth_, error_, counted_);
-    s.truth_cells = static_cast<std::uint64_t>(
-        std::count(counted_.begin(), counted_.end(), std::uint8_t{1}));
+    s.truth_cells =
+        static_cast<std::uint64_t>(std::count(counted_.begin(), counted_.end(), std::uint8_t{1}));
     const double level = evaluation_.binarize == EvaluationConfig::Binarize::kOtsu
                              ? eval::otsu_level(error_, counted_)
                              : evaluation_.binarize_level;

@@ -49,7 +49,8 @@ std::vector<double> expected_work(const Config& config, const RunInputs& inputs,
     const auto key = std::make_pair(job.entry, job.seed);
     auto it = estimated.find(key);
     if (it == estimated.end()) {
-      it = estimated.emplace(key, inputs.expected_scans ? inputs.expected_scans(entry, job.seed) : 0.0)
+      it = estimated
+               .emplace(key, inputs.expected_scans ? inputs.expected_scans(entry, job.seed) : 0.0)
                .first;
     }
     // A study run's piece of its log is known exactly (RunVariant).

@@ -1,7 +1,6 @@
 #include "dsc/score.hpp"
 
 #include <algorithm>
-
 #include <array>
 #include <stdexcept>
 #include <string>

@@ -24,7 +24,8 @@ std::string html_table(const std::string& md) {
   std::size_t pos = 0;
   while (pos < md.size()) {
     const std::size_t end = md.find('\n', pos);
-    const std::string line = md.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    const std::string line =
+        md.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     pos = end == std::string::npos ? md.size() : end + 1;
     if (line.size() < 2 || line[0] != '|') continue;
     if (line_no++ == 1) continue;  // the |---| row
@@ -64,7 +65,8 @@ std::optional<ScoreAggregation> shared_score(const std::vector<Folder>& folders)
 }
 
 std::size_t score_index(const SampleTable& t, ScoreAggregation s) {
-  return static_cast<std::size_t>(std::find(t.scores.begin(), t.scores.end(), s) - t.scores.begin());
+  return static_cast<std::size_t>(std::find(t.scores.begin(), t.scores.end(), s) -
+                                  t.scores.begin());
 }
 
 // Each folder restricted to the samples (run, index, with an Error) that all
@@ -114,18 +116,20 @@ std::vector<Folder> on_shared_samples(const std::vector<Folder>& folders, std::s
   }
   error_differs = differs.size();
   if (!same) {
-    note += fmt::format("The folders' samples differ: compared on the {} samples (run, sample "
-                        "index, with an Error) they share",
-                        shared.size());
+    note += fmt::format(
+        "The folders' samples differ: compared on the {} samples (run, sample "
+        "index, with an Error) they share",
+        shared.size());
     for (const Folder& f : folders) {
       note += fmt::format("; {} has {}", f.label, f.table.samples.size());
     }
     note += ". ";
   }
   if (error_differs > 0) {
-    note += fmt::format("Error differs on {} of the shared samples (another sensor model, truth "
-                        "map or build): each folder's statistics use its own Errors. ",
-                        error_differs);
+    note += fmt::format(
+        "Error differs on {} of the shared samples (another sensor model, truth "
+        "map or build): each folder's statistics use its own Errors. ",
+        error_differs);
   }
   return out;
 }
@@ -135,7 +139,7 @@ struct Row {
   std::vector<std::optional<double>> values;  // per folder (nullopt: absent or undefined)
   std::vector<bool> present;
   std::optional<std::size_t> winner;  // the best folder (when not a tie)
-  bool tie = false;                    // the best value is shared (as printed)
+  bool tie = false;                   // the best value is shared (as printed)
 };
 
 std::vector<Row> rows_for(const std::vector<Folder>& fs_, ScoreAggregation score, EvalTest test) {
@@ -201,11 +205,12 @@ std::string verdict(const std::vector<Folder>& fs_, const std::vector<Row>& rows
   std::optional<std::size_t> top_row;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
+    const bool everywhere =
+        std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
     if (r.winner && !r.tie && everywhere) ++wins[*r.winner];
-    if (r.winner && (!top_row || best_key(*r.values[*r.winner], test, false) >
-                                     best_key(*rows[*top_row].values[*rows[*top_row].winner],
-                                                test, false))) {
+    if (r.winner &&
+        (!top_row || best_key(*r.values[*r.winner], test, false) >
+                         best_key(*rows[*top_row].values[*rows[*top_row].winner], test, false))) {
       top_row = i;
     }
   }
@@ -226,7 +231,8 @@ std::string markdown_table(const std::vector<Folder>& fs_, const std::vector<Row
                            EvalTest test) {
   std::string s = "| indicator |";
   for (const Folder& f : fs_) s += " " + f.label + " |";
-  for (std::size_t j = 1; j < fs_.size(); ++j) s += " " + fs_[j].label + " − " + fs_[0].label + " |";
+  for (std::size_t j = 1; j < fs_.size(); ++j)
+    s += " " + fs_[j].label + " − " + fs_[0].label + " |";
   s += " wins |\n|---|";
   for (std::size_t j = 0; j < 2 * fs_.size(); ++j) s += "---|";
   s += "\n";
@@ -244,7 +250,8 @@ std::string markdown_table(const std::vector<Folder>& fs_, const std::vector<Row
                                 : same_text ? std::string("0")
                                             : format_statistic(*r.values[j] - *r.values[0], test));
     }
-    const bool everywhere = std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
+    const bool everywhere =
+        std::all_of(r.present.begin(), r.present.end(), [](bool b) { return b; });
     std::string only;
     if (!everywhere) {
       for (std::size_t j = 0; j < fs_.size(); ++j) {
@@ -254,9 +261,9 @@ std::string markdown_table(const std::vector<Folder>& fs_, const std::vector<Row
       }
     }
     s += fmt::format(" {} |\n", !everywhere ? only
-                                 : r.tie     ? std::string("tie")
-                                 : r.winner  ? fs_[*r.winner].label
-                                             : std::string("—"));
+                                : r.tie     ? std::string("tie")
+                                : r.winner  ? fs_[*r.winner].label
+                                            : std::string("—"));
   }
   return s;
 }
@@ -266,9 +273,10 @@ std::vector<std::pair<std::string, std::string>> shared_groups(const std::vector
   std::vector<std::pair<std::string, std::string>> out;
   for (const GroupSummary& g : fs_.front().analysis.groups) {
     const bool all = std::all_of(fs_.begin(), fs_.end(), [&](const Folder& f) {
-      return std::any_of(f.analysis.groups.begin(), f.analysis.groups.end(), [&](const GroupSummary& h) {
-        return h.environment == g.environment && h.sensors == g.sensors && h.with_error > 0;
-      });
+      return std::any_of(
+          f.analysis.groups.begin(), f.analysis.groups.end(), [&](const GroupSummary& h) {
+            return h.environment == g.environment && h.sensors == g.sensors && h.with_error > 0;
+          });
     });
     if (all && g.with_error > 0) out.emplace_back(g.environment, g.sensors);
   }
@@ -311,9 +319,10 @@ Comparison compare(const std::vector<Folder>& folders) {
     return c;
   }
   md += note;
-  md += fmt::format("Conflict score `{}`; each folder's own classification rule; Best over each "
-                    "indicator's points (docs/evaluation.md).\n\n",
-                    to_string(*score));
+  md += fmt::format(
+      "Conflict score `{}`; each folder's own classification rule; Best over each "
+      "indicator's points (docs/evaluation.md).\n\n",
+      to_string(*score));
   std::string html = "<h1>" + html_escape(title) + "</h1>\n<p>" + html_escape(note) + "</p>\n";
   for (const EvalTest test : kTests) {
     const std::vector<Row> rows = rows_for(fs_, *score, test);

@@ -54,8 +54,7 @@ TestFigure make_figure(const SampleTable& t, const Analysis& a, std::size_t k, E
   return f;
 }
 
-std::string test_table_html(const SampleTable& t, const Analysis& a, std::size_t k,
-                            EvalTest test) {
+std::string test_table_html(const SampleTable& t, const Analysis& a, std::size_t k, EvalTest test) {
   std::string s =
       "<table><tr><th>indicator</th><th>mean</th><th>σ²</th><th>best</th><th>best point</th>"
       "<th>N</th><th>points</th><th class=paper>paper mean</th><th class=paper>paper σ²</th>"
@@ -144,13 +143,15 @@ std::string held_out_html(const SampleTable& t, const Learning& l) {
 }
 
 std::string groups_html(const Analysis& a) {
-  std::string s = "<table><tr><th>environment</th><th>sensors</th><th>runs</th><th>samples</th>"
-                  "<th>degraded</th><th>mean Error</th></tr>\n";
+  std::string s =
+      "<table><tr><th>environment</th><th>sensors</th><th>runs</th><th>samples</th>"
+      "<th>degraded</th><th>mean Error</th></tr>\n";
   for (const GroupSummary& g : a.groups) {
-    s += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                     html_escape(g.environment), html_escape(g.sensors), g.runs, g.samples,
-                     g.with_error ? fmt::format("{}/{}", g.degraded, g.with_error) : "—",
-                     g.mean_error ? fmt::format("{:.1f}", *g.mean_error) : "—");
+    s +=
+        fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                    html_escape(g.environment), html_escape(g.sensors), g.runs, g.samples,
+                    g.with_error ? fmt::format("{}/{}", g.degraded, g.with_error) : "—",
+                    g.mean_error ? fmt::format("{:.1f}", *g.mean_error) : "—");
   }
   return s + "</table>\n";
 }
@@ -250,17 +251,17 @@ std::optional<std::pair<std::size_t, std::size_t>> best_estimator(const SampleTa
   return best;
 }
 
-std::string runs_html(const fs::path& dir, const SampleTable& t, const Analysis& a,
-                      std::size_t k) {
+std::string runs_html(const fs::path& dir, const SampleTable& t, const Analysis& a, std::size_t k) {
   const auto best = best_estimator(t, a, k);
   std::string s;
   if (best) {
     const TableIndicator& ind = t.indicators[best->first];
-    s += fmt::format("<p>Error (blue, left axis) and the conflict score of the best estimator, "
-                     "{} at {} (red, right axis), over each run's samples. Pictures: the DS grid "
-                     "(R = mO, G = mE, B = mΘ), the truth map, the error image and the conflict "
-                     "maps (docs/maps.md); click for the full picture.</p>\n",
-                     html_escape(ind.name), html_escape(ind.point_label(best->second)));
+    s += fmt::format(
+        "<p>Error (blue, left axis) and the conflict score of the best estimator, "
+        "{} at {} (red, right axis), over each run's samples. Pictures: the DS grid "
+        "(R = mO, G = mE, B = mΘ), the truth map, the error image and the conflict "
+        "maps (docs/maps.md); click for the full picture.</p>\n",
+        html_escape(ind.name), html_escape(ind.point_label(best->second)));
   }
   s += "<div class=grid>";
   for (std::size_t r = 0; r < t.runs.size(); ++r) {
@@ -297,9 +298,10 @@ std::string runs_html(const fs::path& dir, const SampleTable& t, const Analysis&
       std::error_code ec;
       if (!fs::exists(dir / run_dir / p, ec)) continue;
       const std::string href = html_escape((run_dir / p).generic_string());
-      cell += fmt::format("<a href=\"{0}\" title=\"{1}\"><img src=\"{0}\" alt=\"{1}\" "
-                          "loading=lazy></a>",
-                          href, html_escape(p));
+      cell += fmt::format(
+          "<a href=\"{0}\" title=\"{1}\"><img src=\"{0}\" alt=\"{1}\" "
+          "loading=lazy></a>",
+          href, html_escape(p));
     }
     s += cell + "</div></figure>\n";
   }
@@ -307,13 +309,15 @@ std::string runs_html(const fs::path& dir, const SampleTable& t, const Analysis&
 }
 
 std::string manifest_html(const nlohmann::json& m, const std::string& config_text) {
-  std::string s = "<table><tr><th>indicator</th><th>plugin</th><th>version</th><th>points</th>"
-                  "<th>bounded</th><th>file</th></tr>\n";
+  std::string s =
+      "<table><tr><th>indicator</th><th>plugin</th><th>version</th><th>points</th>"
+      "<th>bounded</th><th>file</th></tr>\n";
   for (const auto& p : m.value("indicators", nlohmann::json::array())) {
-    s += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                     html_escape(p.value("name", "")), html_escape(p.value("plugin", "")),
-                     html_escape(p.value("version", "")), p.value("points", 0),
-                     p.value("bounded", false) ? "yes" : "no", html_escape(p.value("path", "")));
+    s +=
+        fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                    html_escape(p.value("name", "")), html_escape(p.value("plugin", "")),
+                    html_escape(p.value("version", "")), p.value("points", 0),
+                    p.value("bounded", false) ? "yes" : "no", html_escape(p.value("path", "")));
   }
   s += "</table>\n<table><tr><th>sensor</th><th>plugin</th><th>version</th><th>file</th></tr>\n";
   for (const auto& p : m.value("sensors", nlohmann::json::array())) {
@@ -328,11 +332,11 @@ std::string manifest_html(const nlohmann::json& m, const std::string& config_tex
     ++runs;
   }
   const auto build = m.value("build", nlohmann::json::object());
-  s += fmt::format("</table>\n<p>dsconflict {}, {} build, compiler {}. {} runs took {:.1f} s in all "
-                   "(sum of the runs' wall times; they run in parallel).</p>\n",
-                   html_escape(m.value("dsconflict_version", "?")),
-                   html_escape(build.value("type", "?")), html_escape(build.value("compiler", "?")),
-                   runs, seconds);
+  s += fmt::format(
+      "</table>\n<p>dsconflict {}, {} build, compiler {}. {} runs took {:.1f} s in all "
+      "(sum of the runs' wall times; they run in parallel).</p>\n",
+      html_escape(m.value("dsconflict_version", "?")), html_escape(build.value("type", "?")),
+      html_escape(build.value("compiler", "?")), runs, seconds);
   s += "<details><summary>config.yaml</summary><pre>" + html_escape(config_text) +
        "</pre></details>\n";
   return s;
@@ -357,8 +361,8 @@ std::string report_html(const fs::path& dir, const SampleTable& t, const Analysi
   body += "<h2 id=groups>Samples by environment and sensor</h2>\n" + groups_html(a);
   for (const std::size_t k : a.scores) {
     const std::string name(to_string(t.scores[k]));
-    body += fmt::format("<h2 id=\"tests-{0}\">The three tests — conflict score <code>{0}</code></h2>\n",
-                        name);
+    body += fmt::format(
+        "<h2 id=\"tests-{0}\">The three tests — conflict score <code>{0}</code></h2>\n", name);
     body += "<p class=findings>" + html_escape(findings_paragraph(t, a, k)) + "</p>\n";
     for (const EvalTest test : kTests) {
       body += "<figure class=test>" + test_figure(make_figure(t, a, k, test)) + "</figure>\n";
@@ -371,10 +375,11 @@ std::string report_html(const fs::path& dir, const SampleTable& t, const Analysi
   }
   const std::size_t k0 = a.scores.empty() ? 0 : a.scores.front();
   if (!a.scores.empty()) {
-    body += fmt::format("<h2 id=estimation>Estimation detail (<code>{}</code>)</h2>\n<p>Per "
-                        "indicator: Error against conflict score at its best point, one dot per "
-                        "sample; and r over its sweep.</p>\n",
-                        to_string(t.scores[k0]));
+    body += fmt::format(
+        "<h2 id=estimation>Estimation detail (<code>{}</code>)</h2>\n<p>Per "
+        "indicator: Error against conflict score at its best point, one dot per "
+        "sample; and r over its sweep.</p>\n",
+        to_string(t.scores[k0]));
     body += estimation_detail(t, a, k0);
     body += "<h2 id=runs>Runs</h2>\n" + runs_html(dir, t, a, k0);
   }
