@@ -120,6 +120,19 @@ namespace {
 
 using Pending = CarmenReader::PendingScan;
 
+// The n ranges from field ranges_i, the laser pose at pose_i and the robot
+// (odometry) pose after it — p's pose is one of the two — and the optional
+// timestamp at time_i.
+void read_scan_fields(const Fields& f, const std::vector<Token>& tokens, std::size_t ranges_i,
+                      long n, std::size_t pose_i, std::size_t time_i, bool use_odometry,
+                      Pending& p) {
+  read_ranges(f, ranges_i, n, p.scan.ranges);
+  const Pose2 laser = pose_at(f, pose_i);
+  const Pose2 robot = pose_at(f, pose_i + 3);
+  p.scan.robot = use_odometry ? robot : laser;
+  p.scan.time = optional_time(tokens, time_i);
+}
+
 // An old-format FLASER / RLASER message into p: n ranges, then the laser
 // pose, the robot (odometry) pose and an optional timestamp.
 void parse_flaser(const Fields& f, const std::vector<Token>& tokens, std::string_view msg,
@@ -130,11 +143,7 @@ void parse_flaser(const Fields& f, const std::vector<Token>& tokens, std::string
   const long n = beam_count(f, 1, msg);
   const std::size_t pose_i = 2 + static_cast<std::size_t>(n);
   expect_fields(f, pose_i + 6, pose_i + 9, msg, n);
-  read_ranges(f, 2, n, p.scan.ranges);
-  const Pose2 laser = pose_at(f, pose_i);
-  const Pose2 robot = pose_at(f, pose_i + 3);
-  p.scan.robot = use_odometry ? robot : laser;
-  p.scan.time = optional_time(tokens, pose_i + 6);
+  read_scan_fields(f, tokens, 2, n, pose_i, pose_i + 6, use_odometry, p);
   p.config = BeamConfig{n, -kPi / 2.0, guess_increment(n), 0.0};
 }
 
@@ -173,11 +182,7 @@ bool parse_new_laser(const Fields& f, const std::vector<Token>& tokens, std::str
   const std::size_t tail = rem_i + 1 + static_cast<std::size_t>(m);
   if (robot_msg) {
     expect_fields(f, tail + 11, tail + 14, msg, n);
-    read_ranges(f, 9, n, p.scan.ranges);
-    const Pose2 laser = pose_at(f, tail);
-    const Pose2 robot = pose_at(f, tail + 3);
-    p.scan.robot = use_odometry ? robot : laser;
-    p.scan.time = optional_time(tokens, tail + 11);
+    read_scan_fields(f, tokens, 9, n, tail, tail + 11, use_odometry, p);
   } else {
     expect_fields(f, tail, tail + 3, msg, n);
     read_ranges(f, 9, n, p.scan.ranges);

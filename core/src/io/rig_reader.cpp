@@ -84,13 +84,24 @@ std::vector<Device> read_rig(const YAML::Node& root, const std::string& file) {
 
 }  // namespace
 
-Device sonar_ring(std::string name, int count, double radius_m, double first_rad, double step_rad,
-                  double max_range_m, double min_range_m, const Pose2& mount) {
+namespace {
+
+// A device without beams yet (ranges in metres).
+Device device_without_beams(std::string name, const char* kind, double max_range_m,
+                            double min_range_m) {
   Device d;
   d.name = std::move(name);
-  d.kind = "sonar";
+  d.kind = kind;
   d.max_range_m = max_range_m;
   d.min_range_m = min_range_m;
+  return d;
+}
+
+}  // namespace
+
+Device sonar_ring(std::string name, int count, double radius_m, double first_rad, double step_rad,
+                  double max_range_m, double min_range_m, const Pose2& mount) {
+  Device d = device_without_beams(std::move(name), "sonar", max_range_m, min_range_m);
   d.beams.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
     const double b = first_rad + i * step_rad;
@@ -101,11 +112,7 @@ Device sonar_ring(std::string name, int count, double radius_m, double first_rad
 
 Device laser_fan(std::string name, double fov_rad, double resolution_rad, double start_rad,
                  double max_range_m, double min_range_m, const Pose2& mount) {
-  Device d;
-  d.name = std::move(name);
-  d.kind = "laser";
-  d.max_range_m = max_range_m;
-  d.min_range_m = min_range_m;
+  Device d = device_without_beams(std::move(name), "laser", max_range_m, min_range_m);
   const auto n = static_cast<long>(std::llround(fov_rad / resolution_rad)) + 1;
   d.beams.reserve(static_cast<std::size_t>(n));
   for (long i = 0; i < n; ++i) {
