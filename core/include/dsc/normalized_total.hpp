@@ -42,7 +42,7 @@ class NormalizedTotal : public Indicator {
                      .step = sweep.step,
                      .min = 0.0,
                      .max = 1e9,
-                     .unit = std::move(unit),
+                     .unit = unit,
                      .description = "suspect when the cell's normalized total Con reaches this"})};
     return s;
   }
