@@ -23,11 +23,14 @@
 // program says so and exits 0 when it is missing. Plugins come from the
 // default search path (the build tree's plugins).
 #include <benchmark/benchmark.h>
-
 #include <malloc.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose3D.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <dsc/beam_neighbours.hpp>
@@ -39,9 +42,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <mrpt/maps/COccupancyGridMap2D.h>
-#include <mrpt/obs/CObservation2DRangeScan.h>
-#include <mrpt/poses/CPose3D.h>
 #include <numbers>
 #include <span>
 #include <string>
@@ -193,6 +193,16 @@ std::vector<std::unique_ptr<dsc::Indicator>> indicators(const dsc::GridGeometry&
   return out;
 }
 
+// FNV-1a over bytes: the fingerprint of the final grid and of the records,
+// printed with the agreement so that a change can show it leaves the results
+// bit-identical.
+constexpr std::uint64_t kFnvBasis = 14695981039346656037ULL;
+std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t bytes) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  return h;
+}
+
 // The replay's per-scan work (core/src/experiment/replay.cpp, integrate_scan):
 // neighbouring returns, rasterize, combine with records; then observe.
 struct OurMapper {
@@ -204,7 +214,8 @@ struct OurMapper {
   dsc::BeamEnds ends;
   std::vector<std::unique_ptr<dsc::Indicator>> observers;
   bool count_conflicting = false;
-  std::uint64_t conflicting = 0;  // updates with Con > 0 (when counted)
+  std::uint64_t conflicting = 0;          // updates with Con > 0 (when counted)
+  std::uint64_t record_hash = kFnvBasis;  // FNV-1a of every record's bytes (when counted)
 
   OurMapper(const Log& l, bool with_indicators) : OurMapper(l, with_indicators, l.geometry) {}
   OurMapper(const Log& l, bool with_indicators, const dsc::GridGeometry& g)
@@ -232,6 +243,7 @@ struct OurMapper {
     for (auto& ind : observers) ind->observe(updates);
     if (count_conflicting) {
       for (const dsc::CellUpdate& u : updates) conflicting += u.con > 0.0 ? 1 : 0;
+      record_hash = fnv1a(record_hash, updates.data(), updates.size() * sizeof(dsc::CellUpdate));
     }
   }
 
@@ -263,7 +275,6 @@ void BM_Dsc(benchmark::State& state) {
       static_cast<double>(updates) / static_cast<double>(state.iterations() * l.scans.size());
 }
 
-
 // Cost growth (issue 13, Deliver 4), 1: the replay with all 11 indicators
 // over the first N scans of the log (N = a quarter, half, all): time per
 // scan should not grow with N.
@@ -279,8 +290,8 @@ void BM_DscScans(benchmark::State& state) {
     mapper.reset();
     state.ResumeTiming();
   }
-  state.counters["scans_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
+  state.counters["scans_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
 }
 
 // Cost growth, 2: evaluating every indicator at P parameter points (the first
@@ -394,12 +405,26 @@ void print_agreement() {
       }
       const bool we_o = betp > 0.5;
       const bool they_o = p > 0.5F;
-      if (we_o && they_o) ++both_occ;
-      else if (!we_o && !they_o) ++both_free;
-      else if (we_o) ++we_occ_they_free;
-      else ++we_free_they_occ;
+      if (we_o && they_o)
+        ++both_occ;
+      else if (!we_o && !they_o)
+        ++both_free;
+      else if (we_o)
+        ++we_occ_they_free;
+      else
+        ++we_free_they_occ;
     }
   }
+  std::uint64_t grid_hash = kFnvBasis;
+  for (const dsc::CellState& c : ours.grid.cells()) {
+    grid_hash = fnv1a(grid_hash, &c.shafer, sizeof c.shafer);
+    grid_hash = fnv1a(grid_hash, &c.smets, sizeof c.smets);
+  }
+  const auto counts = ours.grid.update_counts();
+  grid_hash = fnv1a(grid_hash, counts.data(), counts.size_bytes());
+  std::printf("\nFingerprints (FNV-1a): final grid %016llx, records %016llx\n",
+              static_cast<unsigned long long>(grid_hash),
+              static_cast<unsigned long long>(ours.record_hash));
   const long both = both_occ + both_free + we_occ_they_free + we_free_they_occ;
   std::printf(
       "\nAgreement after the whole log (cells known to both: %ld)\n"
@@ -407,9 +432,10 @@ void print_agreement() {
       "  occupied here, free in MRPT: %ld; free here, occupied in MRPT: %ld\n"
       "  known to one mapper only: ours %ld, MRPT %ld\n"
       "  our updates with Con > 0: %.1f %% of %llu\n",
-      both, 100.0 * static_cast<double>(both_occ + both_free) / static_cast<double>(both),
-      both_occ, both_free, we_occ_they_free, we_free_they_occ, only_ours, only_theirs,
-      100.0 * static_cast<double>(ours.conflicting) / static_cast<double>(ours.grid.total_updates()),
+      both, 100.0 * static_cast<double>(both_occ + both_free) / static_cast<double>(both), both_occ,
+      both_free, we_occ_they_free, we_free_they_occ, only_ours, only_theirs,
+      100.0 * static_cast<double>(ours.conflicting) /
+          static_cast<double>(ours.grid.total_updates()),
       static_cast<unsigned long long>(ours.grid.total_updates()));
 }
 
@@ -441,9 +467,7 @@ void print_memory() {
 BENCHMARK(BM_Mrpt)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DscScans)->Arg(497)->Arg(994)->Arg(1988)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Evaluate)
-    ->ArgsProduct({{20, 40, 80}, {1, 4, 16}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate)->ArgsProduct({{20, 40, 80}, {1, 4, 16}})->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (!std::filesystem::exists(log_path())) {
