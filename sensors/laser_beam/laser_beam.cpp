@@ -216,8 +216,11 @@ class LaserBeam final : public SensorModel {
     const bool hit = !no_echo && s <= max_used_range_;
     const double axis = reading.pose.theta + reading.bearing;
     const Point2 p{reading.pose.x, reading.pose.y};
-    const double ux = std::cos(axis);
-    const double uy = std::sin(axis);
+    // The caller's cos and sin of the axis when it gives them (the same
+    // values; Reading::direction).
+    const bool given = !std::isnan(reading.direction.x);
+    const double ux = given ? reading.direction.x : std::cos(axis);
+    const double uy = given ? reading.direction.y : std::sin(axis);
     const double occupied_from = s - tolerance_;  // t_out ≥ this ⇒ occupied
     // No hit: empty out to max_used_range, but never past the range the
     // device reported (its maximum for a no-echo reading).

@@ -232,7 +232,8 @@ struct OurMapper {
       const double range = scan.ranges[b];
       if (!std::isfinite(range) || range < log.device.min_range_m) continue;
       dsc::Reading r;
-      r.pose = dsc::compose(scan.robot, log.device.beams[b]);
+      r.pose = ends.pose(b);  // dsc::compose(scan.robot, log.device.beams[b])
+      r.direction = ends.direction(b);
       r.no_echo = range >= kNoEcho;
       r.range = r.no_echo ? kNoEcho : range;
       r.index = reading_index++;

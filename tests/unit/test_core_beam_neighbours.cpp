@@ -100,6 +100,43 @@ TEST(BeamEnds, ReadingDefaultsToNoNeighbours) {
   const dsc::Reading r;
   expect_none(r.prev_end, "default prev");
   expect_none(r.next_end, "default next");
+  expect_none(r.direction, "default direction");
+}
+
+// pose(b) is compose(robot, beams[b]) bit for bit (the robot's cos and sin
+// taken once per scan), direction(b) the cos and sin of pose(b).theta + 0.0
+// bit for bit for every beam with a reading (no echo included), NaN for the
+// others. Beam 1 is mounted at 0° on a robot facing +y: pose (1, 2.1, π/2),
+// direction (cos π/2, 1) = (6.1e-17, 1).
+TEST(BeamEnds, PoseAndDirectionAreComposeAndCosSinBitForBit) {
+  const dsc::Device d = six_beams();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<float> ranges{1.0F, 1.0F, 8.0F, 1.0F, nan, 0.05F};
+  dsc::BeamEnds ends;
+  ends.compute(kRobot, d, ranges);
+  for (std::size_t b = 0; b < 6; ++b) {
+    const dsc::Pose2 want = dsc::compose(kRobot, d.beams[b]);
+    EXPECT_EQ(ends.pose(b).x, want.x) << b;
+    EXPECT_EQ(ends.pose(b).y, want.y) << b;
+    EXPECT_EQ(ends.pose(b).theta, want.theta) << b;
+    if (b < 4) {
+      EXPECT_EQ(ends.direction(b).x, std::cos(want.theta + 0.0)) << b;
+      EXPECT_EQ(ends.direction(b).y, std::sin(want.theta + 0.0)) << b;
+    } else {
+      expect_none(ends.direction(b), "no reading");
+    }
+  }
+  expect_point(dsc::Point2{ends.pose(1).x, ends.pose(1).y}, dsc::Point2{1.0, 2.1}, "pose 1");
+  expect_point(ends.direction(1), dsc::Point2{0.0, 1.0}, "direction 1");
+  // A heading of −0.0: sin(−0.0 + 0.0) is +0.0, and so is the direction's y.
+  dsc::Device ahead;
+  ahead.max_range_m = 8.0;
+  ahead.beams.push_back(dsc::Pose2{0.0, 0.0, -0.0});
+  ends.compute(dsc::Pose2{0.0, 0.0, -0.0}, ahead, std::vector<float>{1.0F});
+  EXPECT_TRUE(std::signbit(ends.pose(0).theta));
+  EXPECT_EQ(ends.direction(0).x, 1.0);
+  EXPECT_EQ(ends.direction(0).y, 0.0);
+  EXPECT_FALSE(std::signbit(ends.direction(0).y));
 }
 
 }  // namespace

@@ -323,6 +323,46 @@ TEST(LaserBeam, AxisAlignedHitByHand) {
   EXPECT_EQ(ev[10].e, 0.0F);
 }
 
+// Reading::direction (ABI 6): a reading carrying the cos and sin of its
+// axis gives the same evidence, bit for bit, as one without (the model then
+// computes them); and the model does use a given direction: a beam at
+// (0.05, 0.35) heading +y, told its direction is +x, hits at x = 1.05, the
+// cell (10, 3) of this 0.1 m grid, like the +x beam of the test above.
+TEST(LaserBeam, GivenDirectionGivesTheSameEvidence) {
+  auto model = make_laser();
+  const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, 0.1016, {0.0, 0.0});
+  model->bind(g);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-4.0, 4.0);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_real_distribution<double> len(0.05, 9.0);
+  for (int i = 0; i < 300; ++i) {
+    dsc::Reading rd = beam(pos(rng), pos(rng), ang(rng), len(rng), i % 5 == 0);
+    rd.prev_end = dsc::Point2{rd.pose.x + pos(rng), rd.pose.y + pos(rng)};
+    std::vector<dsc::CellEvidence> without;
+    model->rasterize_append(rd, without);
+    const double axis = rd.pose.theta + rd.bearing;
+    rd.direction = dsc::Point2{std::cos(axis), std::sin(axis)};
+    std::vector<dsc::CellEvidence> with;
+    model->rasterize_append(rd, with);
+    ASSERT_EQ(with.size(), without.size()) << i;
+    for (std::size_t k = 0; k < with.size(); ++k) {
+      EXPECT_EQ(with[k].cell, without[k].cell) << i;
+      EXPECT_EQ(with[k].o, without[k].o) << i;
+      EXPECT_EQ(with[k].e, without[k].e) << i;
+    }
+  }
+  const dsc::GridGeometry small(40, 40, 0.1, {0.0, 0.0});
+  model->bind(small);
+  dsc::Reading told = beam(0.05, 0.35, std::numbers::pi / 2.0, 1.0);
+  told.direction = dsc::Point2{1.0, 0.0};
+  std::vector<dsc::CellEvidence> ev;
+  model->rasterize_append(told, ev);
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev.back().cell, small.index({10, 3}));
+  EXPECT_GT(ev.back().o, 0.0F);
+}
+
 TEST(LaserBeam, MassesAndToleranceAreParameters) {
   // tolerance 0.1, range 1.0 from x = 0.05: the walk runs to t = 1.1
   // (x = 1.15, cell 11); cells with t_out ≥ 0.9 are occupied. Cell k leaves

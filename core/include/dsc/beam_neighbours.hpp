@@ -58,10 +58,23 @@ class BeamEnds {
 
   // The end point of beam b (NaN when it has none); b < size().
   [[nodiscard]] Point2 end(std::size_t b) const noexcept { return ends_[b]; }
+  // Beam b's world pose, compose(robot, device.beams[b]) (the same bits; the
+  // robot's cos and sin are computed once per scan); b < size().
+  [[nodiscard]] const Pose2& pose(std::size_t b) const noexcept { return beams_[b].pose; }
+  // Reading::direction for beam b's reading with that pose and bearing 0:
+  // (cos a, sin a) of a = pose(b).theta + 0.0, the values the model would
+  // compute; NaN when the range is not finite or below min_range_m (no
+  // reading). The same cos and sin give the end point. b < size().
+  [[nodiscard]] Point2 direction(std::size_t b) const noexcept { return beams_[b].direction; }
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
 
  private:
+  struct Beam {
+    Pose2 pose;
+    Point2 direction;
+  };
   std::vector<Point2> ends_;
+  std::vector<Beam> beams_;
   std::size_t size_ = 0;
   double min_spacing_ = kMinSpacing;
   long max_steps_ = kMaxSteps;

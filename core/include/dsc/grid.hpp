@@ -36,12 +36,18 @@ struct Pose2 {
   double theta = 0.0;
 };
 
-// The pose `local` (given in the frame of `frame`) expressed in the world.
-[[nodiscard]] inline Pose2 compose(const Pose2& frame, const Pose2& local) noexcept {
-  const double c = std::cos(frame.theta);
-  const double s = std::sin(frame.theta);
+// The pose `local` (given in the frame of `frame`) expressed in the world,
+// with c = cos(frame.theta) and s = sin(frame.theta) computed by the caller
+// (once for the many beams of a scan); the same bits as compose() below.
+[[nodiscard]] inline Pose2 compose(const Pose2& frame, double c, double s,
+                                   const Pose2& local) noexcept {
   return Pose2{frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y,
                frame.theta + local.theta};
+}
+
+// The pose `local` (given in the frame of `frame`) expressed in the world.
+[[nodiscard]] inline Pose2 compose(const Pose2& frame, const Pose2& local) noexcept {
+  return compose(frame, std::cos(frame.theta), std::sin(frame.theta), local);
 }
 
 class GridGeometry {

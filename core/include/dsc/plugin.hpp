@@ -35,7 +35,9 @@
 //    is 0 (threshold_map keeps it; map_totals reads only inside);
 //    Indicator's reset() and evaluate() are checked wrappers around the
 //    plugin's reset_state() and evaluate_into(), and it carries its name.
-#define DSC_PLUGIN_ABI_VERSION 5
+// 6: Reading carries `direction`, (cos, sin) of the beam axis when the
+//    caller computed them (NaN otherwise).
+#define DSC_PLUGIN_ABI_VERSION 6
 
 namespace dsc {
 
@@ -90,37 +92,37 @@ inline std::size_t swept_count(const PluginSchema& schema) {
 #define DSC_SYMBOL_CREATE_INDICATOR "dsc_plugin_create_indicator"
 #define DSC_SYMBOL_CREATE_SENSOR "dsc_plugin_create_sensor_model"
 
-#define DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, Kind)                          \
-  namespace dsc_plugin_export {                                                     \
-  int abi_version() { return DSC_PLUGIN_ABI_VERSION; }                              \
-  const ::dsc::PluginInfo* info() {                                                 \
-    static const ::dsc::PluginInfo record =                                         \
-        ::dsc::plugin_detail::make_info<Class>(Kind, NameLiteral);                  \
-    return &record;                                                                 \
-  }                                                                                 \
-  }                                                                                 \
-  BOOST_DLL_ALIAS(dsc_plugin_export::abi_version, dsc_plugin_abi_version)           \
+#define DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, Kind)                \
+  namespace dsc_plugin_export {                                           \
+  int abi_version() { return DSC_PLUGIN_ABI_VERSION; }                    \
+  const ::dsc::PluginInfo* info() {                                       \
+    static const ::dsc::PluginInfo record =                               \
+        ::dsc::plugin_detail::make_info<Class>(Kind, NameLiteral);        \
+    return &record;                                                       \
+  }                                                                       \
+  }                                                                       \
+  BOOST_DLL_ALIAS(dsc_plugin_export::abi_version, dsc_plugin_abi_version) \
   BOOST_DLL_ALIAS(dsc_plugin_export::info, dsc_plugin_info)
 
 // Exports indicator class `Class` under the name `NameLiteral` (a string literal).
-#define DSC_EXPORT_INDICATOR(Class, NameLiteral)                                    \
-  DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, ::dsc::PluginKind::kIndicator)       \
-  namespace dsc_plugin_export {                                                     \
-  std::unique_ptr<::dsc::Indicator> create(const ::dsc::ParamValues& fixed) {       \
-    auto made = std::make_unique<Class>(fixed);                                     \
-    ::dsc::IndicatorIdentity::set(*made, NameLiteral,                               \
+#define DSC_EXPORT_INDICATOR(Class, NameLiteral)                                      \
+  DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, ::dsc::PluginKind::kIndicator)         \
+  namespace dsc_plugin_export {                                                       \
+  std::unique_ptr<::dsc::Indicator> create(const ::dsc::ParamValues& fixed) {         \
+    auto made = std::make_unique<Class>(fixed);                                       \
+    ::dsc::IndicatorIdentity::set(*made, NameLiteral,                                 \
                                   ::dsc::plugin_detail::swept_count(info()->schema)); \
-    return made;                                                                    \
-  }                                                                                 \
-  }                                                                                 \
+    return made;                                                                      \
+  }                                                                                   \
+  }                                                                                   \
   BOOST_DLL_ALIAS(dsc_plugin_export::create, dsc_plugin_create_indicator)
 
 // Exports sensor-model class `Class` under the name `NameLiteral`.
-#define DSC_EXPORT_SENSOR_MODEL(Class, NameLiteral)                                 \
-  DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, ::dsc::PluginKind::kSensorModel)     \
-  namespace dsc_plugin_export {                                                     \
-  std::unique_ptr<::dsc::SensorModel> create(const ::dsc::ParamValues& fixed) {     \
-    return std::make_unique<Class>(fixed);                                          \
-  }                                                                                 \
-  }                                                                                 \
+#define DSC_EXPORT_SENSOR_MODEL(Class, NameLiteral)                             \
+  DSC_DETAIL_EXPORT_COMMON(Class, NameLiteral, ::dsc::PluginKind::kSensorModel) \
+  namespace dsc_plugin_export {                                                 \
+  std::unique_ptr<::dsc::SensorModel> create(const ::dsc::ParamValues& fixed) { \
+    return std::make_unique<Class>(fixed);                                      \
+  }                                                                             \
+  }                                                                             \
   BOOST_DLL_ALIAS(dsc_plugin_export::create, dsc_plugin_create_sensor_model)

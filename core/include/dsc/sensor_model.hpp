@@ -26,7 +26,7 @@ struct SensorTraits {
   // Mean *scans* of the device per second: laser sweeps, or firing cycles of a
   // sonar ring (every transducer once). One definition for every model.
   double update_rate_hz = 0.0;
-  double max_range_m = 0.0;             // readings at/after this are "no echo"
+  double max_range_m = 0.0;  // readings at/after this are "no echo"
   double min_range_m = 0.0;
 };
 
@@ -45,6 +45,13 @@ struct SensorTraits {
 // far); for a beam without a return, the adjacent beams b − 1 and b + 1 if
 // they returned. A laser model estimates from them the direction of the
 // surface the beam hit (docs/sensors.md).
+//
+// direction (plugin ABI 6): (cos a, sin a) of the beam axis a = pose.theta +
+// bearing, as std::cos and std::sin give them, when the caller has them
+// already (the replay loop: dsc::BeamEnds computes them once per beam for
+// the end points); NaN (the default) when not, and the model computes them.
+// A model may use them instead of calling cos and sin; a caller that sets
+// them must give exactly those values.
 inline constexpr double kNoNeighbour = std::numeric_limits<double>::quiet_NaN();
 
 struct Reading {
@@ -55,8 +62,9 @@ struct Reading {
   double time = 0.0;         // seconds (informational; logs' clocks are unreliable)
   std::uint16_t sensor = 0;  // index of the sensor within the run
   std::uint32_t index = 0;   // index of the reading within the run
-  Point2 prev_end{kNoNeighbour, kNoNeighbour};  // metres, world; NaN: none
-  Point2 next_end{kNoNeighbour, kNoNeighbour};  // metres, world; NaN: none
+  Point2 prev_end{kNoNeighbour, kNoNeighbour};   // metres, world; NaN: none
+  Point2 next_end{kNoNeighbour, kNoNeighbour};   // metres, world; NaN: none
+  Point2 direction{kNoNeighbour, kNoNeighbour};  // (cos, sin) of the axis; NaN: not given
 };
 
 class SensorModel {

@@ -8,15 +8,29 @@ namespace dsc {
 
 void BeamEnds::compute(const Pose2& robot, const Device& device, std::span<const float> ranges) {
   size_ = std::min(ranges.size(), device.beams.size());
-  if (ends_.size() < size_) ends_.resize(size_);
+  if (ends_.size() < size_) {
+    ends_.resize(size_);
+    beams_.resize(size_);
+  }
+  const Point2 none{kNoNeighbour, kNoNeighbour};
+  const double c = std::cos(robot.theta);
+  const double s = std::sin(robot.theta);
   for (std::size_t b = 0; b < size_; ++b) {
     const double range = ranges[b];
-    if (!std::isfinite(range) || range < device.min_range_m || range >= device.max_range_m) {
-      ends_[b] = Point2{kNoNeighbour, kNoNeighbour};
+    Beam& beam = beams_[b];
+    beam.pose = compose(robot, c, s, device.beams[b]);
+    if (!std::isfinite(range) || range < device.min_range_m) {
+      beam.direction = none;
+      ends_[b] = none;
       continue;
     }
-    const Pose2 p = compose(robot, device.beams[b]);
-    ends_[b] = Point2{p.x + range * std::cos(p.theta), p.y + range * std::sin(p.theta)};
+    const Pose2& p = beam.pose;
+    const double ux = std::cos(p.theta);
+    const double uy = std::sin(p.theta);
+    // sin(θ + 0.0) = sin(θ) + 0.0 (both +0 for θ = −0), and cos(θ + 0.0) =
+    // cos(θ): what the model computes from pose.theta + bearing.
+    beam.direction = Point2{ux, uy + 0.0};
+    ends_[b] = range >= device.max_range_m ? none : Point2{p.x + range * ux, p.y + range * uy};
   }
 }
 

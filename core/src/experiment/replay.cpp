@@ -123,7 +123,8 @@ void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
       continue;
     }
     Reading r;
-    r.pose = compose(scan.robot, device.beams[b]);
+    r.pose = ends.pose(b);  // compose(scan.robot, device.beams[b])
+    r.direction = ends.direction(b);
     r.no_echo = range >= device.max_range_m;
     r.range = r.no_echo ? device.max_range_m : range;
     r.time = scan.time;
