@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <dsc/beam_neighbours.hpp>
 #include <dsc/carmen.hpp>
 #include <dsc/fusion_grid.hpp>
@@ -213,6 +214,7 @@ struct OurMapper {
   std::vector<dsc::CellUpdate> updates;
   dsc::BeamEnds ends;
   std::vector<std::unique_ptr<dsc::Indicator>> observers;
+  bool records = true;  // false: the replay without indicator or attribution
   bool count_conflicting = false;
   std::uint64_t conflicting = 0;          // updates with Con > 0 (when counted)
   std::uint64_t record_hash = kFnvBasis;  // FNV-1a of every record's bytes (when counted)
@@ -239,7 +241,12 @@ struct OurMapper {
       r.index = reading_index++;
       ends.fill(b, r);
       const std::size_t n = model->rasterize(r, std::span<dsc::CellEvidence>(evidence));
-      grid.apply(0, r.index, std::span<const dsc::CellEvidence>(evidence).first(n), updates);
+      const auto cells = std::span<const dsc::CellEvidence>(evidence).first(n);
+      if (records) {
+        grid.apply(0, r.index, cells, updates);
+      } else {
+        grid.apply(cells);
+      }
     }
     for (auto& ind : observers) ind->observe(updates);
     if (count_conflicting) {
@@ -258,11 +265,14 @@ struct OurMapper {
 
 void BM_Dsc(benchmark::State& state) {
   const Log& l = the_log();
-  const bool with_indicators = state.range(0) != 0;
+  // 0: records, no indicator; 1: all 11 indicators; 2: no indicator and no
+  // records (what the replay does when nothing reads them).
+  const bool with_indicators = state.range(0) == 1;
   std::int64_t updates = 0;
   for (auto _ : state) {
     state.PauseTiming();
     auto mapper = std::make_unique<OurMapper>(l, with_indicators);
+    mapper->records = state.range(0) != 2;
     state.ResumeTiming();
     mapper->insert_all();
     updates += static_cast<std::int64_t>(mapper->grid.total_updates());
@@ -426,6 +436,18 @@ void print_agreement() {
   std::printf("\nFingerprints (FNV-1a): final grid %016llx, records %016llx\n",
               static_cast<unsigned long long>(grid_hash),
               static_cast<unsigned long long>(ours.record_hash));
+  OurMapper quiet(l, false);  // without records: the same grid
+  quiet.records = false;
+  quiet.insert_all();
+  std::printf(
+      "  final grid without records: %s\n",
+      std::equal(quiet.grid.cells().begin(), quiet.grid.cells().end(), ours.grid.cells().begin(),
+                 [](const dsc::CellState& a, const dsc::CellState& b) {
+                   return std::memcmp(&a, &b, sizeof a) == 0;
+                 }) &&
+              std::ranges::equal(quiet.grid.update_counts(), ours.grid.update_counts())
+          ? "bit-identical"
+          : "DIFFERENT");
   const long both = both_occ + both_free + we_occ_they_free + we_free_they_occ;
   std::printf(
       "\nAgreement after the whole log (cells known to both: %ld)\n"
@@ -466,7 +488,7 @@ void print_memory() {
 }  // namespace
 
 BENCHMARK(BM_Mrpt)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DscScans)->Arg(497)->Arg(994)->Arg(1988)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Evaluate)->ArgsProduct({{20, 40, 80}, {1, 4, 16}})->Unit(benchmark::kMillisecond);
 
@@ -495,6 +517,8 @@ int main(int argc, char** argv) {
                 get("BM_Dsc/0") / mrpt);
     std::printf("  laser_beam, all 11 indicators   %9.0f  %.3f\n", get("BM_Dsc/1"),
                 get("BM_Dsc/1") / mrpt);
+    std::printf("  laser_beam, no indicator, no records %4.0f  %.3f\n", get("BM_Dsc/2"),
+                get("BM_Dsc/2") / mrpt);
   }
   print_agreement();
   print_memory();

@@ -1,5 +1,4 @@
 // Reference maps from a log's corrected poses (reference_map.hpp has the rule).
-#include "dsc/resolved_plugins.hpp"
 #include "dsc/reference_map.hpp"
 
 #include <fmt/core.h>
@@ -11,6 +10,7 @@
 #include "dsc/error.hpp"
 #include "dsc/image.hpp"
 #include "dsc/pose_variants.hpp"
+#include "dsc/resolved_plugins.hpp"
 #include "run_state.hpp"
 
 namespace fs = std::filesystem;
@@ -33,8 +33,8 @@ std::size_t reference_sensor(const Config& config, const RunConfig& entry,
                              const std::vector<Device>& devices) {
   for (std::size_t i = 0; i < config.sensors.size(); ++i) {
     const SensorConfig& s = config.sensors[i];
-    if (!entry.sensors.empty() &&
-        std::find(entry.sensors.begin(), entry.sensors.end(), s.model.name) == entry.sensors.end()) {
+    if (!entry.sensors.empty() && std::find(entry.sensors.begin(), entry.sensors.end(),
+                                            s.model.name) == entry.sensors.end()) {
       continue;
     }
     for (const Device& d : devices) {
@@ -46,8 +46,7 @@ std::size_t reference_sensor(const Config& config, const RunConfig& entry,
                                            "whose device the log has");
 }
 
-GridGeometry reference_geometry(const Config& config, const RunConfig& entry,
-                                const PosedLog& log) {
+GridGeometry reference_geometry(const Config& config, const RunConfig& entry, const PosedLog& log) {
   const double r = config.grid.resolution_m;
   if (config.grid.centre) return run_geometry(config, entry, *config.grid.centre);
   double x0 = std::numeric_limits<double>::infinity();
@@ -101,7 +100,6 @@ ReferenceMap build_reference_map(const Config& config, const ResolvedPlugins& pl
   model->bind(geometry);
   FusionGrid grid(geometry);
   std::vector<CellEvidence> evidence(model->max_cells_per_reading());
-  std::vector<CellUpdate> updates;
   BeamEnds ends;
   RunResult counts;
   std::uint32_t reading_index = 0;
@@ -117,7 +115,8 @@ ReferenceMap build_reference_map(const Config& config, const ResolvedPlugins& pl
     posed.time = s.time;
     posed.device = s.device;
     posed.ranges.assign(s.ranges.begin(), s.ranges.end());
-    detail::integrate_scan(posed, device, 0, *model, reading_index, evidence, ends, grid, updates,
+    // Only the map is read: no records.
+    detail::integrate_scan(posed, device, 0, *model, reading_index, evidence, ends, grid, nullptr,
                            counts);
     ++out.scans;
   }

@@ -89,8 +89,11 @@ void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, std::strin
                     "scan has " + std::to_string(scan.ranges.size()) + " ranges, device '" +
                         device.name + "' has " + std::to_string(device.beams.size()) + " beams");
   }
+  // Records only when something reads them (an indicator, the attribution);
+  // the grid is the same bits either way.
+  const bool records = !indicators_.empty() || attributing_;
   integrate_scan(scan, device, sensor, *models_[static_cast<std::size_t>(sensor)], reading_index_,
-                 evidence_, beam_ends_, grid_, updates_, result,
+                 evidence_, beam_ends_, grid_, records ? &updates_ : nullptr, result,
                  attributing_ ? &shadows_ : nullptr);
   for (IndicatorState& st : indicators_) st.indicator->observe(updates_);
 }
@@ -112,9 +115,10 @@ Sample detail::RunReplay::take_sample(int index, const RunResult& result) {
 void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
                             const SensorModel& model, std::uint32_t& reading_index,
                             std::vector<CellEvidence>& evidence, BeamEnds& ends, FusionGrid& grid,
-                            std::vector<CellUpdate>& updates, RunResult& result,
+                            std::vector<CellUpdate>* updates, RunResult& result,
                             ShadowStates* shadows) {
-  updates.clear();
+  if (updates != nullptr) updates->clear();
+  std::uint64_t cell_updates = 0;
   ends.compute(scan.robot, device, scan.ranges);
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double range = scan.ranges[b];
@@ -133,13 +137,18 @@ void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
     ends.fill(b, r);
     const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
     const std::span<const CellEvidence> cells = std::span<const CellEvidence>(evidence).first(n);
-    const std::size_t made = grid.apply(r.sensor, r.index, cells, updates);
-    if (shadows != nullptr) {
-      shadows->apply(r.sensor, cells, std::span<const CellUpdate>(updates).last(made));
+    if (updates == nullptr) {
+      grid.apply(cells);
+    } else {
+      const std::size_t made = grid.apply(r.sensor, r.index, cells, *updates);
+      if (shadows != nullptr) {
+        shadows->apply(r.sensor, cells, std::span<const CellUpdate>(*updates).last(made));
+      }
     }
+    cell_updates += n;
     ++result.readings;
   }
-  result.cell_updates += updates.size();
+  result.cell_updates += cell_updates;
 }
 
 RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const RunInputs& inputs,

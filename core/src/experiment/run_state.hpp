@@ -60,7 +60,9 @@ class Sampler {
 };
 
 // Rasterizes every valid beam of a scan (posed by scan.robot) into the grid;
-// the updates of the scan in `updates` (cleared first); counts readings,
+// the updates of the scan in `*updates` (cleared first), or none when
+// `updates` is null (nothing reads them: no indicator, no attribution; the
+// grid's states are the same bits either way); counts readings,
 // skipped readings and cell updates in `result`. The neighbouring returns of
 // each beam (Reading::prev_end/next_end) come from `ends`, computed once per
 // scan. With `shadows`, each reading's evidence also goes into its sensor's
@@ -68,7 +70,7 @@ class Sampler {
 // Used by the replay and by the reference maps.
 void integrate_scan(const Scan& scan, const Device& device, int sensor, const SensorModel& model,
                     std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
-                    BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>& updates,
+                    BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>* updates,
                     RunResult& result, ShadowStates* shadows = nullptr);
 
 // The state of one run between two scans (DESIGN §6): the grid, the sensor
