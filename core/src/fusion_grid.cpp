@@ -4,6 +4,8 @@
 #include <bit>
 #include <cstddef>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "dsc/combine.hpp"
 
@@ -373,7 +375,17 @@ std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
                               std::vector<CellUpdate>& out) {
   const std::size_t first = out.size();
   out.resize(first + evidence.size());
-  CellUpdate* const records = out.data() + first;
+  return apply_into(sensor, reading, evidence, std::span<CellUpdate>(out).subspan(first));
+}
+
+std::size_t FusionGrid::apply_into(std::uint16_t sensor, std::uint32_t reading,
+                                   std::span<const CellEvidence> evidence,
+                                   std::span<CellUpdate> out) {
+  if (out.size() < evidence.size()) {
+    throw std::length_error("FusionGrid::apply_into: " + std::to_string(out.size()) +
+                            " record slots for " + std::to_string(evidence.size()) + " updates");
+  }
+  CellUpdate* const records = out.data();
   const Batch b{
       cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), records, reading,
       sensor};

@@ -212,7 +212,8 @@ struct OurMapper {
   std::unique_ptr<dsc::SensorModel> model;
   dsc::FusionGrid grid;
   std::vector<dsc::CellEvidence> evidence;
-  std::vector<dsc::CellUpdate> updates;
+  std::vector<dsc::CellUpdate> buffer;       // one scan's records, sized once
+  std::span<const dsc::CellUpdate> updates;  // the last scan's records
   dsc::BeamEnds ends;
   std::vector<std::unique_ptr<dsc::Indicator>> observers;
   bool records = true;  // false: the replay without indicator or attribution
@@ -224,12 +225,12 @@ struct OurMapper {
   OurMapper(const Log& l, bool with_indicators, const dsc::GridGeometry& g)
       : log(l), model(laser_model(g)), grid(g) {
     evidence.resize(model->max_cells_per_reading());
-    updates.reserve(l.device.beams.size() * model->max_cells_per_reading());
+    buffer.resize(l.device.beams.size() * model->max_cells_per_reading());
     if (with_indicators) observers = indicators(g, model->traits());
   }
 
   void insert(const dsc::Scan& scan, std::uint32_t& reading_index) {
-    updates.clear();
+    std::size_t made = 0;
     ends.compute(scan.robot, log.device, scan.ranges);
     for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
       const double range = scan.ranges[b];
@@ -244,11 +245,13 @@ struct OurMapper {
       const std::size_t n = model->rasterize(r, std::span<dsc::CellEvidence>(evidence));
       const auto cells = std::span<const dsc::CellEvidence>(evidence).first(n);
       if (records) {
-        grid.apply(0, r.index, cells, updates);
+        made +=
+            grid.apply_into(0, r.index, cells, std::span<dsc::CellUpdate>(buffer).subspan(made));
       } else {
         grid.apply(cells);
       }
     }
+    updates = std::span<const dsc::CellUpdate>(buffer).first(made);
     for (auto& ind : observers) ind->observe(updates);
     if (count_conflicting) {
       for (const dsc::CellUpdate& u : updates) conflicting += u.con > 0.0 ? 1 : 0;

@@ -11,6 +11,8 @@
 #include <new>
 #include <numeric>
 #include <random>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "dsc/cell_update.hpp"
@@ -169,6 +171,36 @@ TEST(FusionGrid, OneRecordPerEvidenceInEvidenceOrderAppended) {
   // An empty reading appends nothing.
   EXPECT_EQ(g.apply(0, 44, std::span<const CellEvidence>{}, out), 0U);
   EXPECT_EQ(out.size(), 6U);
+}
+
+// apply_into writes the same records as apply, bit for bit, into the
+// leading slots of the caller's buffer, leaves the slots after them as they
+// were, and refuses a buffer with fewer slots than updates (the grid is then
+// unchanged). Cell 7 gets O .5 then E .6: k = .5·.6 = .3 in the second call.
+TEST(FusionGrid, ApplyIntoWritesApplysRecordsIntoTheBuffer) {
+  FusionGrid a(geometry_4x4());
+  FusionGrid b(geometry_4x4());
+  const std::vector<CellEvidence> first = {{3, 0.0F, 0.6F}, {7, 0.5F, 0.0F}, {1, 0.0F, 0.6F}};
+  const std::vector<CellEvidence> second = {{7, 0.0F, 0.6F}, {3, 0.0F, 0.6F}};
+  std::vector<CellUpdate> appended;
+  a.apply(1, 42, first, appended);
+  a.apply(1, 43, second, appended);
+  std::vector<CellUpdate> buffer(6);
+  buffer[5].cell = 99;  // beyond the 5 updates: must stay
+  std::size_t made = b.apply_into(1, 42, first, buffer);
+  made += b.apply_into(1, 43, second, std::span<CellUpdate>(buffer).subspan(made));
+  ASSERT_EQ(made, 5U);
+  // Bit for bit: the object representation is what is compared.
+  // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+  ASSERT_EQ(std::memcmp(buffer.data(), appended.data(), 5 * sizeof(CellUpdate)), 0);
+  EXPECT_EQ(buffer[5].cell, 99U);
+  EXPECT_NEAR(buffer[3].k, 0.3F, 1e-7F);
+  EXPECT_EQ(b.total_updates(), 5U);
+  std::vector<CellUpdate> small(1);
+  EXPECT_THROW(b.apply_into(0, 44, second, small), std::length_error);
+  EXPECT_EQ(b.total_updates(), 5U);
+  // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+  EXPECT_EQ(std::memcmp(&b.cell(7), &a.cell(7), sizeof(dsc::CellState)), 0);
 }
 
 TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {

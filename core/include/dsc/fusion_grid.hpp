@@ -49,6 +49,13 @@ class FusionGrid {
   std::size_t apply(std::uint16_t sensor, std::uint32_t reading,
                     std::span<const CellEvidence> evidence, std::vector<CellUpdate>& out);
 
+  // The same, writing the records to out[0, evidence.size()) of a buffer the
+  // caller sized once (the replay: one scan's worth), so that nothing is
+  // constructed or zeroed per reading. Throws std::length_error if
+  // out.size() < evidence.size(). Returns evidence.size().
+  std::size_t apply_into(std::uint16_t sensor, std::uint32_t reading,
+                         std::span<const CellEvidence> evidence, std::span<CellUpdate> out);
+
   // The same combination without emitting records (used by benchmarks and by
   // callers that only want the map).
   void apply(std::span<const CellEvidence> evidence) noexcept;

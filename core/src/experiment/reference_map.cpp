@@ -116,7 +116,7 @@ ReferenceMap build_reference_map(const Config& config, const ResolvedPlugins& pl
     posed.device = s.device;
     posed.ranges.assign(s.ranges.begin(), s.ranges.end());
     // Only the map is read: no records.
-    detail::integrate_scan(posed, device, 0, *model, reading_index, evidence, ends, grid, nullptr,
+    detail::integrate_scan(posed, device, 0, *model, reading_index, evidence, ends, grid, {},
                            counts);
     ++out.scans;
   }

@@ -72,7 +72,7 @@ detail::RunReplay::RunReplay(const Config& config, const ResolvedPlugins& plugin
     indicators_[i].indicator->reset(ctx);
   }
   evidence_.resize(max_cells_);
-  updates_.reserve(max_scan_updates_);
+  updates_.resize(max_scan_updates_);
 }
 
 void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, std::string_view source) {
@@ -92,10 +92,12 @@ void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, std::strin
   // Records only when something reads them (an indicator, the attribution);
   // the grid is the same bits either way.
   const bool records = !indicators_.empty() || attributing_;
-  integrate_scan(scan, device, sensor, *models_[static_cast<std::size_t>(sensor)], reading_index_,
-                 evidence_, beam_ends_, grid_, records ? &updates_ : nullptr, result,
-                 attributing_ ? &shadows_ : nullptr);
-  for (IndicatorState& st : indicators_) st.indicator->observe(updates_);
+  const std::size_t n = integrate_scan(
+      scan, device, sensor, *models_[static_cast<std::size_t>(sensor)], reading_index_, evidence_,
+      beam_ends_, grid_, records ? std::span<CellUpdate>(updates_) : std::span<CellUpdate>(),
+      result, attributing_ ? &shadows_ : nullptr);
+  const auto made = std::span<const CellUpdate>(updates_).first(n);
+  for (IndicatorState& st : indicators_) st.indicator->observe(made);
 }
 
 Sample detail::RunReplay::take_sample(int index, const RunResult& result) {
@@ -112,13 +114,13 @@ Sample detail::RunReplay::take_sample(int index, const RunResult& result) {
 }
 
 // run_state.hpp has the contract.
-void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
-                            const SensorModel& model, std::uint32_t& reading_index,
-                            std::vector<CellEvidence>& evidence, BeamEnds& ends, FusionGrid& grid,
-                            std::vector<CellUpdate>* updates, RunResult& result,
-                            ShadowStates* shadows) {
-  if (updates != nullptr) updates->clear();
-  std::uint64_t cell_updates = 0;
+std::size_t detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
+                                   const SensorModel& model, std::uint32_t& reading_index,
+                                   std::vector<CellEvidence>& evidence, BeamEnds& ends,
+                                   FusionGrid& grid, std::span<CellUpdate> records,
+                                   RunResult& result, ShadowStates* shadows) {
+  const bool recording = records.data() != nullptr;
+  std::size_t cell_updates = 0;
   ends.compute(scan.robot, device, scan.ranges);
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double range = scan.ranges[b];
@@ -137,18 +139,18 @@ void detail::integrate_scan(const Scan& scan, const Device& device, int sensor,
     ends.fill(b, r);
     const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
     const std::span<const CellEvidence> cells = std::span<const CellEvidence>(evidence).first(n);
-    if (updates == nullptr) {
+    if (!recording) {
       grid.apply(cells);
     } else {
-      const std::size_t made = grid.apply(r.sensor, r.index, cells, *updates);
-      if (shadows != nullptr) {
-        shadows->apply(r.sensor, cells, std::span<const CellUpdate>(*updates).last(made));
-      }
+      const std::span<CellUpdate> slots = records.subspan(cell_updates);
+      const std::size_t made = grid.apply_into(r.sensor, r.index, cells, slots);
+      if (shadows != nullptr) shadows->apply(r.sensor, cells, slots.first(made));
     }
     cell_updates += n;
     ++result.readings;
   }
   result.cell_updates += cell_updates;
+  return recording ? cell_updates : 0;
 }
 
 RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const RunInputs& inputs,

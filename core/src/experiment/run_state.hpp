@@ -60,18 +60,21 @@ class Sampler {
 };
 
 // Rasterizes every valid beam of a scan (posed by scan.robot) into the grid;
-// the updates of the scan in `*updates` (cleared first), or none when
-// `updates` is null (nothing reads them: no indicator, no attribution; the
-// grid's states are the same bits either way); counts readings,
+// the records of the scan's updates in records[0, n), n returned, or none
+// when `records` is null (nothing reads them: no indicator, no attribution;
+// the grid's states are the same bits either way). `records` has room for
+// every update of the scan: device.beams.size() × model.max_cells_per_reading()
+// (sized once, so nothing is zeroed per reading). Counts readings,
 // skipped readings and cell updates in `result`. The neighbouring returns of
 // each beam (Reading::prev_end/next_end) come from `ends`, computed once per
 // scan. With `shadows`, each reading's evidence also goes into its sensor's
 // shadow state (attribution, docs/attribution.md): one branch per reading.
 // Used by the replay and by the reference maps.
-void integrate_scan(const Scan& scan, const Device& device, int sensor, const SensorModel& model,
-                    std::uint32_t& reading_index, std::vector<CellEvidence>& evidence,
-                    BeamEnds& ends, FusionGrid& grid, std::vector<CellUpdate>* updates,
-                    RunResult& result, ShadowStates* shadows = nullptr);
+std::size_t integrate_scan(const Scan& scan, const Device& device, int sensor,
+                           const SensorModel& model, std::uint32_t& reading_index,
+                           std::vector<CellEvidence>& evidence, BeamEnds& ends, FusionGrid& grid,
+                           std::span<CellUpdate> records, RunResult& result,
+                           ShadowStates* shadows = nullptr);
 
 // The state of one run between two scans (DESIGN §6): the grid, the sensor
 // models bound to it, the indicators, the shadow states (attribution on and
@@ -128,7 +131,7 @@ class RunReplay {
   ShadowStates shadows_;
   Sampler sampler_;
   std::vector<CellEvidence> evidence_;  // every model's rasterize() buffer
-  std::vector<CellUpdate> updates_;     // one scan's updates
+  std::vector<CellUpdate> updates_;     // one scan's records: max_scan_updates_ slots
   BeamEnds beam_ends_;
   std::uint32_t reading_index_ = 0;
 };
