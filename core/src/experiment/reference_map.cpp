@@ -100,7 +100,6 @@ ReferenceMap build_reference_map(const Config& config, const ResolvedPlugins& pl
   model->bind(geometry);
   FusionGrid grid(geometry);
   std::vector<CellEvidence> evidence(model->max_cells_per_reading());
-  std::vector<CellUpdate> updates;
   BeamEnds ends;
   RunResult counts;
   std::uint32_t reading_index = 0;
@@ -116,7 +115,8 @@ ReferenceMap build_reference_map(const Config& config, const ResolvedPlugins& pl
     posed.time = s.time;
     posed.device = s.device;
     posed.ranges.assign(s.ranges.begin(), s.ranges.end());
-    detail::integrate_scan(posed, device, 0, *model, reading_index, evidence, ends, grid, updates,
+    // Only the map is read: no records.
+    detail::integrate_scan(posed, device, 0, *model, reading_index, evidence, ends, grid, {},
                            counts);
     ++out.scans;
   }
