@@ -241,9 +241,8 @@ DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
 // The records of the two updates i, i + 1 from a pair's registers: a = the
 // Shafer (O, E) before and q after, k, and the Smets (Θ, ∅) before and after.
 // `no_conflict` keeps, per lane, whether every k so far was +0 (all bits 0).
-// One store per field or group of adjacent fields (issue-3 laser scan with
-// records, one core: 152 µs; whole records as three 16-byte vector stores:
-// 172 µs).
+// One store per field or group of adjacent fields (faster than whole
+// records as vector stores: docs/fusion-grid.md).
 DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d a, __m256d q,
                                         __m256d k, __m256d s_tail, __m256d s_new_tail,
                                         __m256i& no_conflict) noexcept {

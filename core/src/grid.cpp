@@ -17,7 +17,7 @@ GridGeometry::GridGeometry(int width, int height, double resolution, Point2 orig
   }
 }
 
-GridGeometry GridGeometry::centred(double size_m, double resolution, Point2 centre) {
+GridGeometry GridGeometry::centered(double size_m, double resolution, Point2 centre) {
   if (!(size_m > 0.0) || !(resolution > 0.0)) {
     throw Error("grid size and resolution must be positive");
   }

@@ -77,7 +77,7 @@ const Log& the_log() {
     l.device = reader.devices().at(0);
     l.scans = reader.scans();
     const dsc::Pose2 first = l.scans.front().robot;
-    l.geometry = dsc::GridGeometry::centred(kGridSize, kResolution, {first.x, first.y});
+    l.geometry = dsc::GridGeometry::centered(kGridSize, kResolution, {first.x, first.y});
     return l;
   }();
   return log;
@@ -564,7 +564,7 @@ const Evaluated& evaluated(int size_m) {
   if (it != cache.end()) return it->second;
   const Log& l = the_log();
   const dsc::Pose2 first = l.scans.front().robot;
-  const auto g = dsc::GridGeometry::centred(size_m, kResolution, {first.x, first.y});
+  const auto g = dsc::GridGeometry::centered(size_m, kResolution, {first.x, first.y});
   Evaluated e;
   e.mapper = std::make_unique<OurMapper>(l, true, g);
   e.mapper->insert_all();

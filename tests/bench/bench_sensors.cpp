@@ -29,7 +29,7 @@ std::unique_ptr<dsc::SensorModel> make(const char* name) {
 }
 
 const dsc::GridGeometry& paper_grid() {
-  static const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {0.0, 0.0});
+  static const dsc::GridGeometry g = dsc::GridGeometry::centered(28.0, 0.1016, {0.0, 0.0});
   return g;
 }
 

@@ -29,7 +29,7 @@ inline constexpr int kCorridorPoses = 100;
 using ScanEvidence = std::vector<std::vector<CellEvidence>>;
 
 struct CorridorRun {
-  GridGeometry geometry = GridGeometry::centred(28.0, 0.1016, Point2{0.0, 0.0});
+  GridGeometry geometry = GridGeometry::centered(28.0, 0.1016, Point2{0.0, 0.0});
   std::vector<ScanEvidence> sonar;  // one 16-ping ring per pose
   std::vector<ScanEvidence> laser;  // one 361-beam scan per pose
 };

@@ -277,7 +277,7 @@ TEST(FusionGrid, ResetReturnsToVacuous) {
 }
 
 TEST(FusionGrid, NoAllocationPerReadingOnceTheBufferHasCapacity) {
-  const GridGeometry geo = GridGeometry::centred(28.0, 0.1016, Point2{});
+  const GridGeometry geo = GridGeometry::centered(28.0, 0.1016, Point2{});
   FusionGrid g(geo);
   std::mt19937_64 rng(5);
   // 200 readings of up to 500 cells each, built before measuring.

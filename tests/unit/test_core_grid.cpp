@@ -19,7 +19,7 @@ TEST(GridGeometry, PaperGridIs276CellsCentredOnTheStart) {
   // 28 m / 0.1016 m = 275.59 → 276 cells; the grid spans 276·0.1016 =
   // 28.0416 m, so its corner is half of that, 14.0208 m, below the centre.
   const Point2 c{3.5, -1.25};
-  const GridGeometry g = GridGeometry::centred(28.0, 0.1016, c);
+  const GridGeometry g = GridGeometry::centered(28.0, 0.1016, c);
   EXPECT_EQ(g.width(), 276);
   EXPECT_EQ(g.height(), 276);
   EXPECT_EQ(g.cell_count(), 276U * 276U);
@@ -36,15 +36,15 @@ TEST(GridGeometry, PaperGridIs276CellsCentredOnTheStart) {
 
 TEST(GridGeometry, CentredRoundsUpButToleratesExactMultiples) {
   // 10/0.5 = 20 exactly → 20 cells.
-  EXPECT_EQ(GridGeometry::centred(10.0, 0.5, Point2{}).width(), 20);
+  EXPECT_EQ(GridGeometry::centered(10.0, 0.5, Point2{}).width(), 20);
   // 0.3048/0.1016 (1 ft in 4-inch cells) = 3.0000000000000004 in double:
   // still 3 cells, not 4.
   ASSERT_GT(0.3048 / 0.1016, 3.0);
-  EXPECT_EQ(GridGeometry::centred(0.3048, 0.1016, Point2{}).width(), 3);
+  EXPECT_EQ(GridGeometry::centered(0.3048, 0.1016, Point2{}).width(), 3);
   // 0.7/0.1 = 6.999999999999999 → 7.
-  EXPECT_EQ(GridGeometry::centred(0.7, 0.1, Point2{}).width(), 7);
+  EXPECT_EQ(GridGeometry::centered(0.7, 0.1, Point2{}).width(), 7);
   // 1.05/0.5 = 2.1 → rounded up to 3 cells (the grid covers at least size_m).
-  const GridGeometry g = GridGeometry::centred(1.05, 0.5, Point2{});
+  const GridGeometry g = GridGeometry::centered(1.05, 0.5, Point2{});
   EXPECT_EQ(g.width(), 3);
   EXPECT_EQ(g.origin().x, -0.75);
 }
@@ -57,8 +57,8 @@ TEST(GridGeometry, RejectsBadSizes) {
   EXPECT_THROW(GridGeometry(10, 10, std::nan(""), Point2{}), dsc::Error);
   EXPECT_THROW(GridGeometry(10, 10, INFINITY, Point2{}), dsc::Error);
   EXPECT_THROW(GridGeometry(70000, 70000, 0.1, Point2{}), dsc::Error);  // > 2^32 cells
-  EXPECT_THROW(GridGeometry::centred(0.0, 0.1, Point2{}), dsc::Error);
-  EXPECT_THROW(GridGeometry::centred(10.0, 0.0, Point2{}), dsc::Error);
+  EXPECT_THROW(GridGeometry::centered(0.0, 0.1, Point2{}), dsc::Error);
+  EXPECT_THROW(GridGeometry::centered(10.0, 0.0, Point2{}), dsc::Error);
 }
 
 // A 10 × 8 grid of 0.5 m cells with its corner at (−2.5, −2): every boundary
@@ -153,7 +153,7 @@ TEST(GridGeometry, ContainsChecksAllFourSides) {
 TEST(GridGeometry, IndexCoordCenterRoundTripOnThePaperGrid) {
   // Every cell of the 276 × 276 grid: coord(index(c)) = c, and the centre
   // of c (half a cell from every boundary, far beyond rounding) maps back to c.
-  const GridGeometry g = GridGeometry::centred(28.0, 0.1016, Point2{-7.3, 11.9});
+  const GridGeometry g = GridGeometry::centered(28.0, 0.1016, Point2{-7.3, 11.9});
   std::uint32_t expected_index = 0;
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x, ++expected_index) {

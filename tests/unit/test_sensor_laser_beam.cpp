@@ -106,7 +106,7 @@ TEST(CellWalk, EqualsBruteForceOnRandomSegments) {
   std::uniform_real_distribution<double> len(0.01, 12.0);
   const double resolutions[] = {0.1016, 0.05, 0.37};
   for (int i = 0; i < 400; ++i) {
-    const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, resolutions[i % 3], {0.0, 0.0});
+    const dsc::GridGeometry g = dsc::GridGeometry::centered(10.0, resolutions[i % 3], {0.0, 0.0});
     const dsc::Point2 p{pos(rng), pos(rng)};
     const double a = ang(rng);
     const double ux = std::cos(a);
@@ -187,7 +187,7 @@ TEST(SegmentCells, EqualsWalkSegmentInOrder) {
   const double resolutions[] = {0.1016, 0.05, 0.37, 1.0};
   std::size_t total = 0;
   for (int i = 0; i < 3000; ++i) {
-    const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, resolutions[i % 4], {0.0, 0.0});
+    const dsc::GridGeometry g = dsc::GridGeometry::centered(10.0, resolutions[i % 4], {0.0, 0.0});
     const dsc::Point2 p{pos(rng), pos(rng)};
     const double a = ang(rng);
     const double T = len(rng);
@@ -330,7 +330,7 @@ TEST(LaserBeam, AxisAlignedHitByHand) {
 // cell (10, 3) of this 0.1 m grid, like the +x beam of the test above.
 TEST(LaserBeam, GivenDirectionGivesTheSameEvidence) {
   auto model = make_laser();
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(12.0, 0.1016, {0.0, 0.0});
   model->bind(g);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pos(-4.0, 4.0);
@@ -388,7 +388,7 @@ TEST(LaserBeam, MassesAndToleranceAreParameters) {
 
 TEST(LaserBeam, RandomBeamsHitCellAndWalk) {
   auto model = make_laser();
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(12.0, 0.1016, {0.0, 0.0});
   model->bind(g);
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> pos(-4.0, 4.0);
@@ -426,7 +426,7 @@ TEST(LaserBeam, LineModelEqualsTheWalkRuleAndStaysInItsBuffer) {
   // to walk_segment's cells (empty for t_out < s − tolerance, occupied from
   // there to s + tolerance; no hit: empty to min(max_used_range, s)), and
   // rasterize() writes nothing past max_cells_per_reading() entries.
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(6.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(6.0, 0.1016, {0.0, 0.0});
   std::mt19937 rng(1234);
   std::uniform_real_distribution<double> pos(-3.5, 3.5);
   std::uniform_real_distribution<double> ang(-3.2, 3.2);
@@ -498,7 +498,7 @@ TEST(LaserBeam, LatticePosesOutsideRobotsAndLongNoEchoBeams) {
   // they meet and listed (39, 2) twice. Both as regression cases, then 24,000
   // beams from cell centres and corners (inside and outside the grid) at
   // headings k·45°, all ranges, some no-echo.
-  const dsc::GridGeometry paper = dsc::GridGeometry::centred(28.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry paper = dsc::GridGeometry::centered(28.0, 0.1016, {0.0, 0.0});
   auto sick8 =
       make_laser({{"max_range", 8.0}, {"empty_until", kTolerance}});  // max_used_range stays 15
   sick8->bind(paper);
@@ -589,7 +589,7 @@ TEST(LaserBeam, ConeModeEachCellOnceAndCoversWalk) {
   // are occupied. Check against an independent brute force of the cone.
   constexpr double kDeg = std::numbers::pi / 180.0;
   auto model = make_laser({{"cone_half_angle", 2.0}});
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(12.0, 0.1016, {0.0, 0.0});
   model->bind(g);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pos(-3.0, 3.0);
@@ -844,7 +844,7 @@ TEST(LaserBeamSurface, NoEchoBeams) {
 TEST(LaserBeamSurface, WithoutNeighboursHitsFollowTheToleranceRule) {
   // A Reading built by hand (no neighbours): every hit and every return
   // past max_used_range gives the tolerance rule's evidence.
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(6.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(6.0, 0.1016, {0.0, 0.0});
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> pos(-3.5, 3.5);
   std::uniform_real_distribution<double> ang(-3.2, 3.2);
@@ -881,7 +881,7 @@ TEST(LaserBeamSurface, NoEmptyCellComesWithinTheMarginOfTheSurface) {
   // the hit cell is occupied, the buffer is never overrun, no cell twice.
   // Also the walk path (occupied_mass 0: walk_segment with the same rule)
   // lists exactly the line model's empty cells.
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(6.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(6.0, 0.1016, {0.0, 0.0});
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> pos(-3.2, 3.2);
   std::uniform_real_distribution<double> ang(-3.2, 3.2);

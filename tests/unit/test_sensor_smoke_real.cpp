@@ -116,7 +116,7 @@ TEST(SmokeReal, CsailCorrectedFirst30mLaser) {
                                                  {"max_used_range", 15.0},
                                                  {"no_echo", 1.0},  // ignore
                                                  {"angular_resolution", 0.5}});
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(40.0, 0.1016, {-3.0, -3.5});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(40.0, 0.1016, {-3.0, -3.5});
   model->bind(g);
   dsc::FusionGrid grid(g);
   const Replay r = replay(source, *model, grid, 30.0);
@@ -142,7 +142,7 @@ TEST(SmokeReal, UdacitySonarCone) {
   dsc::UdacitySonarReader source(dir);
   auto model =
       make_sensor("dsc_sonar_cone.so", {{"beta", 10.0}, {"tolerance", 0.1}, {"max_range", 5.11}});
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {8.5, -4.6});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(28.0, 0.1016, {8.5, -4.6});
   model->bind(g);
   dsc::FusionGrid grid(g);
   const Replay r = replay(source, *model, grid, 1e9);

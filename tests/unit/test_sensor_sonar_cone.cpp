@@ -160,7 +160,7 @@ TEST(SonarConeRasterize, FootprintEqualsBruteForce) {
   for (const Case& c : cases) {
     const double R = 10.0;
     auto model = make_sonar({{"beta", c.beta_deg}});
-    const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, c.res, {0.0, 0.0});
+    const dsc::GridGeometry g = dsc::GridGeometry::centered(28.0, c.res, {0.0, 0.0});
     model->bind(g);
     std::vector<dsc::CellEvidence> ev;
     const dsc::Reading rd = reading_at(c.x, c.y, c.heading, c.range, c.no_echo);
@@ -196,7 +196,7 @@ TEST(SonarConeRasterize, RandomFootprintsEqualBruteForce) {
     const double res = resolutions[i % 3];
     const double b = beta(rng);
     auto model = make_sonar({{"beta", b}, {"max_range", 6.5}});
-    const dsc::GridGeometry g = dsc::GridGeometry::centred(12.0, res, {0.0, 0.0});
+    const dsc::GridGeometry g = dsc::GridGeometry::centered(12.0, res, {0.0, 0.0});
     model->bind(g);
     const dsc::Reading rd = reading_at(pos(rng), pos(rng), head(rng), range(rng));
     std::vector<dsc::CellEvidence> ev;
@@ -215,7 +215,7 @@ TEST(SonarConeRasterize, FootprintCountMatchesSectorArea) {
   // half-angle 15°: area = π·6.5²·(30/360) = 11.061 m², i.e. 11.061/0.1016²
   // ≈ 1071.6 cell centres; the count differs by a boundary term only.
   auto model = make_sonar();
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(28.0, 0.1016, {0.0, 0.0});
   model->bind(g);
   for (double heading : {0.0, 0.3, 0.7854, 2.0, -2.5}) {
     std::vector<dsc::CellEvidence> ev;
@@ -259,7 +259,7 @@ TEST(SonarConeRasterize, SymmetricAboutAxisThroughCellCentre) {
 }
 
 TEST(SonarConeRasterize, NoEchoFreeOrIgnored) {
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(28.0, 0.1016, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(28.0, 0.1016, {0.0, 0.0});
   auto free_model = make_sonar({{"max_range", 6.5}});
   free_model->bind(g);
   std::vector<dsc::CellEvidence> ev;
@@ -290,7 +290,7 @@ TEST(SonarConeRasterize, NoEchoFreeOrIgnored) {
 
 TEST(SonarConeRasterize, InvalidRangesGiveNothing) {
   auto model = make_sonar({{"min_range", 0.2}});
-  const dsc::GridGeometry g = dsc::GridGeometry::centred(10.0, 0.1, {0.0, 0.0});
+  const dsc::GridGeometry g = dsc::GridGeometry::centered(10.0, 0.1, {0.0, 0.0});
   model->bind(g);
   std::vector<dsc::CellEvidence> ev;
   model->rasterize_append(reading_at(0.0, 0.0, 0.0, std::nan("")), ev);

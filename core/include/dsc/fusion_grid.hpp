@@ -16,10 +16,8 @@ namespace dsc {
 // baseline x86-64 (one cell at a time) and AVX2 (two cells per instruction).
 // Both do the same IEEE double operations on every value in the same order,
 // without FMA, so states and records are bit-identical whichever runs
-// (test_core_fusion_grid compares them). (An AVX-512F loop, four cells per
-// instruction, was 15% faster without records and 5% with them on a Zen 5;
-// not kept: the replay loop always makes records, and 512-bit code lowers
-// the clock of several Intel server CPUs.)
+// (test_core_fusion_grid compares them). Why no AVX-512 loop, and the
+// measurements behind these choices: docs/fusion-grid.md.
 enum class FusionSimd : std::uint8_t { kBaseline = 0, kAvx2 = 1 };
 
 // One cache line per cell: the two states are 64 bytes, and without the

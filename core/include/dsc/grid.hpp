@@ -57,7 +57,7 @@ class GridGeometry {
 
   // A square grid of side ≥ size_m (rounded up to whole cells) whose centre is
   // `centre`: the paper's 28 m, 0.1016 m grid is 276 × 276 cells.
-  static GridGeometry centred(double size_m, double resolution, Point2 centre);
+  static GridGeometry centered(double size_m, double resolution, Point2 centre);
 
   [[nodiscard]] int width() const noexcept { return width_; }
   [[nodiscard]] int height() const noexcept { return height_; }

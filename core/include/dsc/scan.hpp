@@ -19,20 +19,20 @@
 namespace dsc {
 
 struct Device {
-  std::string name;              // e.g. "laser", "rearlaser", "sonar"
-  std::string kind;              // "laser" or "sonar" (informational)
-  std::vector<Pose2> beams;      // mounting pose of each beam in the robot frame
-  double max_range_m = 0.0;      // a range ≥ this is "no echo"
-  double min_range_m = 0.0;      // a range below this is invalid (dropped)
+  std::string name;          // e.g. "laser", "rearlaser", "sonar"
+  std::string kind;          // "laser" or "sonar" (informational)
+  std::vector<Pose2> beams;  // mounting pose of each beam in the robot frame
+  double max_range_m = 0.0;  // a range ≥ this is "no echo"
+  double min_range_m = 0.0;  // a range below this is invalid (dropped)
 };
 
 struct Scan {
-  double time = 0.0;             // seconds; informational (real logs' clocks are unreliable)
-  Pose2 robot;                   // robot pose in the world used for mapping
+  double time = 0.0;                // seconds; informational (real logs' clocks are unreliable)
+  Pose2 robot;                      // robot pose in the world used for mapping
   std::optional<Pose2> robot_true;  // true/corrected pose where the source has one
-  std::uint16_t device = 0;      // index into ScanSource::devices()
-  std::vector<float> ranges;     // metres, one per beam of the device
-  std::int64_t source_line = 0;  // line of the source file (for error messages), 0 if none
+  std::uint16_t device = 0;         // index into ScanSource::devices()
+  std::vector<float> ranges;        // metres, one per beam of the device
+  std::int64_t source_line = 0;     // line of the source file (for error messages), 0 if none
 };
 
 // A source of scans in time order: a log reader or the simulator.

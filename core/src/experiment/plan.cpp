@@ -174,7 +174,7 @@ void plan_study(const Config& config, const RunInputs& inputs, std::size_t e,
 
 GridGeometry run_geometry(const Config& config, const RunConfig& entry, Point2 start) {
   const Point2 centre = config.grid.centre.value_or(start);
-  GridGeometry g = GridGeometry::centred(config.grid.size_m, config.grid.resolution_m, centre);
+  GridGeometry g = GridGeometry::centered(config.grid.size_m, config.grid.resolution_m, centre);
   if (!entry.is_study()) return g;
   const double r = g.resolution();
   return GridGeometry(g.width(), g.height(), r,

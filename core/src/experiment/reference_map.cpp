@@ -64,7 +64,7 @@ GridGeometry reference_geometry(const Config& config, const RunConfig& entry, co
     throw ConfigError(entry.truth_where, "run '" + entry.name + "': " + log.description +
                                              " has no scan with a corrected pose");
   }
-  const GridGeometry g = GridGeometry::centred(config.grid.size_m, r, Point2{0.0, 0.0});
+  const GridGeometry g = GridGeometry::centered(config.grid.size_m, r, Point2{0.0, 0.0});
   const double margin = 0.5 * g.width() * r + r;
   const double ox = std::floor((x0 - margin) / r) * r;
   const double oy = std::floor((y0 - margin) / r) * r;

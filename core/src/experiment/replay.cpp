@@ -153,6 +153,43 @@ std::size_t detail::integrate_scan(const Scan& scan, const Device& device, int s
   return recording ? cell_updates : 0;
 }
 
+namespace {
+
+// The end of a run, after its last scan: the clamped-update count, each
+// indicator's suspect count at its default point, the final pictures and
+// maps (options.images / maps), and attribution's final verdicts, its
+// accuracy against the truth and its pictures.
+void finish_run(const Config& config, const RunJob& job, const RunOptions& options,
+                detail::RunReplay& replay, RunResult& result) {
+  result.clamped_updates = replay.grid().clamped_updates();
+  std::vector<detail::IndicatorState>& indicators = replay.indicators();
+  for (detail::IndicatorState& st : indicators) {
+    st.evaluate(st.plugin->default_point());
+    result.final_suspect.push_back(static_cast<std::uint32_t>(
+        std::count(st.map.suspect.begin(), st.map.suspect.end(), std::uint8_t{1})));
+  }
+  if (!options.image_dir.empty() && (options.images || options.maps)) {
+    detail::write_final_images(options.image_dir / job.name, options, config.output, replay.grid(),
+                               replay.truth(), indicators);
+    if (options.images) result.final_maps = detail::final_maps(indicators);
+  }
+  if (replay.attributing()) {
+    const AttributionResult final_state =
+        attribute(replay.shadows(), replay.geometry(), config.attribution.rule);
+    if (replay.truth()) {
+      result.attribution = attribution_outcome(replay.shadows(), final_state, *replay.truth());
+    }
+    if (!options.image_dir.empty() && options.images) {
+      std::vector<std::string> names;
+      for (const std::size_t k : job.sensors) names.push_back(config.sensors[k].model.name);
+      detail::write_attribution_images(options.image_dir / job.name, replay.geometry(), final_state,
+                                       names, replay.truth());
+    }
+  }
+}
+
+}  // namespace
+
 RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const RunInputs& inputs,
                   const RunJob& job, const RunOptions& options) {
   const auto t0 = Clock::now();
@@ -226,31 +263,7 @@ RunResult run_job(const Config& config, const ResolvedPlugins& plugins, const Ru
     }
   } while (source->next(scan));
 
-  result.clamped_updates = replay.grid().clamped_updates();
-  std::vector<detail::IndicatorState>& indicators = replay.indicators();
-  for (detail::IndicatorState& st : indicators) {
-    st.evaluate(st.plugin->default_point());
-    result.final_suspect.push_back(static_cast<std::uint32_t>(
-        std::count(st.map.suspect.begin(), st.map.suspect.end(), std::uint8_t{1})));
-  }
-  if (!options.image_dir.empty() && (options.images || options.maps)) {
-    detail::write_final_images(options.image_dir / job.name, options, config.output, replay.grid(),
-                               replay.truth(), indicators);
-    if (options.images) result.final_maps = detail::final_maps(indicators);
-  }
-  if (replay.attributing()) {
-    const AttributionResult final_state =
-        attribute(replay.shadows(), replay.geometry(), config.attribution.rule);
-    if (replay.truth()) {
-      result.attribution = attribution_outcome(replay.shadows(), final_state, *replay.truth());
-    }
-    if (!options.image_dir.empty() && options.images) {
-      std::vector<std::string> names;
-      for (const std::size_t k : job.sensors) names.push_back(config.sensors[k].model.name);
-      detail::write_attribution_images(options.image_dir / job.name, replay.geometry(), final_state,
-                                       names, replay.truth());
-    }
-  }
+  finish_run(config, job, options, replay, result);
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

@@ -297,7 +297,7 @@ std::unique_ptr<ScanSource> make_source(const World& world, const SimOptions& op
 }
 
 GridGeometry default_geometry(const World& world, double size_m, double resolution) {
-  return GridGeometry::centred(size_m, resolution, world.trajectory.start);
+  return GridGeometry::centered(size_m, resolution, world.trajectory.start);
 }
 
 namespace {
