@@ -439,6 +439,78 @@ void BM_DscState(benchmark::State& state) {
   }
 }
 
+// How far the float state moves the results (print_float_deviation).
+struct FloatDeviation {
+  bool double_same = true;  // ProtoGrid<double> equals the fusion grid
+  double dk = 0.0;          // max |Δ| of a record's k, Con, mO/mE after
+  double dcon = 0.0;
+  double dmass_rec = 0.0;
+  std::uint64_t records_differ = 0;
+  std::uint64_t records = 0;
+  double dshafer = 0.0;  // max |Δ| of the final Shafer, Smets masses, Smets m∅
+  double dsmets = 0.0;
+  double dphi = 0.0;
+  double dsum = 0.0;  // max |Δ| (absolute, relative) of a cell's ΣCon
+  double rsum = 0.0;
+  std::uint64_t cells_far = 0;       // |Δ| of a Shafer mass > 0.1
+  std::uint64_t cells_far_lost = 0;  // of which a mass is 0 in float, > 0 in double
+};
+
+// One scan's records of the fusion grid (a) against ProtoGrid<double> (d)
+// and ProtoGrid<float> (f); adds each record's Con to its cell's sum.
+void compare_records(std::span<const dsc::CellUpdate> a, std::span<const dsc::CellUpdate> d,
+                     std::span<const dsc::CellUpdate> f, std::vector<double>& con_ref,
+                     std::vector<double>& con_f, FloatDeviation& dev) {
+  dev.double_same = dev.double_same && d.size() == a.size() &&
+                    std::memcmp(d.data(), a.data(), a.size() * sizeof a[0]) == 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    dev.dk = std::max(dev.dk, std::fabs(static_cast<double>(f[i].k) - a[i].k));
+    dev.dcon = std::max(dev.dcon, std::fabs(f[i].con - a[i].con));
+    dev.dmass_rec =
+        std::max({dev.dmass_rec, std::fabs(static_cast<double>(f[i].o_after) - a[i].o_after),
+                  std::fabs(static_cast<double>(f[i].e_after) - a[i].e_after)});
+    // Bits, not values: a record that differs only in a zero's sign differs.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+    dev.records_differ += std::memcmp(&f[i], &a[i], sizeof f[i]) != 0 ? 1 : 0;
+    con_ref[a[i].cell] += a[i].con;
+    con_f[f[i].cell] += f[i].con;
+  }
+  dev.records += a.size();
+}
+
+// The final cell states of the three grids, and the cells' ΣCon.
+void compare_cells(const OurMapper& ref, const ProtoMapper<double>& pd,
+                   const ProtoMapper<float>& pf, const std::vector<double>& con_ref,
+                   const std::vector<double>& con_f, FloatDeviation& dev) {
+  for (std::size_t i = 0; i < con_ref.size(); ++i) {
+    const dsc::CellState& c = ref.grid.cells()[i];
+    const ProtoCell<double>& d = pd.grid.cells[i];
+    const ProtoCell<float>& f = pf.grid.cells[i];
+    dev.double_same = dev.double_same && d.so == c.shafer.o && d.se == c.shafer.e &&
+                      d.st == c.shafer.theta && d.mo == c.smets.o && d.me == c.smets.e &&
+                      d.mt == c.smets.theta && d.phi == c.smets.empty_set;
+    const double far = std::max({std::fabs(f.so - c.shafer.o), std::fabs(f.se - c.shafer.e),
+                                 std::fabs(f.st - c.shafer.theta)});
+    dev.dshafer = std::max(dev.dshafer, far);
+    dev.dsmets = std::max({dev.dsmets, std::fabs(f.mo - c.smets.o), std::fabs(f.me - c.smets.e),
+                           std::fabs(f.mt - c.smets.theta)});
+    dev.dphi = std::max(dev.dphi, std::fabs(f.phi - c.smets.empty_set));
+    if (far > 0.1) {
+      ++dev.cells_far;
+      // A mass that float lost: 0 in float, > 0 in double (it fell below
+      // float's smallest value, 1.4e-45, on the way, and a zero mass never
+      // grows back under Dempster's rule).
+      const auto lost = [](float f_m, double d_m) { return f_m == 0.0F && d_m > 0.0; };
+      dev.cells_far_lost +=
+          lost(f.so, c.shafer.o) || lost(f.se, c.shafer.e) || lost(f.st, c.shafer.theta) ? 1 : 0;
+    }
+    dev.dsum = std::max(dev.dsum, std::fabs(con_f[i] - con_ref[i]));
+    if (con_ref[i] > 0.0) {
+      dev.rsum = std::max(dev.rsum, std::fabs(con_f[i] - con_ref[i]) / con_ref[i]);
+    }
+  }
+}
+
 // How far the float state moves the results: the CSAIL log through the
 // fusion grid, ProtoGrid<double> and ProtoGrid<float> side by side, scan by
 // scan; max |Δ| of each record's k and Con and of each cell's ΣCon, and of
@@ -453,66 +525,14 @@ void print_float_deviation() {
   std::uint32_t rf = 0;
   std::vector<double> con_ref(l.geometry.cell_count(), 0.0);
   std::vector<double> con_f(l.geometry.cell_count(), 0.0);
-  bool double_same = true;
-  double dk = 0.0;
-  double dcon = 0.0;
-  double dmass_rec = 0.0;
-  std::uint64_t records_differ = 0;
-  std::uint64_t records = 0;
+  FloatDeviation dev;
   for (const dsc::Scan& s : l.scans) {
     ref.insert(s, ri);
     pd.insert(s, rd);
     pf.insert(s, rf);
-    const auto& a = ref.updates;
-    double_same = double_same && pd.updates.size() == a.size() &&
-                  std::memcmp(pd.updates.data(), a.data(), a.size() * sizeof a[0]) == 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const dsc::CellUpdate& f = pf.updates[i];
-      dk = std::max(dk, std::fabs(static_cast<double>(f.k) - a[i].k));
-      dcon = std::max(dcon, std::fabs(f.con - a[i].con));
-      dmass_rec = std::max({dmass_rec, std::fabs(static_cast<double>(f.o_after) - a[i].o_after),
-                            std::fabs(static_cast<double>(f.e_after) - a[i].e_after)});
-      // Bits, not values: a record that differs only in a zero's sign differs.
-      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-      records_differ += std::memcmp(&f, &a[i], sizeof f) != 0 ? 1 : 0;
-      con_ref[a[i].cell] += a[i].con;
-      con_f[f.cell] += f.con;
-    }
-    records += a.size();
+    compare_records(ref.updates, pd.updates, pf.updates, con_ref, con_f, dev);
   }
-  double dshafer = 0.0;
-  double dsmets = 0.0;
-  double dphi = 0.0;
-  double dsum = 0.0;
-  double rsum = 0.0;
-  std::uint64_t cells_far = 0;       // |Δ| of a Shafer mass > 0.1
-  std::uint64_t cells_far_lost = 0;  // of which a mass is 0 in float, > 0 in double
-  for (std::size_t i = 0; i < con_ref.size(); ++i) {
-    const dsc::CellState& c = ref.grid.cells()[i];
-    const ProtoCell<double>& d = pd.grid.cells[i];
-    const ProtoCell<float>& f = pf.grid.cells[i];
-    double_same = double_same && d.so == c.shafer.o && d.se == c.shafer.e &&
-                  d.st == c.shafer.theta && d.mo == c.smets.o && d.me == c.smets.e &&
-                  d.mt == c.smets.theta && d.phi == c.smets.empty_set;
-    dshafer = std::max({dshafer, std::fabs(f.so - c.shafer.o), std::fabs(f.se - c.shafer.e),
-                        std::fabs(f.st - c.shafer.theta)});
-    dsmets = std::max({dsmets, std::fabs(f.mo - c.smets.o), std::fabs(f.me - c.smets.e),
-                       std::fabs(f.mt - c.smets.theta)});
-    dphi = std::max(dphi, std::fabs(f.phi - c.smets.empty_set));
-    const double far = std::max({std::fabs(f.so - c.shafer.o), std::fabs(f.se - c.shafer.e),
-                                 std::fabs(f.st - c.shafer.theta)});
-    if (far > 0.1) {
-      ++cells_far;
-      // A mass that float lost: 0 in float, > 0 in double (it fell below
-      // float's smallest value, 1.4e-45, on the way, and a zero mass never
-      // grows back under Dempster's rule).
-      const auto lost = [](float f_m, double d_m) { return f_m == 0.0F && d_m > 0.0; };
-      cells_far_lost +=
-          lost(f.so, c.shafer.o) || lost(f.se, c.shafer.e) || lost(f.st, c.shafer.theta) ? 1 : 0;
-    }
-    dsum = std::max(dsum, std::fabs(con_f[i] - con_ref[i]));
-    if (con_ref[i] > 0.0) rsum = std::max(rsum, std::fabs(con_f[i] - con_ref[i]) / con_ref[i]);
-  }
+  compare_cells(ref, pd, pf, con_ref, con_f, dev);
   std::printf(
       "\nFloat cell state (ProtoGrid, after the whole log)\n"
       "  ProtoGrid<double> equals the fusion grid (states, records): %s\n"
@@ -521,10 +541,11 @@ void print_float_deviation() {
       "  per-cell sum of Con: max |d| %.3g, max relative %.3g\n"
       "  cells with a Shafer |dm| > 0.1: %llu, of which %llu have a mass that is 0 in float\n"
       "  and > 0 in double\n",
-      double_same ? "bit-identical" : "DIFFERENT", dshafer, dsmets, dphi,
-      static_cast<unsigned long long>(records_differ), static_cast<unsigned long long>(records), dk,
-      dcon, dmass_rec, dsum, rsum, static_cast<unsigned long long>(cells_far),
-      static_cast<unsigned long long>(cells_far_lost));
+      dev.double_same ? "bit-identical" : "DIFFERENT", dev.dshafer, dev.dsmets, dev.dphi,
+      static_cast<unsigned long long>(dev.records_differ),
+      static_cast<unsigned long long>(dev.records), dev.dk, dev.dcon, dev.dmass_rec, dev.dsum,
+      dev.rsum, static_cast<unsigned long long>(dev.cells_far),
+      static_cast<unsigned long long>(dev.cells_far_lost));
 }
 
 // Cost growth (issue 13, Deliver 4), 1: the replay with all 11 indicators

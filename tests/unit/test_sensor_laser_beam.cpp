@@ -25,9 +25,9 @@ dsc::Reading beam(double x, double y, double heading, double range, bool no_echo
   return dsc::test::reading_at(x, y, heading, range, no_echo);
 }
 
-// empty_until: choice index 1 = tolerance (the rule before ABI 4), 0 = surface.
+// empty_until: choice index 1 = tolerance (the rule before ABI 4); the
+// default, 0, is the surface rule.
 constexpr double kTolerance = 1.0;
-constexpr double kSurface = 0.0;
 
 std::unique_ptr<dsc::SensorModel> make_laser(
     const std::vector<std::pair<std::string, double>>& overrides = {}) {
