@@ -3,6 +3,7 @@
 #include <elf.h>
 
 #include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <cstring>
@@ -268,8 +269,11 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
   }
   // Then exactly one tree: the install tree the program belongs to
   // (<exe>/../lib/dsconflict/plugins) if it exists, else — for a program
-  // run from the build tree — the build tree's plugins. Never both: an
-  // installed program would otherwise find every plugin twice.
+  // run from the build tree — the build tree's plugins, else the install
+  // tree this library belongs to (<libdir>/dsconflict/plugins beside
+  // libdsconflict: a program of the user's own, elsewhere, that links the
+  // installed library). Never two: an installed program would otherwise
+  // find every plugin twice.
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const fs::path own =
@@ -280,8 +284,15 @@ std::vector<fs::path> plugin_search_path(const std::vector<fs::path>& extra) {
   const bool in_build_tree = !ec && !build_tree.empty() &&
                              exe.string().rfind(build_tree + "/", 0) == 0 &&
                              std::string(DSC_BUILD_PLUGIN_DIR).size() > 0;
+  std::error_code ec3;
+  const fs::path library = boost::dll::this_line_location(ec3);
+  const fs::path beside_library =
+      ec3 ? fs::path() : library.parent_path() / "dsconflict" / "plugins";
+  std::error_code ec4;
   if (in_build_tree && !own_exists) {
     out.emplace_back(DSC_BUILD_PLUGIN_DIR);
+  } else if (!own_exists && !beside_library.empty() && fs::is_directory(beside_library, ec4)) {
+    out.push_back(beside_library);
   } else if (!own.empty()) {
     out.push_back(own);  // when missing, reported as such by scan()
   } else if (std::string(DSC_INSTALL_PLUGIN_DIR).size() > 0) {

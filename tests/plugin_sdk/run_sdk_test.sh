@@ -94,8 +94,10 @@ examples=$prefix/share/dsconflict/examples
 # along x each scan.
 awk 'BEGIN { for (i = 0; i < 4; ++i) { line = "FLASER 361"; for (b = 0; b < 361; ++b) line = line " 2.00";
        x = 0.1 * i; print line " " x " 0 0 " x " 0 0 " i " sdk " i } }' > "$work/four.log"
-DSC_PLUGIN_PATH="$prefix/lib/dsconflict/plugins" "$work/examples/monitor_carmen" "$work/four.log" \
-  --grid 20 > "$work/monitor.txt" 2>&1 || { cat "$work/monitor.txt"; fail "monitor_carmen"; }
+# No DSC_PLUGIN_PATH: a program outside the install tree that links the
+# installed library finds the plugins installed beside it.
+(cd "$work" && env -u DSC_PLUGIN_PATH "$work/examples/monitor_carmen" "$work/four.log" \
+  --grid 20) > "$work/monitor.txt" 2>&1 || { cat "$work/monitor.txt"; fail "monitor_carmen"; }
 # A header and one line per scan: scan 3 at 0.30 m of travel, one sensor
 # (no attribution), advice "laser".
 [ "$(grep -c -v '^#' "$work/monitor.txt")" = 4 ] || { cat "$work/monitor.txt"; fail "not 4 scan lines"; }
