@@ -27,6 +27,17 @@ namespace dsc {
 inline constexpr long long kMaxRuns = 10000;  // runs after expanding seeds × sensors
 inline constexpr long long kMaxSensors = 64;
 inline constexpr long long kMaxIndicators = 256;
+// The ranges the config accepts for `grid` and `attribution` (docs/config.md);
+// MonitorBuilder checks its settings against the same ones.
+inline constexpr double kGridSizeMin = 0.1;  // metres
+inline constexpr double kGridSizeMax = 10000.0;
+inline constexpr double kGridResolutionMin = 0.001;  // metres
+inline constexpr double kGridResolutionMax = 100.0;
+inline constexpr double kMaxGridCells = 1.0e8;
+inline constexpr double kAttributionThresholdMin = 1e-9;
+inline constexpr double kAttributionThresholdMax = 1e6;
+inline constexpr double kAttributionRatioMin = 1.0;
+inline constexpr double kAttributionRatioMax = 1e6;
 inline constexpr int kMaxNameLength = 100;
 // Names of the experiment, runs, sensors and indicators are single path
 // components: a letter or digit, then letters, digits, '_', '-', '.'.

@@ -302,8 +302,9 @@ std::vector<fs::path> read_plugin_paths(const yaml::Value& pp, const fs::path& d
 // defaults in `grid`; at most 10^8 cells.
 void read_grid_keys(const yaml::Value& g, GridConfig& grid) {
   yaml::MapReader gm(g);
-  grid.size_m = gm.get_double("size_m", grid.size_m, 0.1, 10000.0);
-  grid.resolution_m = gm.get_double("resolution_m", grid.resolution_m, 0.001, 100.0);
+  grid.size_m = gm.get_double("size_m", grid.size_m, kGridSizeMin, kGridSizeMax);
+  grid.resolution_m =
+      gm.get_double("resolution_m", grid.resolution_m, kGridResolutionMin, kGridResolutionMax);
   if (auto ce = gm.optional("centre")) {
     if (ce->is_scalar()) {
       (void)ce->as_choice({"start"});
@@ -314,7 +315,8 @@ void read_grid_keys(const yaml::Value& g, GridConfig& grid) {
     }
   }
   const double cells = std::ceil(grid.size_m / grid.resolution_m);
-  if (cells * cells > 1.0e8) gm.fail("grid has more than 10^8 cells; use a coarser resolution");
+  if (cells * cells > kMaxGridCells)
+    gm.fail("grid has more than 10^8 cells; use a coarser resolution");
   gm.finish();
 }
 
@@ -533,8 +535,9 @@ void read_attribution_keys(const yaml::Value& v, AttributionConfig& a) {
   yaml::MapReader am(v);
   AttributionRule& rule = a.rule;
   a.enabled = am.get_bool("enabled", true);
-  rule.threshold = am.get_double("threshold", rule.threshold, 1e-9, 1e6);
-  rule.ratio = am.get_double("ratio", rule.ratio, 1.0, 1e6);
+  rule.threshold = am.get_double("threshold", rule.threshold, kAttributionThresholdMin,
+                                 kAttributionThresholdMax);
+  rule.ratio = am.get_double("ratio", rule.ratio, kAttributionRatioMin, kAttributionRatioMax);
   rule.min_region_cells = static_cast<std::size_t>(
       am.get_int("min_region_cells", static_cast<long long>(rule.min_region_cells), 1, 1LL << 30));
   if (auto k = am.optional("connectivity")) {

@@ -191,19 +191,26 @@ void MonitorBuilder::check(const Spec& spec) {
     if (!names.insert(i.name).second) fail("indicator name '" + i.name + "' is used twice");
   }
   const GridConfig& g = spec.grid;
-  if (!(g.size_m >= 0.1 && g.size_m <= 10000.0)) fail("grid size_m: expected 0.1 .. 10000 m");
-  if (!(g.resolution_m >= 0.001 && g.resolution_m <= 100.0)) {
+  if (!(g.size_m >= kGridSizeMin && g.size_m <= kGridSizeMax)) {
+    fail("grid size_m: expected 0.1 .. 10000 m");
+  }
+  if (!(g.resolution_m >= kGridResolutionMin && g.resolution_m <= kGridResolutionMax)) {
     fail("grid resolution_m: expected 0.001 .. 100 m");
   }
   const double cells = std::ceil(g.size_m / g.resolution_m);
-  if (cells * cells > 1.0e8) fail("grid has more than 10^8 cells; use a coarser resolution");
+  if (cells * cells > kMaxGridCells)
+    fail("grid has more than 10^8 cells; use a coarser resolution");
   if (g.centre && !(std::isfinite(g.centre->x) && std::isfinite(g.centre->y))) {
     fail("grid centre: expected finite coordinates (metres)");
   }
   if (spec.attribution) {
     const AttributionRule& r = *spec.attribution;
-    if (!(r.threshold >= 1e-9 && r.threshold <= 1e6)) fail("attribution threshold: 1e-9 .. 1e6");
-    if (!(r.ratio >= 1.0 && r.ratio <= 1e6)) fail("attribution ratio: 1 .. 1e6");
+    if (!(r.threshold >= kAttributionThresholdMin && r.threshold <= kAttributionThresholdMax)) {
+      fail("attribution threshold: 1e-9 .. 1e6");
+    }
+    if (!(r.ratio >= kAttributionRatioMin && r.ratio <= kAttributionRatioMax)) {
+      fail("attribution ratio: 1 .. 1e6");
+    }
     if (r.min_region_cells < 1) fail("attribution min_region_cells: at least 1");
     if (r.connectivity != 4 && r.connectivity != 8) fail("attribution connectivity: 4 or 8");
   }
