@@ -234,14 +234,15 @@ class LaserBeam final : public SensorModel {
                                     : std::min(a, surface_end(reading, p, ux, uy, s));
 
     if (!(cone_half_angle_ > 0.0) && occupied_ > 0.0F && empty_ > 0.0F) {
-      const raster::SegmentCells before(geometry_, p, ux, uy, 0.0, e);
-      const raster::SegmentCells band(geometry_, p, ux, uy, a, hit ? t_end : a);
+      const raster::BeamLine line(geometry_, p, ux, uy);
+      const raster::SegmentCells before(line, 0.0, e);
+      const raster::SegmentCells band(line, a, hit ? t_end : a);
       // When the surface rule ends the empty part before a, the cell in which
       // the beam reaches a is the last cell of a short segment ending at a
       // (the last cell of a SegmentCells depends on its end alone, so it is
       // the cell the tolerance rule takes); otherwise `reach` is empty.
       const double reach_from = hit && e < a ? std::max(e, a - 2.0 * geometry_.resolution()) : a;
-      const raster::SegmentCells reach(geometry_, p, ux, uy, reach_from, a);
+      const raster::SegmentCells reach(line, reach_from, a);
       // A beam ending on the grid's edge: if any part took walk_segment's
       // cells, the parts could round differently where they meet, so the
       // whole beam takes the walk below.

@@ -84,7 +84,8 @@ std::map<std::uint32_t, std::pair<double, double>> brute_walk(const dsc::GridGeo
 // The cells of raster::SegmentCells, in order, via emit().
 std::vector<std::uint32_t> segment_cells(const dsc::GridGeometry& g, dsc::Point2 p, double ux,
                                          double uy, double t_begin, double t_end) {
-  const dsc::raster::SegmentCells cells(g, p, ux, uy, t_begin, t_end);
+  const dsc::raster::BeamLine line(g, p, ux, uy);
+  const dsc::raster::SegmentCells cells(line, t_begin, t_end);
   std::vector<std::uint32_t> out(cells.bound(), 0xFFFFFFFFU);
   const std::size_t n = cells.emit([&](std::size_t k, std::uint32_t c) {
     EXPECT_LT(k, cells.bound());
@@ -255,7 +256,8 @@ TEST(SegmentCells, ExactUpToRoundingOnLatticeSegments) {
     const double a = k8(rng) * std::numbers::pi / 8.0;
     const double T = len(rng);
     const double t_begin = i % 3 == 0 ? 0.5 * T : 0.0;
-    const dsc::raster::SegmentCells cells(g, p, std::cos(a), std::sin(a), t_begin, T);
+    const dsc::raster::BeamLine line(g, p, std::cos(a), std::sin(a));
+    const dsc::raster::SegmentCells cells(line, t_begin, T);
     const auto got = segment_cells(g, p, std::cos(a), std::sin(a), t_begin, T);
     ASSERT_LE(got.size() + (got.empty() ? 0 : 1), cells.bound()) << i;
     const std::set<std::uint32_t> unique(got.begin(), got.end());
@@ -299,8 +301,8 @@ TEST(SegmentCells, LeavingThroughAnEdgeCornerStaysInTheGrid) {
                             [&](std::uint32_t c, double, double) { want.push_back(c); });
   EXPECT_EQ(got, want);
   for (const std::uint32_t c : got) EXPECT_LT(c, g.cell_count());
-  EXPECT_TRUE(dsc::raster::SegmentCells(g, {1.55, 1.05}, std::cos(a), std::sin(a), 0.0, 3.0426)
-                  .uses_walk());
+  const dsc::raster::BeamLine line(g, {1.55, 1.05}, std::cos(a), std::sin(a));
+  EXPECT_TRUE(dsc::raster::SegmentCells(line, 0.0, 3.0426).uses_walk());
 }
 
 TEST(LaserBeam, AxisAlignedHitByHand) {

@@ -354,6 +354,94 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
   return static_cast<std::size_t>(std::ceil(2.0 * length / g.resolution())) + 4U;
 }
 
+// The line p0 + t·(ux, uy) of a beam on a grid, prepared once for the
+// SegmentCells of its parts: the slab intervals of clip_to_grid() (four
+// divisions), 1/res, the major axis, the slope (one division) and the
+// strides. A SegmentCells of [t_begin, t_end] on the line then costs a few
+// multiplications and compares, and gives the same cells, bit for bit, as
+// computing all of it for that segment alone. `g` must outlive the line,
+// and the line its segments.
+class BeamLine {
+ public:
+  BeamLine(const GridGeometry& g, Point2 p0, double ux, double uy) noexcept
+      : g_(&g), p0_(p0), ux_(ux), uy_(uy) {
+    valid_ = std::isfinite(p0.x) && std::isfinite(p0.y) && std::isfinite(ux) && std::isfinite(uy);
+    if (!valid_) return;
+    const double res = g.resolution();
+    const Point2 o = g.origin();
+    x_ = Slab(p0.x, ux, o.x, o.x + g.width() * res);
+    y_ = Slab(p0.y, uy, o.y, o.y + g.height() * res);
+    x_major_ = std::fabs(ux) >= std::fabs(uy);
+    inv_res_ = 1.0 / res;
+    u_major_ = x_major_ ? ux : uy;
+    const double u_minor = x_major_ ? uy : ux;
+    p_major_ = ((x_major_ ? p0.x : p0.y) - (x_major_ ? o.x : o.y)) * inv_res_;
+    p_minor_ = ((x_major_ ? p0.y : p0.x) - (x_major_ ? o.y : o.x)) * inv_res_ + kOffset;
+    slope_ = u_minor / u_major_;
+    const long width = static_cast<long>(g.width());
+    const long height = static_cast<long>(g.height());
+    n_major_ = x_major_ ? width : height;
+    n_minor_ = x_major_ ? height : width;
+    stride_major_ = x_major_ ? 1 : width;
+    stride_minor_ = x_major_ ? width : 1;
+    step_major_ = u_major_ > 0.0 ? 1 : -1;
+    step_minor_ = u_minor > 0.0 ? 1 : (u_minor < 0.0 ? -1 : 0);
+  }
+
+  // clip_to_grid(g, p0, ux, uy, t0, t1) on the prepared slabs: the same
+  // operations in the same order.
+  [[nodiscard]] bool clip(double& t0, double& t1) const noexcept {
+    x_.clip(t0, t1);
+    y_.clip(t0, t1);
+    return t1 > t0;
+  }
+
+ private:
+  friend class SegmentCells;
+  // Minor coordinates are shifted by kOffset cells so that they are positive
+  // on and near the grid, where truncation is floor.
+  static constexpr double kOffset = 1024.0;
+
+  // One slab of clip_to_grid(): the parameter interval [ta, tb] of the line
+  // between the slab's two lines, or, for a component of 0, whether the line
+  // lies outside the slab.
+  struct Slab {
+    bool parallel = false;
+    bool outside = false;
+    double ta = 0.0;
+    double tb = 0.0;
+    Slab() = default;
+    Slab(double p, double u, double lo, double hi) noexcept {
+      if (u == 0.0) {
+        parallel = true;
+        outside = p < lo || p >= hi;
+        return;
+      }
+      ta = (lo - p) / u;
+      tb = (hi - p) / u;
+      if (ta > tb) std::swap(ta, tb);
+    }
+    void clip(double& t0, double& t1) const noexcept {
+      if (parallel) {
+        if (outside) t1 = -1.0;
+        return;
+      }
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+  };
+
+  const GridGeometry* g_;
+  Point2 p0_;
+  double ux_, uy_;
+  bool valid_ = false;  // p0 and u finite
+  Slab x_, y_;
+  bool x_major_ = true;
+  double inv_res_ = 0.0, u_major_ = 0.0, p_major_ = 0.0, p_minor_ = 0.0, slope_ = 0.0;
+  long n_major_ = 0, n_minor_ = 0;
+  long stride_major_ = 1, stride_minor_ = 1, step_major_ = 1, step_minor_ = 0;
+};
+
 // The cells that the segment p0 + t·(ux, uy), t ∈ [t_begin, t_end] with
 // 0 ≤ t_begin and (ux, uy) a unit vector, crosses over a positive length — the set walk_segment
 // visits — without the intervals, computed column by column: the fast walk of the laser model.
@@ -381,40 +469,22 @@ void walk_segment(const GridGeometry& g, Point2 p0, double ux, double uy, double
 // exactly on the grid's edge line: nothing outside the grid is ever reported.
 class SegmentCells {
  public:
-  SegmentCells(const GridGeometry& g, Point2 p0, double ux, double uy, double t_begin,
-               double t_end) noexcept
-      : g_(g), p0_(p0), ux_(ux), uy_(uy) {
+  // The segment [t_begin, t_end] of a prepared line (BeamLine).
+  SegmentCells(const BeamLine& line, double t_begin, double t_end) noexcept : line_(&line) {
     if (!(t_end > t_begin) || !std::isfinite(t_begin) || !std::isfinite(t_end)) return;
-    if (!std::isfinite(p0.x) || !std::isfinite(p0.y) || !std::isfinite(ux) || !std::isfinite(uy)) {
-      return;
-    }
-    const double res = g.resolution();
-    const Point2 o = g.origin();
+    if (!line.valid_) return;
     double t0 = t_begin;
     double t1 = t_end;
-    if (!clip_to_grid(g, p0, ux, uy, t0, t1)) return;
+    if (!line.clip(t0, t1)) return;
     t0_ = t0;
     t1_ = t1;
-
-    const bool x_major = std::fabs(ux) >= std::fabs(uy);
-    const double inv_res = 1.0 / res;
-    const double u_major = x_major ? ux : uy;
-    const double u_minor = x_major ? uy : ux;
-    p_major_ = ((x_major ? p0.x : p0.y) - (x_major ? o.x : o.y)) * inv_res;
-    p_minor_ = ((x_major ? p0.y : p0.x) - (x_major ? o.y : o.x)) * inv_res + kOffset;
-    slope_ = u_minor / u_major;
-    const long width = static_cast<long>(g.width());
-    const long height = static_cast<long>(g.height());
-    const long n_major = x_major ? width : height;
-    const long n_minor = x_major ? height : width;
-    stride_major_ = x_major ? 1 : width;
-    stride_minor_ = x_major ? width : 1;
-    step_major_ = u_major > 0.0 ? 1 : -1;
-    step_minor_ = u_minor > 0.0 ? 1 : (u_minor < 0.0 ? -1 : 0);
+    const BeamLine& l = line;
+    const long step_major = l.step_major_;
+    const long step_minor = l.step_minor_;
 
     // Major coordinates of the ends; the first and last column.
-    const double m0 = p_major_ + t0 * u_major * inv_res;
-    const double m1 = p_major_ + t1 * u_major * inv_res;
+    const double m0 = l.p_major_ + t0 * l.u_major_ * l.inv_res_;
+    const double m1 = l.p_major_ + t1 * l.u_major_ * l.inv_res_;
     const auto floor_long = [](double v) {
       const long i = static_cast<long>(v);
       return i - (v < static_cast<double>(i) ? 1L : 0L);
@@ -423,18 +493,20 @@ class SegmentCells {
       const long f = floor_long(v);
       return f - (v == static_cast<double>(f) ? 1L : 0L);
     };
-    first_col_ = step_major_ > 0 ? floor_long(m0) : below(m0);
-    const long last_col = step_major_ > 0 ? below(m1) : floor_long(m1);
-    columns_ = (last_col - first_col_) * step_major_ + 1;
+    first_col_ = step_major > 0 ? floor_long(m0) : below(m0);
+    const long last_col = step_major > 0 ? below(m1) : floor_long(m1);
+    columns_ = (last_col - first_col_) * step_major + 1;
     if (columns_ <= 0) return;
     // Minor coordinates (offset) of the ends, by the boundary formula.
-    v_first_ = p_minor_ + (m0 - p_major_) * slope_;
-    v_last_ = p_minor_ + (m1 - p_major_) * slope_;
+    v_first_ = l.p_minor_ + (m0 - l.p_major_) * l.slope_;
+    v_last_ = l.p_minor_ + (m1 - l.p_major_) * l.slope_;
     const Rows first = rows_of(v_first_);
     const Rows last = rows_of(v_last_);
-    const long row_first = step_minor_ < 0 ? first.floor - first.on_line : first.floor;
-    const long row_last = step_minor_ > 0 ? last.floor - last.on_line : last.floor;
-    const long offset = static_cast<long>(kOffset);
+    const long row_first = step_minor < 0 ? first.floor - first.on_line : first.floor;
+    const long row_last = step_minor > 0 ? last.floor - last.on_line : last.floor;
+    const long offset = static_cast<long>(BeamLine::kOffset);
+    const long n_major = l.n_major_;
+    const long n_minor = l.n_minor_;
     const bool inside = first_col_ >= 0 && first_col_ < n_major && last_col >= 0 &&
                         last_col < n_major && row_first >= offset && row_first < offset + n_minor &&
                         row_last >= offset && row_last < offset + n_minor;
@@ -442,14 +514,14 @@ class SegmentCells {
     // every row is — except when the end lies exactly on the grid's edge row
     // line it moves towards: then the column entered at that line (a beam
     // leaving through an edge corner) would start on the row beyond it.
-    const bool ends_on_edge = (step_minor_ < 0 && v_last_ == static_cast<double>(offset)) ||
-                              (step_minor_ > 0 && v_last_ == static_cast<double>(offset + n_minor));
+    const bool ends_on_edge = (step_minor < 0 && v_last_ == static_cast<double>(offset)) ||
+                              (step_minor > 0 && v_last_ == static_cast<double>(offset + n_minor));
     if (!inside || ends_on_edge) {
       // The clipped segment ends on the grid's edge and an end rounded
       // outside, or lies on its edge line: take walk_segment's cells
       // (clipped by index).
       fallback_ = true;
-      walk_segment(g_, p0_, ux_, uy_, t1_, [&](std::uint32_t, double, double t_out) {
+      walk_segment(*l.g_, l.p0_, l.ux_, l.uy_, t1_, [&](std::uint32_t, double, double t_out) {
         if (t_out > t0_) ++bound_;
       });
       if (bound_ > 0) ++bound_;
@@ -477,37 +549,42 @@ class SegmentCells {
     if (bound_ == 0) return 0;
     if (fallback_) {
       std::size_t k = 0;
-      walk_segment(g_, p0_, ux_, uy_, t1_, [&](std::uint32_t cell, double, double t_out) {
+      const BeamLine& l = *line_;
+      walk_segment(*l.g_, l.p0_, l.ux_, l.uy_, t1_, [&](std::uint32_t cell, double, double t_out) {
         if (t_out > t0_) put(k++, cell);
       });
       return k;
     }
-    if (step_minor_ > 0) return run<1>(put);
-    if (step_minor_ < 0) return run<-1>(put);
+    if (line_->step_minor_ > 0) return run<1>(put);
+    if (line_->step_minor_ < 0) return run<-1>(put);
     return run<0>(put);
   }
 
  private:
-  // Minor coordinates are shifted by kOffset cells so that they are positive
-  // on and near the grid, where truncation is floor.
-  static constexpr double kOffset = 1024.0;
   struct Rows {
     long floor;    // ⌊v⌋ (offset)
     long on_line;  // 1 if v is exactly a row boundary
   };
+  // For v ≥ 0 truncation is ⌊v⌋, so double(⌊v⌋) ≤ v and "v is on a line"
+  // is v ≤ double(⌊v⌋): one ordered compare, where == also tests for NaN.
+  // (A v < 0 lies off the grid, where either test fails `inside`.)
   [[nodiscard]] static Rows rows_of(double v) noexcept {
     const long f = static_cast<long>(v);
-    return Rows{f, v == static_cast<double>(f) ? 1L : 0L};
+    return Rows{f, v <= static_cast<double>(f) ? 1L : 0L};
   }
 
   template <int S, class Put>
   std::size_t run(Put& put) const {
-    const long offset = static_cast<long>(kOffset);
-    long col_base = first_col_ * stride_major_ - offset * stride_minor_;
-    const long col_step = step_major_ * stride_major_;
-    const long row_step = S * stride_minor_;
-    double d = static_cast<double>(first_col_ + (step_major_ > 0 ? 1 : 0)) - p_major_;
-    const double d_step = static_cast<double>(step_major_);
+    const BeamLine& l = *line_;
+    const long offset = static_cast<long>(BeamLine::kOffset);
+    const long stride_minor = l.stride_minor_;
+    long col_base = first_col_ * l.stride_major_ - offset * stride_minor;
+    const long col_step = l.step_major_ * l.stride_major_;
+    const long row_step = S * stride_minor;
+    double d = static_cast<double>(first_col_ + (l.step_major_ > 0 ? 1 : 0)) - l.p_major_;
+    const double d_step = static_cast<double>(l.step_major_);
+    const double p_minor = l.p_minor_;
+    const double slope = l.slope_;
     Rows in = rows_of(v_first_);
     std::size_t k = 0;
     const auto column = [&](double v_out) {
@@ -520,7 +597,7 @@ class SegmentCells {
         first = in.floor - in.on_line;
         last = std::min(out.floor, first);
       }
-      const long index = col_base + first * stride_minor_;
+      const long index = col_base + first * stride_minor;
       put(k, static_cast<std::uint32_t>(index));
       put(k + 1, static_cast<std::uint32_t>(index + row_step));
       const long n = S == 0 ? 1 : (last - first) * S + 1;
@@ -532,18 +609,14 @@ class SegmentCells {
       col_base += col_step;
       d += d_step;
     };
-    for (long c = 1; c < columns_; ++c) column(p_minor_ + d * slope_);
+    for (long c = 1; c < columns_; ++c) column(p_minor + d * slope);
     column(v_last_);
     return k;
   }
 
-  GridGeometry g_;
-  Point2 p0_;
-  double ux_, uy_;
+  const BeamLine* line_;
   double t0_ = 0.0, t1_ = 0.0;
-  double p_major_ = 0.0, p_minor_ = 0.0, slope_ = 0.0;
   double v_first_ = 0.0, v_last_ = 0.0;
-  long stride_major_ = 1, stride_minor_ = 1, step_major_ = 1, step_minor_ = 0;
   long first_col_ = 0, columns_ = 0;
   std::size_t bound_ = 0;
   bool fallback_ = false;
