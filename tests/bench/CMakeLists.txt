@@ -25,6 +25,10 @@ dsc_add_benchmark(bench_eval)
 dsc_add_benchmark(bench_carmen)
 target_compile_definitions(bench_carmen PRIVATE
   DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+# The CSAIL replay taken apart into its steps (issue 13; docs/performance.md).
+dsc_add_benchmark(bench_replay_parts)
+target_compile_definitions(bench_replay_parts PRIVATE
+  DSC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 # The same-run comparison with MRPT on the CSAIL log (issue 13): built when
 # MRPT's maps and obs components are installed (Debian: libmrpt-maps-dev,
@@ -49,3 +53,4 @@ target_compile_definitions(bench_merge PRIVATE DSC_SOURCE_DIR="${PROJECT_SOURCE_
 get_property(DSC_ALL_PLUGIN_TARGETS GLOBAL PROPERTY DSC_PLUGIN_TARGETS)
 add_dependencies(bench_merge dsconflict ${DSC_ALL_PLUGIN_TARGETS})
 add_dependencies(bench_monitor ${DSC_ALL_PLUGIN_TARGETS})  # loads the plugins
+add_dependencies(bench_replay_parts ${DSC_ALL_PLUGIN_TARGETS})  # loads laser_beam

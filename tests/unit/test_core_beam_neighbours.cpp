@@ -2,7 +2,9 @@
 // into Reading::prev_end / next_end (core/include/dsc/beam_neighbours.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <dsc/beam_neighbours.hpp>
 #include <limits>
 #include <numbers>
@@ -137,6 +139,84 @@ TEST(BeamEnds, PoseAndDirectionAreComposeAndCosSinBitForBit) {
   EXPECT_EQ(ends.direction(0).x, 1.0);
   EXPECT_EQ(ends.direction(0).y, 0.0);
   EXPECT_FALSE(std::signbit(ends.direction(0).y));
+}
+
+// The rule of beam_neighbours.hpp written out plainly: from beam b, step
+// through b ± 1, b ± 2, … while on the scan, with an end point and within
+// max_steps; stop at the first end point at least min_spacing from b's.
+dsc::Point2 reference_search(const dsc::BeamEnds& ends, long b, long step, double min_spacing,
+                             long max_steps) {
+  const dsc::Point2 none{dsc::kNoNeighbour, dsc::kNoNeighbour};
+  const dsc::Point2 h = ends.end(static_cast<std::size_t>(b));
+  dsc::Point2 found = none;
+  for (long j = 1; j <= max_steps; ++j) {
+    const long k = b + step * j;
+    if (k < 0 || k >= static_cast<long>(ends.size())) break;
+    const dsc::Point2 q = ends.end(static_cast<std::size_t>(k));
+    if (!std::isfinite(q.x)) break;
+    found = q;
+    if (std::hypot(q.x - h.x, q.y - h.y) >= min_spacing) break;
+  }
+  return found;
+}
+
+TEST(BeamEnds, NeighboursEqualThePlainRuleOnRandomScans) {
+  // 200 scans of 90 beams at 1° (some beyond max range, below min range or
+  // NaN: gaps), for three spacings and step limits; the neighbours must be
+  // the plain rule's, bit for bit. Ranges of 0.5 − 6 m put adjacent ends
+  // 1 − 10 cm apart, so searches run up to the step limit.
+  dsc::Device d;
+  d.max_range_m = 8.0;
+  d.min_range_m = 0.1;
+  for (int b = 0; b < 90; ++b) d.beams.push_back(dsc::Pose2{0.1, 0.0, (b - 45) * kDeg});
+  std::uint64_t seed = 12345;
+  const auto uniform = [&seed] {  // splitmix64 → [0, 1)
+    seed += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = seed;
+    z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+    return static_cast<double>((z ^ (z >> 31U)) >> 11U) * 0x1.0p-53;
+  };
+  const double spacings[] = {0.2, 0.05, 0.0};
+  const long steps[] = {8, 3, 1};
+  int checked = 0;
+  for (int s = 0; s < 200; ++s) {
+    // A surface whose range drifts by up to ±2 cm per beam, with gaps and
+    // depth jumps.
+    std::vector<float> ranges(d.beams.size());
+    double range = 1.0 + 3.0 * uniform();
+    for (float& r : ranges) {
+      const double u = uniform();
+      range = std::clamp(range + 0.04 * (uniform() - 0.5), 0.5, 6.0);
+      if (u < 0.02) range = 1.0 + 3.0 * uniform();
+      r = u < 0.04   ? std::numeric_limits<float>::quiet_NaN()
+          : u < 0.06 ? 9.0F
+          : u < 0.08 ? 0.05F
+                     : static_cast<float>(range);
+    }
+    const int v = s % 3;
+    dsc::BeamEnds ends(spacings[v], steps[v]);
+    ends.compute(dsc::Pose2{uniform(), uniform(), 6.0 * uniform()}, d, ranges);
+    for (std::size_t b = 0; b < ends.size(); ++b) {
+      dsc::Reading r;
+      ends.fill(b, r);
+      const long i = static_cast<long>(b);
+      dsc::Point2 want_prev = reference_search(ends, i, -1, spacings[v], steps[v]);
+      dsc::Point2 want_next = reference_search(ends, i, 1, spacings[v], steps[v]);
+      if (!std::isfinite(ends.end(b).x) || spacings[v] <= 0.0) {  // the adjacent beams
+        want_prev = b > 0 ? ends.end(b - 1) : dsc::Point2{dsc::kNoNeighbour, dsc::kNoNeighbour};
+        want_next = b + 1 < ends.size() ? ends.end(b + 1)
+                                        : dsc::Point2{dsc::kNoNeighbour, dsc::kNoNeighbour};
+      }
+      const auto same = [](dsc::Point2 a, dsc::Point2 c) {
+        return (std::isnan(a.x) && std::isnan(c.x)) || (a.x == c.x && a.y == c.y);
+      };
+      ASSERT_TRUE(same(r.prev_end, want_prev)) << "scan " << s << " beam " << b;
+      ASSERT_TRUE(same(r.next_end, want_next)) << "scan " << s << " beam " << b;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 200 * 90);
 }
 
 }  // namespace

@@ -72,6 +72,10 @@ class BeamEnds {
   struct Beam {
     Pose2 pose;
     Point2 direction;
+    // The beams fill() may search on either side: how many consecutive
+    // beams before (after) this one have end points, at most max_steps.
+    long before = 0;
+    long after = 0;
   };
   std::vector<Point2> ends_;
   std::vector<Beam> beams_;

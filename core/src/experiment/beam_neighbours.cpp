@@ -32,6 +32,18 @@ void BeamEnds::compute(const Pose2& robot, const Device& device, std::span<const
     beam.direction = Point2{ux, uy + 0.0};
     ends_[b] = range >= device.max_range_m ? none : Point2{p.x + range * ux, p.y + range * uy};
   }
+  // The runs of beams with end points, capped at max_steps, both ways.
+  const auto has_end = [this](std::size_t b) { return std::isfinite(ends_[b].x); };
+  long run = 0;
+  for (std::size_t b = 0; b < size_; ++b) {
+    beams_[b].before = run;
+    run = has_end(b) ? std::min(run + 1, max_steps_) : 0;
+  }
+  run = 0;
+  for (std::size_t b = size_; b-- > 0;) {
+    beams_[b].after = run;
+    run = has_end(b) ? std::min(run + 1, max_steps_) : 0;
+  }
 }
 
 void BeamEnds::fill(std::size_t b, Reading& r) const noexcept {
@@ -49,22 +61,22 @@ void BeamEnds::fill(std::size_t b, Reading& r) const noexcept {
     return;
   }
   const double min2 = min_spacing_ * min_spacing_;
-  const auto search = [&](long step) {
+  // The search of the rule above over the `limit` beams on one side that
+  // are on the scan and have end points (Beam::before / after): it stops at
+  // the first end point at least min_spacing away, else takes the last one.
+  const auto search = [&](const Point2* q, long step, long limit) {
     Point2 found = none;
-    for (long j = 1; j <= max_steps_; ++j) {
-      const long k = static_cast<long>(b) + step * j;
-      if (k < 0 || k >= static_cast<long>(size_)) break;
-      const Point2 q = ends_[static_cast<std::size_t>(k)];
-      if (!valid(q)) break;
-      found = q;
-      const double dx = q.x - h.x;
-      const double dy = q.y - h.y;
+    for (long j = 1; j <= limit; ++j) {
+      found = q[step * j];
+      const double dx = found.x - h.x;
+      const double dy = found.y - h.y;
       if (dx * dx + dy * dy >= min2) break;
     }
     return found;
   };
-  r.prev_end = search(-1);
-  r.next_end = search(1);
+  const Point2* here = ends_.data() + b;
+  r.prev_end = search(here, -1, beams_[b].before);
+  r.next_end = search(here, 1, beams_[b].after);
 }
 
 }  // namespace dsc
