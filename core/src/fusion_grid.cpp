@@ -152,8 +152,14 @@ inline void prefetch_cell(const CellState* cells, const std::uint32_t* counts,
   __builtin_prefetch(counts + cell, 1, 3);
 }
 
-// What one loop over a reading works on. `out` is null for apply() without
-// records; otherwise it has one slot per evidence entry.
+// Which records a loop writes: none (apply() without records), one per
+// update in slot i (kAll), or only the eventful ones, compactly: update i's
+// record goes to slot n, and n advances by 1 if the update was eventful, else
+// by 0, so the next record overwrites a quiet one (kEventful; branch-free).
+enum class Records : std::uint8_t { kNone, kAll, kEventful };
+
+// What one loop over a reading works on. `out` is null for Records::kNone;
+// otherwise it has one slot per evidence entry.
 struct Batch {
   CellState* cells;
   std::uint32_t* counts;
@@ -166,35 +172,49 @@ struct Batch {
 
 // What a loop over a reading reports: the number of clamped updates and, with
 // records, whether any update had a k other than +0, i.e. a record whose
-// parked k is not already its Con (con_of_k(+0) = +0; see apply()).
+// parked k is not already its Con (con_of_k(+0) = +0; see apply()), and the
+// number of records written (the next free slot).
 struct Tally {
   std::uint64_t clamped = 0;
   bool conflict = false;
+  std::size_t written = 0;
 };
 
-// One update with its record; `Con` is left as k (see apply()).
-template <bool kRecords>
+// CellUpdate::kEventful from the double values of one update: k is not +0
+// (bits), or Smets m∅ changed. The AVX2 loop computes the same per lane.
+[[nodiscard]] inline bool eventful(double k, double phi_before, double phi_after) noexcept {
+  return (std::bit_cast<std::uint64_t>(k) != 0U) | (phi_after != phi_before);
+}
+
+// One update with its record (in slot tally.written; see Records); `Con` is
+// left as k (see apply()).
+template <Records kRecords>
 inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
   const CellEvidence& ev = b.ev[i];
   CellState& c = b.cells[ev.cell];
-  if constexpr (kRecords) {
-    CellUpdate& u = b.out[i];
+  if constexpr (kRecords != Records::kNone) {
+    CellUpdate& u = b.out[tally.written];
     u.cell = ev.cell;
     u.reading = b.reading;
     u.sensor = b.sensor;
     u.o_before = static_cast<float>(c.shafer.o);
     u.e_before = static_cast<float>(c.shafer.e);
-    u.phi_before = static_cast<float>(c.smets.empty_set);
+    const double phi_before = c.smets.empty_set;
+    u.phi_before = static_cast<float>(phi_before);
     const CellResult d = combine_cell(c, ev);
+    const bool is_eventful = eventful(d.k, phi_before, c.smets.empty_set);
     u.k = static_cast<float>(d.k);
     u.con = d.k;
-    u.flags = d.clamped ? CellUpdate::kClamped : std::uint16_t{0};
+    u.flags = static_cast<std::uint16_t>((d.clamped ? CellUpdate::kClamped : 0U) |
+                                         (is_eventful ? CellUpdate::kEventful : 0U));
     u.o_after = static_cast<float>(c.shafer.o);
     u.e_after = static_cast<float>(c.shafer.e);
     u.phi_after = static_cast<float>(c.smets.empty_set);
-    ++b.counts[ev.cell];
+    u.ordinal = ++b.counts[ev.cell];
+    u.unused = 0;
     tally.clamped += d.clamped ? 1U : 0U;
     tally.conflict |= std::bit_cast<std::uint64_t>(d.k) != 0U;
+    tally.written += kRecords == Records::kAll ? 1U : static_cast<std::size_t>(is_eventful);
   } else {
     const CellResult d = combine_cell(c, ev);
     ++b.counts[ev.cell];
@@ -203,7 +223,7 @@ inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
 }
 
 // The baseline loop: one cell at a time.
-template <bool kRecords>
+template <Records kRecords>
 Tally update_all_baseline(const Batch b) noexcept {
   Tally tally;
   for (std::size_t i = 0; i < b.n; ++i) {
@@ -241,13 +261,28 @@ DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
 // The records of the two updates i, i + 1 from a pair's registers: a = the
 // Shafer (O, E) before and q after, k, and the Smets (Θ, ∅) before and after.
 // `no_conflict` keeps, per lane, whether every k so far was +0 (all bits 0).
+// `ordinals` are the two cells' update counts after the updates. The records
+// go to slots tally.written and on, as update_one() places them (Records).
 // One store per field or group of adjacent fields (faster than whole
 // records as vector stores: docs/fusion-grid.md).
+template <Records kRecords>
 DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d a, __m256d q,
                                         __m256d k, __m256d s_tail, __m256d s_new_tail,
-                                        __m256i& no_conflict) noexcept {
-  CellUpdate& u1 = bt_.out[i];
-  CellUpdate& u2 = bt_.out[i + 1];
+                                        const std::uint32_t (&ordinals)[2], __m256i& no_conflict,
+                                        Tally& tally) noexcept {
+  // eventful() per lane: k (lanes 0, 2) has bits other than 0, or m∅ (lanes
+  // 1, 3 of the Smets tails) changed; != is unordered-or-unequal, as NEQ_UQ.
+  const __m256i k_zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256());
+  const int k_zero_bits = _mm256_movemask_pd(_mm256_castsi256_pd(k_zero));
+  const int phi_bits = _mm256_movemask_pd(_mm256_cmp_pd(s_tail, s_new_tail, _CMP_NEQ_UQ));
+  const bool ev1 = ((k_zero_bits & 0b0001) == 0) | ((phi_bits & 0b0010) != 0);
+  const bool ev2 = ((k_zero_bits & 0b0100) == 0) | ((phi_bits & 0b1000) != 0);
+  const std::size_t slot1 = tally.written;
+  const std::size_t slot2 =
+      slot1 + (kRecords == Records::kAll ? 1U : static_cast<std::size_t>(ev1));
+  tally.written = slot2 + (kRecords == Records::kAll ? 1U : static_cast<std::size_t>(ev2));
+  CellUpdate& u1 = bt_.out[slot1];
+  CellUpdate& u2 = bt_.out[slot2];
   const __m128d before = _mm_castps_pd(_mm256_cvtpd_ps(a));  // (O, E) floats per cell
   const __m128d after = _mm_castps_pd(_mm256_cvtpd_ps(q));
   const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
@@ -258,8 +293,12 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
   u2.reading = bt_.reading;
   u1.sensor = bt_.sensor;
   u2.sensor = bt_.sensor;
-  u1.flags = 0;
-  u2.flags = 0;
+  u1.flags = ev1 ? CellUpdate::kEventful : std::uint16_t{0};
+  u2.flags = ev2 ? CellUpdate::kEventful : std::uint16_t{0};
+  u1.ordinal = ordinals[0];
+  u2.ordinal = ordinals[1];
+  u1.unused = 0;
+  u2.unused = 0;
   u1.k = _mm_cvtss_f32(kf);
   u2.k = _mm_cvtss_f32(_mm_movehl_ps(kf, kf));
   u1.con = k[0];
@@ -270,13 +309,13 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
   std::memcpy(&u2.o_before, &ba2, sizeof ba2);
   store_float2(&u1.phi_before, phis);
   store_float2(&u2.phi_before, _mm_movehl_ps(phis, phis));
-  no_conflict = _mm256_and_si256(
-      no_conflict, _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256()));
+  no_conflict = _mm256_and_si256(no_conflict, k_zero);
 }
 
 // Updates i and i + 1 (AVX2).
-template <bool kRecords>
-DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_conflict) noexcept {
+template <Records kRecords>
+DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_conflict,
+                                 Tally& tally) noexcept {
   const CellEvidence& e1 = bt_.ev[i];
   const CellEvidence& e2 = bt_.ev[i + 1];
   CellState& c1 = bt_.cells[e1.cell];
@@ -316,20 +355,21 @@ DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_co
   const __m256d s_oe = s * keep + st * b;
   const __m256d s_new_tail = _mm256_blend_pd(st * bt, phi, 0b1010);
 
-  if constexpr (kRecords) write_pair_records(bt_, i, a, q, k, s_tail, s_new_tail, no_conflict);
+  const std::uint32_t ordinals[2] = {++bt_.counts[e1.cell], ++bt_.counts[e2.cell]};
+  if constexpr (kRecords != Records::kNone) {
+    write_pair_records<kRecords>(bt_, i, a, q, k, s_tail, s_new_tail, ordinals, no_conflict, tally);
+  }
   store2x2(&c1.shafer.o, &c2.shafer.o, q);
   c1.shafer.theta = tq[0];
   c2.shafer.theta = tq[2];
   store2x2(&c1.smets.o, &c2.smets.o, s_oe);
   store2x2(&c1.smets.theta, &c2.smets.theta, s_new_tail);
-  ++bt_.counts[e1.cell];
-  ++bt_.counts[e2.cell];
   return true;
 }
 
 // The AVX2 loop: two cells at a time (the cells of a reading are distinct, so
 // a group never aliases).
-template <bool kRecords>
+template <Records kRecords>
 __attribute__((target("avx2"))) Tally update_all_avx2(const Batch b) noexcept {
   Tally tally;
   __m256i no_conflict = _mm256_set1_epi64x(-1);
@@ -339,7 +379,7 @@ __attribute__((target("avx2"))) Tally update_all_avx2(const Batch b) noexcept {
       prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead].cell);
       prefetch_cell(b.cells, b.counts, b.ev[i + kPrefetchAhead + 1].cell);
     }
-    if (!update_pair<kRecords>(b, i, no_conflict)) [[unlikely]] {
+    if (!update_pair<kRecords>(b, i, no_conflict, tally)) [[unlikely]] {
       update_one<kRecords>(b, i, tally);
       update_one<kRecords>(b, i + 1, tally);
     }
@@ -351,7 +391,7 @@ __attribute__((target("avx2"))) Tally update_all_avx2(const Batch b) noexcept {
 
 #endif  // DSC_FUSION_X86
 
-template <bool kRecords>
+template <Records kRecords>
 Tally update_all(const Batch& b, FusionSimd simd) noexcept {
 #if DSC_FUSION_X86
   if (simd == FusionSimd::kAvx2) return update_all_avx2<kRecords>(b);
@@ -377,30 +417,54 @@ std::size_t FusionGrid::apply(std::uint16_t sensor, std::uint32_t reading,
   return apply_into(sensor, reading, evidence, std::span<CellUpdate>(out).subspan(first));
 }
 
+namespace {
+
+// apply_into() and apply_eventful_into(): the loop, then Con of the records
+// written (only when some k was not +0).
+template <Records kRecords>
+std::size_t apply_records(const Batch& b, FusionSimd simd, const char* caller, std::size_t slots,
+                          std::uint64_t& clamped) {
+  if (slots < b.n) {
+    throw std::length_error(std::string("FusionGrid::") + caller + ": " + std::to_string(slots) +
+                            " record slots for " + std::to_string(b.n) + " updates");
+  }
+  const Tally tally = update_all<kRecords>(b, simd);
+  if (tally.conflict) {
+    for (std::size_t i = 0; i < tally.written; ++i) b.out[i].con = con_of_k(b.out[i].con);
+  }
+  clamped += tally.clamped;
+  return tally.written;
+}
+
+}  // namespace
+
 std::size_t FusionGrid::apply_into(std::uint16_t sensor, std::uint32_t reading,
                                    std::span<const CellEvidence> evidence,
                                    std::span<CellUpdate> out) {
-  if (out.size() < evidence.size()) {
-    throw std::length_error("FusionGrid::apply_into: " + std::to_string(out.size()) +
-                            " record slots for " + std::to_string(evidence.size()) + " updates");
-  }
-  CellUpdate* const records = out.data();
   const Batch b{
-      cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), records, reading,
+      cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), out.data(), reading,
       sensor};
-  const Tally tally = update_all<true>(b, simd_);
-  if (tally.conflict) {
-    for (std::size_t i = 0; i < evidence.size(); ++i) records[i].con = con_of_k(records[i].con);
-  }
-  clamped_ += tally.clamped;
+  const std::size_t n = apply_records<Records::kAll>(b, simd_, "apply_into", out.size(), clamped_);
   total_ += evidence.size();
-  return evidence.size();
+  return n;
+}
+
+std::size_t FusionGrid::apply_eventful_into(std::uint16_t sensor, std::uint32_t reading,
+                                            std::span<const CellEvidence> evidence,
+                                            std::span<CellUpdate> out) {
+  const Batch b{
+      cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), out.data(), reading,
+      sensor};
+  const std::size_t n =
+      apply_records<Records::kEventful>(b, simd_, "apply_eventful_into", out.size(), clamped_);
+  total_ += evidence.size();
+  return n;
 }
 
 void FusionGrid::apply(std::span<const CellEvidence> evidence) noexcept {
   const Batch b{
       cells_.data(), update_counts_.data(), evidence.data(), evidence.size(), nullptr, 0, 0};
-  clamped_ += update_all<false>(b, simd_).clamped;
+  clamped_ += update_all<Records::kNone>(b, simd_).clamped;
   total_ += evidence.size();
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dsc/accumulators.hpp"
+#include "dsc/error.hpp"
 #include "dsc/indicator.hpp"
 #include "dsc/plugin.hpp"
 #include "dsc/scan.hpp"
@@ -53,6 +54,11 @@ void SensorModel::rasterize_append(const Reading& reading, std::vector<CellEvide
 Indicator::~Indicator() = default;
 
 void Indicator::reset(const IndicatorContext& context) {
+  if (context.update_counts.size() != context.geometry.cell_count()) {
+    throw DataError(name_ + ": IndicatorContext::update_counts has " +
+                    std::to_string(context.update_counts.size()) + " counts for a grid of " +
+                    std::to_string(context.geometry.cell_count()) + " cells");
+  }
   cells_ = context.geometry.cell_count();
   reset_state(context);
 }

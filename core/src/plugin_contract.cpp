@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <span>
 #include <utility>
 
 #include "dsc/fusion_grid.hpp"
@@ -100,6 +101,47 @@ std::size_t suspect_count(const IndicatorMap& m) {
   return n;
 }
 
+// A plugin object fed as the replay feeds one: the context's update counts
+// follow every record given to observe() (the grid's ordinals), and the
+// object observes every record or, with `eventful`, only the eventful ones
+// (CellUpdate::kEventful).
+class Fed {
+ public:
+  Fed(std::unique_ptr<Indicator> indicator, bool eventful)
+      : indicator_(std::move(indicator)), eventful_(eventful) {
+    reset();
+  }
+
+  void reset() {
+    counter_.reset(kCells);
+    IndicatorContext c = contract_context();
+    c.update_counts = counter_.counts();
+    indicator_->reset(c);
+  }
+
+  void observe(std::span<const CellUpdate> batch) {
+    counter_.follow(batch);
+    if (!eventful_) {
+      indicator_->observe(batch);
+      return;
+    }
+    kept_.clear();
+    for (const CellUpdate& u : batch) {
+      if ((u.flags & CellUpdate::kEventful) != 0) kept_.push_back(u);
+    }
+    indicator_->observe(kept_);
+  }
+
+  [[nodiscard]] const Indicator& indicator() const noexcept { return *indicator_; }
+  Indicator* operator->() const noexcept { return indicator_.get(); }
+
+ private:
+  std::unique_ptr<Indicator> indicator_;
+  bool eventful_;
+  UpdateCounter counter_;
+  std::vector<CellUpdate> kept_;
+};
+
 // A check body returns "" when it passes, else what failed.
 using Body = std::function<std::string()>;
 
@@ -121,10 +163,10 @@ class Checker {
     report_.checks.push_back(std::move(c));
   }
 
-  [[nodiscard]] std::unique_ptr<Indicator> make() const {
-    auto ind = plugin_.create_indicator(default_fixed_params(plugin_.info->schema));
-    ind->reset(contract_context());
-    return ind;
+  // A new object, reset; `eventful`: fed only the eventful updates (Fed).
+  [[nodiscard]] std::unique_ptr<Fed> make(bool eventful = false) const {
+    return std::make_unique<Fed>(
+        plugin_.create_indicator(default_fixed_params(plugin_.info->schema)), eventful);
   }
 
   ContractReport take() { return std::move(report_); }
@@ -216,6 +258,38 @@ std::string check_monotone(const PluginSchema& s, const std::vector<IndicatorMap
 
 }  // namespace
 
+namespace {
+
+// The "eventful" check: `maps` are the maps after observing every record of
+// `data`; an object fed the eventful records only must give them too, and
+// the same maps as one fed everything midway.
+std::string check_eventful(const Checker& check, const History& data,
+                           const std::vector<std::vector<double>>& points,
+                           const std::vector<IndicatorMap>& maps) {
+  const std::unique_ptr<Fed> all = check.make(false);
+  const std::unique_ptr<Fed> eventful = check.make(true);
+  const std::size_t half = data.size() / 2;
+  for (std::size_t i = 0; i < half; ++i) {
+    all->observe(data[i]);
+    eventful->observe(data[i]);
+  }
+  const std::vector<IndicatorMap> all_mid = evaluate_all(all->indicator(), points);
+  const std::vector<IndicatorMap> eventful_mid = evaluate_all(eventful->indicator(), points);
+  for (std::size_t i = half; i < data.size(); ++i) eventful->observe(data[i]);
+  const std::vector<IndicatorMap> eventful_end = evaluate_all(eventful->indicator(), points);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!same(eventful_mid[k], all_mid[k])) {
+      return fmt::format("point {}: the eventful updates only give another map midway", k);
+    }
+    if (!same(eventful_end[k], maps[k])) {
+      return fmt::format("point {}: the eventful updates only give another final map", k);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 bool ContractReport::passed() const noexcept {
   for (const ContractCheck& c : checks) {
     if (!c.passed) return false;
@@ -241,7 +315,7 @@ ContractReport check_indicator_contract(const LoadedPlugin& plugin) {
   const PluginSchema& schema = plugin.info->schema;
   check.run("schema", [&] { return check_schema(schema); });
   const auto points = all_points(schema);
-  std::unique_ptr<Indicator> ind;
+  std::unique_ptr<Fed> ind;
   check.run("create", [&] {
     ind = check.make();
     return std::string();
@@ -251,7 +325,7 @@ ContractReport check_indicator_contract(const LoadedPlugin& plugin) {
   const History quiet = history(false, 120, 7);
   check.run("no_conflict", [&] {
     for (const auto& batch : quiet) ind->observe(batch);
-    return check_quiet(*ind, points);
+    return check_quiet(ind->indicator(), points);
   });
 
   // Observe "conflict" reading by reading, evaluating every point halfway.
@@ -261,9 +335,9 @@ ContractReport check_indicator_contract(const LoadedPlugin& plugin) {
     ind = check.make();
     const std::size_t half = data.size() / 2;
     for (std::size_t i = 0; i < half; ++i) ind->observe(data[i]);
-    (void)evaluate_all(*ind, points);
+    (void)evaluate_all(ind->indicator(), points);
     for (std::size_t i = half; i < data.size(); ++i) ind->observe(data[i]);
-    maps = evaluate_all(*ind, points);
+    maps = evaluate_all(ind->indicator(), points);
     return check_values(maps);
   });
   if (maps.size() != points.size()) return check.take();
@@ -278,7 +352,7 @@ ContractReport check_indicator_contract(const LoadedPlugin& plugin) {
   check.run("repeatable", [&] {
     IndicatorMap reused;
     for (std::size_t k = points.size(); k-- > 0;) {
-      ind->evaluate(ParamPoint{points[k]}, reused);
+      ind->indicator().evaluate(ParamPoint{points[k]}, reused);
       if (!same(reused, maps[k])) return fmt::format("point {} differs when evaluated again", k);
     }
     return std::string();
@@ -288,7 +362,7 @@ ContractReport check_indicator_contract(const LoadedPlugin& plugin) {
     for (const auto& b : data) all.insert(all.end(), b.begin(), b.end());
     auto fresh = check.make();
     fresh->observe(all);
-    const std::vector<IndicatorMap> again = evaluate_all(*fresh, points);
+    const std::vector<IndicatorMap> again = evaluate_all(fresh->indicator(), points);
     for (std::size_t k = 0; k < points.size(); ++k) {
       if (!same(again[k], maps[k])) {
         return fmt::format(
@@ -300,14 +374,17 @@ ContractReport check_indicator_contract(const LoadedPlugin& plugin) {
     return std::string();
   });
   check.run("reset", [&] {
-    ind->reset(contract_context());
-    const std::vector<IndicatorMap> after = evaluate_all(*ind, points);
+    ind->reset();
+    const std::vector<IndicatorMap> after = evaluate_all(ind->indicator(), points);
     for (std::size_t k = 0; k < after.size(); ++k) {
       const std::size_t n = suspect_count(after[k]);
       if (n != 0) return fmt::format("{} suspect cells at point {} after reset", n, k);
     }
     return std::string();
   });
+  if (ind->indicator().observed() == Observed::kEventfulUpdates) {
+    check.run("eventful", [&] { return check_eventful(check, data, points, maps); });
+  }
   return check.take();
 }
 

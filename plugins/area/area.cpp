@@ -66,6 +66,9 @@ class Area final : public Indicator {
 
   void observe(std::span<const CellUpdate> updates) override { sum_.observe(updates); }
 
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
+
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     const double size = point[1];
     const auto min_size = size <= 0.0 ? std::size_t{0} : static_cast<std::size_t>(std::ceil(size));

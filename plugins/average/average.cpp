@@ -27,10 +27,13 @@ class Average final : public Indicator {
   }
 
   void reset_state(const IndicatorContext& context) override {
-    acc_.reset(context.geometry.cell_count());
+    acc_.reset(context.geometry.cell_count(), context.update_counts);
   }
 
   void observe(std::span<const CellUpdate> updates) override { acc_.observe(updates); }
+
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(

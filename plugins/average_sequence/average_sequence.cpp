@@ -40,6 +40,9 @@ class AverageSequence final : public Indicator {
 
   void observe(std::span<const CellUpdate> updates) override { run_.observe(updates); }
 
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
+
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         run_.size(), run_.conflicted(), point[0], [this](std::size_t i) { return run_.mean(i); },

@@ -29,16 +29,19 @@ class Frequency final : public Indicator {
   }
 
   void reset_state(const IndicatorContext& context) override {
-    counts_.reset(context.geometry.cell_count());
+    counts_.reset(context.geometry.cell_count(), context.update_counts);
   }
 
   void observe(std::span<const CellUpdate> updates) override { counts_.observe(updates); }
+
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         counts_.size(), counts_.conflicted(), point[0],
         [this](std::size_t i) {
-          const acc::UpdateCounts::Cell& c = counts_[i];
+          const acc::UpdateCounts::Cell c = counts_[i];
           return c.updates == 0
                      ? 0.0
                      : static_cast<double>(c.conflicting) / static_cast<double>(c.updates);

@@ -93,6 +93,15 @@ class Gambino final : public Indicator {
     }
   }
 
+  // A quiet update leaves Smets m∅ unchanged (CellUpdate::kEventful), so
+  // its rise is exactly 0: never an event in relative mode (rise > 1e-6),
+  // and an event in absolute mode only if 0 ≥ increase − 1e-6, i.e. for
+  // increase ≤ 1e-6; then every update must be observed.
+  [[nodiscard]] Observed observed() const override {
+    const bool quiet_can_count = !relative_ && 0.0 >= increase_ - kFloatSlack;
+    return quiet_can_count ? Observed::kAllUpdates : Observed::kEventfulUpdates;
+  }
+
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         events_.size(), events_.conflicted(), point[0],

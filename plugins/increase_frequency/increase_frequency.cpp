@@ -46,10 +46,13 @@ class IncreaseFrequency final : public Indicator {
 
   void reset_state(const IndicatorContext& context) override {
     const std::vector<double> magnitudes = prepared_sweep(context, schema().params, "magnitude");
-    counts_.reset(context.geometry.cell_count(), magnitudes);
+    counts_.reset(context.geometry.cell_count(), magnitudes, context.update_counts);
   }
 
   void observe(std::span<const CellUpdate> updates) override { counts_.observe(updates); }
+
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     const std::size_t level = find_level(counts_.levels(), point[1], name(), "magnitude");

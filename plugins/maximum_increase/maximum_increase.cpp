@@ -32,6 +32,9 @@ class MaximumIncrease final : public Indicator {
 
   void observe(std::span<const CellUpdate> updates) override { max_.observe(updates); }
 
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
+
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         max_.size(), max_.conflicted(), point[0], [this](std::size_t i) { return max_[i]; }, out);

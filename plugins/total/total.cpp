@@ -31,6 +31,9 @@ class Total final : public Indicator {
 
   void observe(std::span<const CellUpdate> updates) override { sum_.observe(updates); }
 
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
+
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
         sum_.size(), sum_.conflicted(), point[0], [this](std::size_t i) { return sum_[i]; }, out);

@@ -55,6 +55,9 @@ struct Workload {
   GridGeometry geometry;
   std::vector<Scan> laser, sonar;
   std::vector<ScanUpdates> laser_updates, sonar_updates;  // recorded by a real run
+  // The update counts of the grid after every laser scan: the context's
+  // (IndicatorContext::update_counts; evaluate() reads them, observe() not).
+  std::vector<std::uint32_t> laser_counts;
   std::size_t max_scan_cells = 0;
 
   Workload() {
@@ -62,11 +65,12 @@ struct Workload {
     geometry = run.geometry;
     laser = std::move(run.laser);
     sonar = std::move(run.sonar);
-    record(laser, laser_updates);
+    laser_counts = record(laser, laser_updates);
     record(sonar, sonar_updates);
   }
 
-  void record(const std::vector<Scan>& scans, std::vector<ScanUpdates>& out) {
+  // Returns the grid's update counts at the end.
+  std::vector<std::uint32_t> record(const std::vector<Scan>& scans, std::vector<ScanUpdates>& out) {
     dsc::FusionGrid grid(geometry);
     for (const Scan& scan : scans) {
       ScanUpdates su;
@@ -80,6 +84,7 @@ struct Workload {
       max_scan_cells = std::max(max_scan_cells, cells);
       out.push_back(std::move(su));
     }
+    return {grid.update_counts().begin(), grid.update_counts().end()};
   }
 };
 
@@ -92,6 +97,7 @@ dsc::IndicatorContext context() {
   dsc::IndicatorContext c;
   c.geometry = workload().geometry;
   c.sensors.push_back(dsc::SensorTraits{0.5, 1.0, 37.5, 8.0, 0.0});
+  c.update_counts = workload().laser_counts;
   return c;
 }
 

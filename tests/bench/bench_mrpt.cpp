@@ -5,7 +5,10 @@
 //    insertObservation of a CObservation2DRangeScan), and
 //  * into our fusion grid through laser_beam (both DS states, CellUpdate
 //    records: what a run does), first with no indicator, then with all 11
-//    indicators observing every scan (the runner's per-scan observe),
+//    indicators observing every scan (the runner's per-scan observe): given
+//    only the eventful records, as the replay gives them when every
+//    indicator says Observed::kEventfulUpdates (BM_Dsc/1), and given every
+//    record (BM_Dsc/3, the path before the indicators could say so),
 // with the same geometry in both: 0.1016 m cells, an 80 m square grid centred
 // on the first pose, ranges used up to 8 m, a range ≥ 32 m (the FLASER
 // sentinel) is invalid and clears free space up to 8 m (MRPT's
@@ -29,6 +32,8 @@
 #include <mrpt/poses/CPose3D.h>
 
 #include <algorithm>
+#include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -181,11 +186,15 @@ const std::vector<std::string>& indicator_names() {
   return names;
 }
 
+// The 11 indicators, reset for a run on `g` whose update counts are `counts`
+// (the fusion grid's).
 std::vector<std::unique_ptr<dsc::Indicator>> indicators(const dsc::GridGeometry& g,
-                                                        const dsc::SensorTraits& traits) {
+                                                        const dsc::SensorTraits& traits,
+                                                        std::span<const std::uint32_t> counts) {
   dsc::IndicatorContext ctx;
   ctx.geometry = g;
   ctx.sensors.push_back(traits);
+  ctx.update_counts = counts;
   std::vector<std::unique_ptr<dsc::Indicator>> out;
   for (const std::string& name : indicator_names()) {
     const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kIndicator, name);
@@ -206,7 +215,10 @@ std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t bytes) {
 }
 
 // The replay's per-scan work (core/src/experiment/replay.cpp, integrate_scan):
-// neighbouring returns, rasterize, combine with records; then observe.
+// neighbouring returns, rasterize, combine with records; then observe. As in
+// the replay, with indicators that all say Observed::kEventfulUpdates the
+// grid writes only the eventful records (eventful_only; clear it to give
+// them every record).
 struct OurMapper {
   const Log& log;
   std::unique_ptr<dsc::SensorModel> model;
@@ -216,17 +228,31 @@ struct OurMapper {
   std::span<const dsc::CellUpdate> updates;  // the last scan's records
   dsc::BeamEnds ends;
   std::vector<std::unique_ptr<dsc::Indicator>> observers;
-  bool records = true;  // false: the replay without indicator or attribution
+  bool records = true;         // false: the replay without indicator or attribution
+  bool eventful_only = false;  // records of the eventful updates only
   bool count_conflicting = false;
   std::uint64_t conflicting = 0;          // updates with Con > 0 (when counted)
   std::uint64_t record_hash = kFnvBasis;  // FNV-1a of every record's bytes (when counted)
+  // FNV-1a of the bytes of the records flagged CellUpdate::kEventful, and their
+  // number (when counted): with eventful_only, the same as record_hash.
+  std::uint64_t eventful_hash = kFnvBasis;
+  std::uint64_t eventful = 0;
+  // Per indicator: the time spent in its observe() (when timed).
+  bool time_observers = false;
+  std::vector<double> observe_seconds;
 
   OurMapper(const Log& l, bool with_indicators) : OurMapper(l, with_indicators, l.geometry) {}
   OurMapper(const Log& l, bool with_indicators, const dsc::GridGeometry& g)
       : log(l), model(laser_model(g)), grid(g) {
     evidence.resize(model->max_cells_per_reading());
     buffer.resize(l.device.beams.size() * model->max_cells_per_reading());
-    if (with_indicators) observers = indicators(g, model->traits());
+    if (with_indicators) {
+      observers = indicators(g, model->traits(), grid.update_counts());
+      eventful_only = std::ranges::all_of(observers, [](const auto& ind) {
+        return ind->observed() == dsc::Observed::kEventfulUpdates;
+      });
+      observe_seconds.assign(observers.size(), 0.0);
+    }
   }
 
   void insert(const dsc::Scan& scan, std::uint32_t& reading_index) {
@@ -244,19 +270,42 @@ struct OurMapper {
       ends.fill(b, r);
       const std::size_t n = model->rasterize(r, std::span<dsc::CellEvidence>(evidence));
       const auto cells = std::span<const dsc::CellEvidence>(evidence).first(n);
-      if (records) {
-        made +=
-            grid.apply_into(0, r.index, cells, std::span<dsc::CellUpdate>(buffer).subspan(made));
-      } else {
+      const auto slots = std::span<dsc::CellUpdate>(buffer).subspan(made);
+      if (!records) {
         grid.apply(cells);
+      } else if (eventful_only) {
+        made += grid.apply_eventful_into(0, r.index, cells, slots);
+      } else {
+        made += grid.apply_into(0, r.index, cells, slots);
       }
     }
     updates = std::span<const dsc::CellUpdate>(buffer).first(made);
-    for (auto& ind : observers) ind->observe(updates);
-    if (count_conflicting) {
-      for (const dsc::CellUpdate& u : updates) conflicting += u.con > 0.0 ? 1 : 0;
-      record_hash = fnv1a(record_hash, updates.data(), updates.size() * sizeof(dsc::CellUpdate));
+    if (time_observers) {
+      observe_timed();
+    } else {
+      for (auto& ind : observers) ind->observe(updates);
     }
+    if (count_conflicting) count_records();
+  }
+
+  void observe_timed() {
+    for (std::size_t i = 0; i < observers.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      observers[i]->observe(updates);
+      observe_seconds[i] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  }
+
+  void count_records() {
+    for (const dsc::CellUpdate& u : updates) {
+      conflicting += u.con > 0.0 ? 1 : 0;
+      if ((u.flags & dsc::CellUpdate::kEventful) != 0) {
+        ++eventful;
+        eventful_hash = fnv1a(eventful_hash, &u, sizeof u);
+      }
+    }
+    record_hash = fnv1a(record_hash, updates.data(), updates.size() * sizeof(dsc::CellUpdate));
   }
 
   std::size_t insert_all(std::size_t max_scans = static_cast<std::size_t>(-1)) {
@@ -269,14 +318,16 @@ struct OurMapper {
 
 void BM_Dsc(benchmark::State& state) {
   const Log& l = the_log();
-  // 0: records, no indicator; 1: all 11 indicators; 2: no indicator and no
-  // records (what the replay does when nothing reads them).
-  const bool with_indicators = state.range(0) == 1;
+  // 0: records, no indicator; 1: all 11 indicators on the eventful records
+  // (the replay's path); 2: no indicator and no records (what the replay does
+  // when nothing reads them); 3: all 11 indicators on every record.
+  const bool with_indicators = state.range(0) == 1 || state.range(0) == 3;
   std::int64_t updates = 0;
   for (auto _ : state) {
     state.PauseTiming();
     auto mapper = std::make_unique<OurMapper>(l, with_indicators);
     mapper->records = state.range(0) != 2;
+    if (state.range(0) == 3) mapper->eventful_only = false;
     state.ResumeTiming();
     mapper->insert_all();
     updates += static_cast<std::int64_t>(mapper->grid.total_updates());
@@ -346,7 +397,8 @@ struct ProtoGrid {
       u.sensor = sensor;
       u.o_before = static_cast<float>(ao);
       u.e_before = static_cast<float>(ae);
-      u.phi_before = static_cast<float>(c.phi);
+      const double phi_before = c.phi;
+      u.phi_before = static_cast<float>(phi_before);
       if (survived > 0.0) {
         c.so = static_cast<T>(oo / survived);
         c.se = static_cast<T>(ee / survived);
@@ -365,11 +417,15 @@ struct ProtoGrid {
       c.mt = static_cast<T>(st * bt);
       u.k = static_cast<float>(k);
       u.con = k;
-      u.flags = k > 0.999 && 1.0 - k < dsc::kMinOneMinusK ? dsc::CellUpdate::kClamped : 0;
+      const bool clamped = k > 0.999 && 1.0 - k < dsc::kMinOneMinusK;
+      const bool eventful = std::bit_cast<std::uint64_t>(k) != 0 || c.phi != phi_before;
+      u.flags = static_cast<std::uint16_t>((clamped ? dsc::CellUpdate::kClamped : 0U) |
+                                           (eventful ? dsc::CellUpdate::kEventful : 0U));
       u.o_after = static_cast<float>(c.so);
       u.e_after = static_cast<float>(c.se);
       u.phi_after = static_cast<float>(c.phi);
-      ++counts[e.cell];
+      u.ordinal = ++counts[e.cell];
+      u.unused = 0;
       conflict |= k != 0.0;
     }
     if (conflict) {
@@ -637,15 +693,67 @@ void BM_Evaluate(benchmark::State& state) {
 class RateReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
+    // Keyed by the name without "/min_time:…"; the best of the repetitions.
     for (const Run& r : runs) {
       const auto it = r.counters.find("scans_per_s");
       if (it != r.counters.end() && r.run_type == Run::RT_Iteration) {
-        rates()[r.benchmark_name()] = it->second.value;
+        std::string name = r.benchmark_name();
+        name = name.substr(0, name.find("/min_time:"));
+        double& best = rates()[name];
+        best = std::max(best, it->second.value);
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
 };
+
+// The bits of two grids' states and update counts are the same.
+bool same_grid(const dsc::FusionGrid& a, const dsc::FusionGrid& b) {
+  return std::equal(a.cells().begin(), a.cells().end(), b.cells().begin(),
+                    [](const dsc::CellState& x, const dsc::CellState& y) {
+                      // Bit-identity, so the object representation is compared.
+                      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+                      return std::memcmp(&x, &y, sizeof x) == 0;
+                    }) &&
+         std::ranges::equal(a.update_counts(), b.update_counts());
+}
+
+// The eventful-only path against `ours` (every record, counted): its records
+// must be the eventful subset of ours bit for bit, its grid ours.
+void print_eventful_records(const OurMapper& ours) {
+  OurMapper compact(ours.log, false);
+  compact.eventful_only = true;
+  compact.count_conflicting = true;
+  compact.insert_all();
+  std::printf(
+      "  eventful records: %llu of %llu (%.1f %%), FNV-1a %016llx; written alone: %016llx, %s; "
+      "final grid %s\n",
+      static_cast<unsigned long long>(ours.eventful),
+      static_cast<unsigned long long>(ours.grid.total_updates()),
+      100.0 * static_cast<double>(ours.eventful) / static_cast<double>(ours.grid.total_updates()),
+      static_cast<unsigned long long>(ours.eventful_hash),
+      static_cast<unsigned long long>(compact.record_hash),
+      compact.record_hash == ours.eventful_hash && compact.eventful == ours.eventful
+          ? "the same records"
+          : "DIFFERENT records",
+      same_grid(compact.grid, ours.grid) ? "bit-identical" : "DIFFERENT");
+}
+
+// The time each indicator's observe() takes over the whole log on the
+// eventful records (one run, steady_clock around every call).
+void print_observe_times() {
+  OurMapper timed(the_log(), true);
+  timed.time_observers = true;
+  timed.insert_all();
+  std::printf("\nobserve() over the whole log, %s records, ms per indicator\n",
+              timed.eventful_only ? "eventful" : "all");
+  double sum = 0.0;
+  for (std::size_t i = 0; i < timed.observers.size(); ++i) {
+    std::printf("  %-20s %8.1f\n", indicator_names()[i].c_str(), 1e3 * timed.observe_seconds[i]);
+    sum += timed.observe_seconds[i];
+  }
+  std::printf("  %-20s %8.1f\n", "all 11", 1e3 * sum);
+}
 
 // Which cells the two mappers call occupied / free after the whole log.
 void print_agreement() {
@@ -698,20 +806,12 @@ void print_agreement() {
   std::printf("\nFingerprints (FNV-1a): final grid %016llx, records %016llx\n",
               static_cast<unsigned long long>(grid_hash),
               static_cast<unsigned long long>(ours.record_hash));
+  print_eventful_records(ours);
   OurMapper quiet(l, false);  // without records: the same grid
   quiet.records = false;
   quiet.insert_all();
-  std::printf(
-      "  final grid without records: %s\n",
-      std::equal(quiet.grid.cells().begin(), quiet.grid.cells().end(), ours.grid.cells().begin(),
-                 [](const dsc::CellState& a, const dsc::CellState& b) {
-                   // Bit-identity, so the object representation is compared.
-                   // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-                   return std::memcmp(&a, &b, sizeof a) == 0;
-                 }) &&
-              std::ranges::equal(quiet.grid.update_counts(), ours.grid.update_counts())
-          ? "bit-identical"
-          : "DIFFERENT");
+  std::printf("  final grid without records: %s\n",
+              same_grid(quiet.grid, ours.grid) ? "bit-identical" : "DIFFERENT");
   const long both = both_occ + both_free + we_occ_they_free + we_free_they_occ;
   std::printf(
       "\nAgreement after the whole log (cells known to both: %ld)\n"
@@ -740,6 +840,7 @@ void print_memory() {
   dsc::IndicatorContext ctx;
   ctx.geometry = l.geometry;
   ctx.sensors.push_back(model->traits());
+  ctx.update_counts = grid->update_counts();
   for (const std::string& name : indicator_names()) {
     const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kIndicator, name);
     before = heap();
@@ -752,7 +853,7 @@ void print_memory() {
 }  // namespace
 
 BENCHMARK(BM_Mrpt)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DscState)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DscScans)->Arg(497)->Arg(994)->Arg(1988)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Evaluate)->ArgsProduct({{20, 40, 80}, {1, 4, 16}})->Unit(benchmark::kMillisecond);
@@ -782,10 +883,13 @@ int main(int argc, char** argv) {
                 get("BM_Dsc/0") / mrpt);
     std::printf("  laser_beam, all 11 indicators   %9.0f  %.3f\n", get("BM_Dsc/1"),
                 get("BM_Dsc/1") / mrpt);
+    std::printf("  the same, every record observed %9.0f  %.3f\n", get("BM_Dsc/3"),
+                get("BM_Dsc/3") / mrpt);
     std::printf("  laser_beam, no indicator, no records %4.0f  %.3f\n", get("BM_Dsc/2"),
                 get("BM_Dsc/2") / mrpt);
   }
   print_agreement();
+  print_observe_times();
   print_float_deviation();
   print_memory();
   benchmark::Shutdown();

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "dsc/fusion_grid.hpp"
 #include "dsc/plugin_contract.hpp"
 #include "test_indicator_support.hpp"
 
@@ -126,9 +127,118 @@ TEST(Conformance, EveryPluginKeepsTheContract) {
   for (const LoadedPlugin* p : plugins) {
     const ContractReport report = check_indicator_contract(*p);
     EXPECT_EQ(report.plugin, p->info->name);
-    EXPECT_EQ(report.checks.size(), 9U) << report.text();
+    // The eleven need only the eventful updates: a tenth check, "eventful".
+    EXPECT_EQ(report.checks.size(), 10U) << report.text();
+    EXPECT_EQ(report.checks.back().name, "eventful") << p->info->name;
     EXPECT_TRUE(report.passed()) << p->info->name << "\n" << report.text();
   }
+}
+
+// A random stream from a real fusion grid on 24 × 16 cells, three sensors in
+// turn, 30 distinct cells per reading: cells with x < 8 see empty evidence
+// only (quiet after the first), the others occupied or empty evidence at
+// random with masses up to 1 (conflict, runs of conflict broken by quiet
+// updates — agreeing evidence on a firm cell — and clamped updates).
+std::vector<std::vector<CellUpdate>> random_stream(const GridGeometry& geo, unsigned seed) {
+  FusionGrid grid(geo);
+  std::mt19937 rng(seed);
+  std::vector<std::uint32_t> cells(geo.cell_count());
+  for (std::uint32_t i = 0; i < cells.size(); ++i) cells[i] = i;
+  std::uniform_int_distribution<int> level(8, 64);
+  std::bernoulli_distribution occupied(0.5);
+  std::vector<std::vector<CellUpdate>> out;
+  for (std::uint32_t r = 0; r < 600; ++r) {
+    std::shuffle(cells.begin(), cells.end(), rng);
+    std::vector<CellEvidence> ev;
+    for (std::size_t i = 0; i < 30; ++i) {
+      const std::uint32_t c = cells[i];
+      const float m = static_cast<float>(level(rng)) / 64.0F;
+      const bool o = static_cast<int>(c) % geo.width() >= 8 && occupied(rng);
+      ev.push_back(o ? CellEvidence{c, m, 0.0F} : CellEvidence{c, 0.0F, m});
+    }
+    out.emplace_back();
+    grid.apply(static_cast<std::uint16_t>(r % 3), r, ev, out.back());
+  }
+  return out;
+}
+
+// Every point of the default sweep of `schema`.
+std::vector<std::vector<double>> sweep_points(const PluginSchema& schema) {
+  std::vector<std::vector<double>> points = {{}};
+  for (const ParamSpec* p : swept(schema)) {
+    std::vector<std::vector<double>> next;
+    for (const auto& prefix : points) {
+      for (const double v : default_sweep(*p)) {
+        next.push_back(prefix);
+        next.back().push_back(v);
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+// For each built plugin that says Observed::kEventfulUpdates (with its
+// default fixed parameters and, for gambino, relative rise and an absolute
+// `increase` ≤ 1e-6, which must say kAllUpdates): observing only the
+// eventful updates of random_stream, the update counts following every
+// update, gives the same value and suspect maps at every sweep point, after
+// every 100 readings, as observing every update.
+TEST(Conformance, EventfulOnlyPluginsGiveTheSameMapsOnTheEventfulUpdates) {
+  const GridGeometry geo(24, 16, 0.1, Point2{0.0, 0.0});
+  const auto stream = random_stream(geo, 5);
+  struct Variant {
+    std::string name;
+    ParamValues fixed;
+  };
+  std::vector<Variant> variants;
+  for (const LoadedPlugin* p : indicator_plugins()) variants.push_back({p->info->name, {}});
+  ParamValues relative;
+  relative.set("rise", 1.0);  // the second choice, relative
+  variants.push_back({"gambino", relative});
+  ParamValues tiny;
+  tiny.set("increase", 1e-7);
+  variants.push_back({"gambino", tiny});
+  std::size_t checked = 0;
+  for (const Variant& v : variants) {
+    SCOPED_TRACE(v.name);
+    const auto all = test::make(v.name, v.fixed);
+    const auto eventful = test::make(v.name, v.fixed);
+    UpdateCounter counter;
+    counter.reset(geo.cell_count());
+    IndicatorContext ctx;
+    ctx.geometry = geo;
+    ctx.sensors = {SensorTraits{1.0, 1.0, 10.0, 8.0, 0.0}, SensorTraits{0.5, 5.0, 37.5, 8.0, 0.0},
+                   SensorTraits{15.0, 2.0, 2.0, 10.0, 0.0}};
+    ctx.update_counts = counter.counts();
+    all->reset(ctx);
+    eventful->reset(ctx);
+    if (v.name == "gambino" && v.fixed.has("increase")) {
+      EXPECT_EQ(all->observed(), Observed::kAllUpdates);
+      continue;
+    }
+    if (all->observed() != Observed::kEventfulUpdates) continue;
+    ++checked;
+    const auto points = sweep_points(test::plugin(v.name).info->schema);
+    std::vector<CellUpdate> kept;
+    for (std::size_t r = 0; r < stream.size(); ++r) {
+      counter.follow(stream[r]);
+      all->observe(stream[r]);
+      kept.clear();
+      for (const CellUpdate& u : stream[r]) {
+        if ((u.flags & CellUpdate::kEventful) != 0) kept.push_back(u);
+      }
+      eventful->observe(kept);
+      if ((r + 1) % 100 != 0) continue;
+      for (const auto& point : points) {
+        const IndicatorMap a = test::evaluate(*all, point);
+        const IndicatorMap e = test::evaluate(*eventful, point);
+        ASSERT_EQ(e.value, a.value) << "reading " << r << ", point " << point[0];
+        ASSERT_EQ(e.suspect, a.suspect) << "reading " << r << ", point " << point[0];
+      }
+    }
+  }
+  EXPECT_EQ(checked, 12U);  // the eleven and gambino's relative rise
 }
 
 // The fixture suspects cells without conflict and grows its map with the

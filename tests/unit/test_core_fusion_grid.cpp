@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -113,7 +114,12 @@ TEST(FusionGrid, HandSequenceRecordsAndStates) {
   EXPECT_EQ(u.cell, 5U);
   EXPECT_EQ(u.sensor, 3U);
   EXPECT_EQ(u.reading, 12U);
-  EXPECT_EQ(u.flags, 0U);
+  EXPECT_EQ(u.flags, CellUpdate::kEventful);  // k > 0
+  EXPECT_EQ(out[0].flags, 0U);                // k = 0, m∅ stays 0: quiet
+  EXPECT_EQ(out[1].flags, CellUpdate::kEventful);
+  EXPECT_EQ(out[0].ordinal, 1U);
+  EXPECT_EQ(out[1].ordinal, 2U);
+  EXPECT_EQ(u.ordinal, 3U);
   EXPECT_FLOAT_EQ(u.k, 19.0F / 48.0F);
   EXPECT_NEAR(u.con, std::log(48.0 / 29.0), 1e-15);
   EXPECT_FLOAT_EQ(u.o_before, 2.0F / 3.0F);
@@ -203,6 +209,71 @@ TEST(FusionGrid, ApplyIntoWritesApplysRecordsIntoTheBuffer) {
   EXPECT_EQ(std::memcmp(&b.cell(7), &a.cell(7), sizeof(dsc::CellState)), 0);
 }
 
+// apply_eventful_into writes, for every loop the CPU runs, exactly the
+// records of apply_into flagged kEventful, bit for bit and in order, and
+// leaves the grid as apply_into does. A random stream with quiet updates
+// (agreeing evidence on a cell without the other mass: k = 0, m∅ unchanged),
+// conflicting ones and clamped ones (masses up to 1).
+TEST(FusionGrid, EventfulRecordsAreTheEventfulSubsetBitForBit) {
+  const GridGeometry geo(6, 6, 0.25, Point2{0.0, 0.0});
+  FusionGrid full(geo);
+  std::vector<FusionGrid> compact;
+  for (const FusionSimd simd : {FusionSimd::kBaseline, FusionSimd::kAvx2}) {
+    if (simd > full.simd()) continue;
+    compact.emplace_back(geo);
+    compact.back().set_simd(simd);
+  }
+  std::vector<std::uint32_t> cells(geo.cell_count());
+  std::iota(cells.begin(), cells.end(), 0U);
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> count(1, 9);
+  std::uniform_int_distribution<int> level(1, 64);  // masses in 64ths, up to 1
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<CellEvidence> reading;
+  std::vector<CellUpdate> all(16);
+  std::vector<CellUpdate> subset;
+  std::vector<CellUpdate> written(16);
+  std::size_t quiet = 0;
+  std::size_t eventful = 0;
+  for (std::uint32_t r = 0; r < 4000; ++r) {
+    std::shuffle(cells.begin(), cells.end(), rng);
+    reading.clear();
+    const int n = count(rng);
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t c = cells[static_cast<std::size_t>(i)];
+      const bool says_occupied = (c % 3 == 0) != (u(rng) < 0.1);
+      const float m = static_cast<float>(level(rng)) / 64.0F;
+      reading.push_back(says_occupied ? CellEvidence{c, m, 0.0F} : CellEvidence{c, 0.0F, m});
+    }
+    const std::size_t made = full.apply_into(2, r, reading, all);
+    subset.clear();
+    for (std::size_t i = 0; i < made; ++i) {
+      if ((all[i].flags & CellUpdate::kEventful) != 0) subset.push_back(all[i]);
+    }
+    quiet += made - subset.size();
+    eventful += subset.size();
+    for (FusionGrid& c : compact) {
+      const std::size_t w = c.apply_eventful_into(2, r, reading, written);
+      ASSERT_EQ(w, subset.size()) << "reading " << r;
+      ASSERT_EQ(std::memcmp(written.data(), subset.data(), w * sizeof(CellUpdate)), 0)
+          << "reading " << r << ", loop " << static_cast<int>(c.simd());
+    }
+  }
+  EXPECT_GT(quiet, 1000U);  // the stream exercises both kinds
+  EXPECT_GT(eventful, 1000U);
+  for (const FusionGrid& c : compact) {
+    EXPECT_EQ(c.total_updates(), full.total_updates());
+    EXPECT_EQ(c.clamped_updates(), full.clamped_updates());
+    EXPECT_GT(c.clamped_updates(), 0U);
+    EXPECT_TRUE(std::ranges::equal(c.update_counts(), full.update_counts()));
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+    EXPECT_EQ(std::memcmp(c.cells().data(), full.cells().data(), c.cells().size_bytes()), 0);
+  }
+  std::vector<CellUpdate> small(2);
+  const std::vector<CellEvidence> three = {{0, 0.5F, 0.0F}, {1, 0.5F, 0.0F}, {2, 0.5F, 0.0F}};
+  EXPECT_THROW((void)compact.front().apply_eventful_into(0, 0, three, small), std::length_error);
+}
+
 TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
   // {O 1} then {E 1}: k = 1, nothing survives: the Shafer state becomes
   // vacuous, Con = ln(1/1e-12) = 27.631..., the record is flagged; the Smets
@@ -215,7 +286,7 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
   g.apply(0, 1, std::span(&emp, 1), out);
   ASSERT_EQ(out.size(), 2U);
   EXPECT_EQ(out[0].flags, 0U);
-  EXPECT_EQ(out[1].flags, CellUpdate::kClamped);
+  EXPECT_EQ(out[1].flags, CellUpdate::kClamped | CellUpdate::kEventful);
   EXPECT_EQ(out[1].k, 1.0F);
   EXPECT_NEAR(out[1].con, 27.631021115928547, 1e-12);
   EXPECT_EQ(out[1].o_before, 1.0F);
@@ -243,9 +314,9 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
     std::vector<CellUpdate> recs;
     h.apply(0, 2, emp5, recs);
     ASSERT_EQ(recs.size(), 5U);
-    EXPECT_EQ(recs[0].flags, 0U);
-    EXPECT_EQ(recs[1].flags, CellUpdate::kClamped);
-    EXPECT_EQ(recs[2].flags, 0U);
+    EXPECT_EQ(recs[0].flags, CellUpdate::kEventful);
+    EXPECT_EQ(recs[1].flags, CellUpdate::kClamped | CellUpdate::kEventful);
+    EXPECT_EQ(recs[2].flags, CellUpdate::kEventful);
     EXPECT_EQ(recs[0].k, 0.25F);
     EXPECT_EQ(recs[1].k, 1.0F);
     EXPECT_EQ(recs[2].k, 0.5F);
@@ -341,6 +412,7 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
   std::vector<Mass> shafer(geo.cell_count());
   std::vector<Mass> sm(geo.cell_count());
   std::vector<double> sum_con(geo.cell_count(), 0.0);
+  std::vector<std::uint32_t> ordinals(geo.cell_count(), 0U);
   std::vector<std::uint32_t> cells(geo.cell_count());
   std::iota(cells.begin(), cells.end(), 0U);
   std::mt19937_64 rng(2024);
@@ -383,12 +455,16 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
       sm[ev.cell] = dsc::smets(sm[ev.cell], ev.mass());
       sum_con[ev.cell] += d.con;
       const CellUpdate& rec = out[i];
+      // Eventful: k ≠ +0 or m∅ changed (the reference's doubles).
+      const bool eventful =
+          std::bit_cast<std::uint64_t>(d.k) != 0U || sm[ev.cell].empty_set != phi_before;
+      ASSERT_EQ(rec.flags, eventful ? CellUpdate::kEventful : 0U);
+      ASSERT_EQ(rec.ordinal, ++ordinals[ev.cell]);
       ASSERT_EQ(rec.cell, ev.cell);
       ASSERT_EQ(rec.sensor, 7U);
       ASSERT_EQ(rec.reading, r);
       ASSERT_EQ(rec.k, static_cast<float>(d.k));
       ASSERT_EQ(rec.con, d.con);
-      ASSERT_EQ(rec.flags, 0U);
       ASSERT_EQ(rec.o_before, static_cast<float>(before.o));
       ASSERT_EQ(rec.e_before, static_cast<float>(before.e));
       ASSERT_EQ(rec.o_after, static_cast<float>(d.mass.o));

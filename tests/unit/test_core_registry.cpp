@@ -95,7 +95,7 @@ TEST_F(Registry, LoadsTheTotalIndicatorAndUsesIt) {
   std::unique_ptr<dsc::Indicator> total =
       p.create_indicator(dsc::default_fixed_params(p.info->schema));
   ASSERT_TRUE(total);
-  total->reset(dsc::IndicatorContext{geo, {}, {}});
+  total->reset(dsc::IndicatorContext{geo, {}, {}, grid.update_counts()});
   for (std::uint32_t r = 0; r < readings.size(); ++r) {
     updates.clear();
     grid.apply(0, r, readings[r], updates);
@@ -314,7 +314,9 @@ void hold_plugin_objects_until_exit() {
   static std::unique_ptr<dsc::Indicator> indicator;
   static std::unique_ptr<dsc::SensorModel> model;
   indicator = total.create_indicator(dsc::default_fixed_params(total.info->schema));
-  indicator->reset(dsc::IndicatorContext{dsc::GridGeometry(2, 2, 1.0, dsc::Point2{}), {}, {}});
+  static const std::vector<std::uint32_t> counts(4, 0U);
+  indicator->reset(
+      dsc::IndicatorContext{dsc::GridGeometry(2, 2, 1.0, dsc::Point2{}), {}, {}, counts});
   model = point.create_sensor(dsc::default_fixed_params(point.info->schema));
   // A plugin object destroyed before exit, too.
   auto temporary = total.create_indicator(dsc::default_fixed_params(total.info->schema));

@@ -154,41 +154,92 @@ TEST(SensorDivisors, OnePerSensorAndPositive) {
   EXPECT_THROW((void)sensor_divisors(ctx, SensorTrait::kAngularResolutionDeg, "x"), DataError);
 }
 
+// An update of `cell` with conflict `con` and the cell's update ordinal.
+CellUpdate numbered(std::uint32_t cell, double con, std::uint32_t ordinal) {
+  CellUpdate u;
+  u.cell = cell;
+  u.con = con;
+  u.ordinal = ordinal;
+  return u;
+}
+
 TEST(Accumulators, LastRunAndAtLeastCounts) {
   // LastRun on one cell: 0.2, 0.4 (run, mean 0.3), 0 (closed, kept), 0.6 (new run).
   acc::LastRun run;
   run.reset(1);
-  CellUpdate u;
+  std::uint32_t ordinal = 0;
   for (double con : {0.2, 0.4, 0.0}) {
-    u.con = con;
+    const CellUpdate u = numbered(0, con, ++ordinal);
     run.observe(std::span<const CellUpdate>(&u, 1));
   }
   EXPECT_DOUBLE_EQ(run.mean(0), 0.3);
-  u.con = 0.6;
+  const CellUpdate u = numbered(0, 0.6, ++ordinal);
   run.observe(std::span<const CellUpdate>(&u, 1));
   EXPECT_DOUBLE_EQ(run.mean(0), 0.6);
 
-  // AtLeastCounts, levels 1.0 and 0.5 (any order): Con 0.5, 1.0, 0.2.
+  // AtLeastCounts, levels 1.0 and 0.5 (any order): Con 0.5, 1.0, 0.2 on
+  // cell 1; the update counts come from the caller (3 and 0).
   acc::AtLeastCounts at;
   const std::vector<double> levels = {1.0, 0.5};
-  at.reset(2, levels);
-  std::vector<CellUpdate> us(3);
-  us[0].con = 0.5;
-  us[1].con = 1.0;
-  us[2].con = 0.2;
-  for (auto& x : us) x.cell = 1;
+  const std::vector<std::uint32_t> counts = {0, 3};
+  at.reset(2, levels, counts);
+  const std::vector<CellUpdate> us = {numbered(1, 0.5, 1), numbered(1, 1.0, 2),
+                                      numbered(1, 0.2, 3)};
   at.observe(us);
   EXPECT_EQ(at.updates(1), 3U);
   EXPECT_EQ(at.at_least(1, 0), 1U);  // Con ≥ 1.0
   EXPECT_EQ(at.at_least(1, 1), 2U);  // Con ≥ 0.5
   EXPECT_EQ(at.updates(0), 0U);
+  EXPECT_EQ(at.conflicted(), (CellRange{1, 2}));
+  // A level of 0 is reached by every update, observed or not.
+  const std::vector<double> with_zero = {0.0, 0.5};
+  at.reset(2, with_zero, counts);
+  at.observe(std::span<const CellUpdate>(us).first(1));  // the updates 2, 3 left out
+  EXPECT_EQ(at.at_least(1, 0), 3U);
+  EXPECT_EQ(at.at_least(1, 1), 1U);
+  EXPECT_EQ(at.conflicted(), (CellRange{0, 2}));
+}
+
+// LastRun by ordinals, worked by hand on one cell whose 7 updates have Con
+// 0.2, 0.4, 0 (quiet), 0.6, 0.8, 0, 0 — ordinals 1 to 7. Observed only the
+// conflicting ones (ordinals 1, 2, 4, 5): 2 = 1 + 1 extends the run {0.2, 0.4}
+// (mean 0.3); 4 ≠ 2 + 1, the quiet update 3 broke it: new run {0.6}; 5 = 4 + 1:
+// {0.6, 0.8}, mean 0.7, kept after the quiet updates 6 and 7. Every update
+// observed gives the same bits.
+TEST(Accumulators, LastRunIsBrokenByUnobservedQuietUpdates) {
+  const std::vector<double> cons = {0.2, 0.4, 0.0, 0.6, 0.8, 0.0, 0.0};
+  std::vector<CellUpdate> all;
+  for (std::size_t i = 0; i < cons.size(); ++i) {
+    all.push_back(numbered(0, cons[i], static_cast<std::uint32_t>(i + 1)));
+  }
+  acc::LastRun eventful;
+  eventful.reset(1);
+  acc::LastRun every;
+  every.reset(1);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const std::span<const CellUpdate> one(&all[i], 1);
+    every.observe(one);
+    if (all[i].con > 0.0) eventful.observe(one);
+    if (i == 1) {
+      EXPECT_DOUBLE_EQ(eventful.mean(0), 0.3);
+    }
+    if (i == 3) {
+      EXPECT_DOUBLE_EQ(eventful.mean(0), 0.6);
+    }
+    EXPECT_EQ(eventful.mean(0), every.mean(0)) << "after update " << i + 1;
+  }
+  EXPECT_EQ(eventful[0].length, 2U);
+  EXPECT_EQ(eventful[0].last, 5U);
+  EXPECT_EQ(eventful.mean(0), (0.0 + 0.6 + 0.8) / 2.0);
 }
 
 // conflicted(): the smallest cell range holding every cell whose function can
 // be > 0 — the cells with an update of Con > 0 (AtLeastCounts: Con ≥ its
 // smallest level; EventCount: an event). Quiet updates do not widen it.
 TEST(Accumulators, ConflictedRangeHoldsTheCellsWithConflict) {
-  const auto batch = [](const std::vector<std::pair<std::uint32_t, double>>& cells_cons) {
+  UpdateCounter counter;
+  counter.reset(20);
+  const auto batch = [&counter](const std::vector<std::pair<std::uint32_t, double>>& cells_cons) {
     std::vector<CellUpdate> us;
     for (const auto& [cell, con] : cells_cons) {
       CellUpdate u;
@@ -196,6 +247,7 @@ TEST(Accumulators, ConflictedRangeHoldsTheCellsWithConflict) {
       u.con = con;
       us.push_back(u);
     }
+    counter.number(us);
     return us;
   };
   const auto quiet = batch({{1, 0.0}, {19, 0.0}});
@@ -218,14 +270,14 @@ TEST(Accumulators, ConflictedRangeHoldsTheCellsWithConflict) {
   EXPECT_EQ(max.conflicted(), (CellRange{3, 10}));
 
   acc::UpdateCounts counts;
-  counts.reset(20);
+  counts.reset(20, counter.counts());
   counts.observe(quiet);
   counts.observe(mixed);
   EXPECT_EQ(counts.conflicted(), (CellRange{3, 10}));
-  EXPECT_EQ(counts[19].updates, 1U);  // quiet updates are still counted
+  EXPECT_EQ(counts[19].updates, 1U);  // quiet updates are still counted (the counter)
 
   acc::ConSumCount mean;
-  mean.reset(20);
+  mean.reset(20, counter.counts());
   mean.observe(mixed);
   EXPECT_EQ(mean.conflicted(), (CellRange{3, 10}));
 
@@ -236,7 +288,7 @@ TEST(Accumulators, ConflictedRangeHoldsTheCellsWithConflict) {
 
   acc::AtLeastCounts at;
   const std::vector<double> levels = {1.0, 0.5};
-  at.reset(20, levels);
+  at.reset(20, levels, counter.counts());
   at.observe(batch({{4, 0.2}, {6, 0.5}, {12, 0.49}}));  // only Con ≥ 0.5 counts
   EXPECT_EQ(at.conflicted(), (CellRange{6, 7}));
 

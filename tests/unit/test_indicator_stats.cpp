@@ -40,7 +40,8 @@ TEST(IndicatorMaximumIncrease, LargestSingleUpdate) {
 
 TEST(IndicatorAverage, MeanConPerUpdate) {
   auto ind = make("average");
-  ind->reset(context(4, 1));
+  const IndicatorContext ctx = context(4, 1);
+  ind->reset(ctx);
   // cell 0: Con 0.1, 0.0, 0.2 -> (0.1 + 0 + 0.2)/3 = 0.1 (quiet updates count)
   // cell 1: one quiet update -> 0;  cell 2: one update Con 0.5 -> 0.5;  cell 3: none
   const std::vector<CellUpdate> u = {update(0, 0.1), update(0, 0.0), update(1, 0.0), update(0, 0.2),
@@ -55,11 +56,14 @@ TEST(IndicatorAverage, MeanConPerUpdate) {
   EXPECT_EQ(m.suspect, (Mask{0, 0, 1, 0}));
   m = evaluate(*ind, {0.5});  // exactly cell 2's mean
   EXPECT_EQ(m.suspect, (Mask{0, 0, 1, 0}));
+  // Without the quiet updates the means are the same: the counts hold them.
+  test::expect_same_on_conflicting("average", ctx, *ind, u, {{t01}, {0.125}, {0.5}});
 }
 
 TEST(IndicatorAverageSequence, LastRunOfConflictingUpdates) {
   auto ind = make("average_sequence");
-  ind->reset(context(5, 1));
+  const IndicatorContext ctx = context(5, 1);
+  ind->reset(ctx);
   // cell 0: 0.4, 0.6, 0 (quiet), 0.2 -> the run {0.4, 0.6} is ended by the quiet
   //         update, the new run {0.2} replaces it: 0.2
   // cell 1: 0.4, 0.6, 0, 0 -> last run {0.4, 0.6} is kept after quiet updates: 0.5
@@ -81,6 +85,9 @@ TEST(IndicatorAverageSequence, LastRunOfConflictingUpdates) {
   m = evaluate(*ind, {0.5});
   EXPECT_EQ(m.suspect, (Mask{0, 1, 0, 0, 0}));
   EXPECT_EQ(test::suspect_count(evaluate(*ind, {0.55})), 0U);
+  // Without the quiet updates the runs are told apart by ordinals alone.
+  test::expect_same_on_conflicting("average_sequence", ctx, *ind, u,
+                                   {{0.2}, {0.25}, {0.5}, {0.55}});
 }
 
 TEST(IndicatorAverageSequence, RunContinuesAcrossBatches) {
@@ -99,7 +106,8 @@ TEST(IndicatorAverageSequence, RunContinuesAcrossBatches) {
 
 TEST(IndicatorFrequency, FractionOfConflictingUpdates) {
   auto ind = make("frequency");
-  ind->reset(context(4, 1));
+  const IndicatorContext ctx = context(4, 1);
+  ind->reset(ctx);
   // cell 0: 20 updates, 1 conflicting -> 0.05
   // cell 1: 20 updates, 19 conflicting -> 0.95
   // cell 2: one conflicting update -> 1.0;  cell 3: one quiet update -> 0
@@ -121,11 +129,13 @@ TEST(IndicatorFrequency, FractionOfConflictingUpdates) {
   m = evaluate(*ind, {0.1});
   EXPECT_EQ(m.suspect, (Mask{0, 1, 1, 0}));
   EXPECT_TRUE(test::plugin("frequency").info->schema.bounded);
+  test::expect_same_on_conflicting("frequency", ctx, *ind, u, {{0.05}, {0.95}, {0.1}});
 }
 
 TEST(IndicatorIncreaseFrequency, FractionOfUpdatesReachingMagnitude) {
   auto ind = make("increase_frequency");
-  ind->reset(context(3, 1));  // default sweep: magnitudes 0.5, 1.0, 1.5, 2.0
+  const IndicatorContext ctx = context(3, 1);
+  ind->reset(ctx);  // default sweep: magnitudes 0.5, 1.0, 1.5, 2.0
   // cell 0: Con 0.5, 1.0, 0.25, 2.0 (4 updates):
   //   ≥ 0.5: 3/4 = 0.75;  ≥ 1.0: 2/4 = 0.5;  ≥ 1.5: 1/4;  ≥ 2.0: 1/4
   // cell 1: Con 0.49 -> 0 at every magnitude;  cell 2: never updated
@@ -145,6 +155,8 @@ TEST(IndicatorIncreaseFrequency, FractionOfUpdatesReachingMagnitude) {
   EXPECT_FLOAT_EQ(m.value[0], 0.25F);
   EXPECT_EQ(test::suspect_count(evaluate(*ind, {0.05, 0.5})), 1U);  // cell 1 never
   EXPECT_TRUE(test::plugin("increase_frequency").info->schema.bounded);
+  test::expect_same_on_conflicting("increase_frequency", ctx, *ind, u,
+                                   {{0.75, 0.5}, {0.5, 1.0}, {0.25, 2.0}, {0.05, 0.5}});
 }
 
 TEST(IndicatorIncreaseFrequency, PreparesTheSweepOfTheContext) {
@@ -163,6 +175,19 @@ TEST(IndicatorIncreaseFrequency, PreparesTheSweepOfTheContext) {
   EXPECT_EQ(m.suspect, (Mask{1, 0}));
   // A magnitude the indicator was not reset for cannot be answered without replay.
   EXPECT_THROW((void)evaluate(*ind, {0.5, 1.0}), PluginError);
+  // A magnitude of 0 is reached by every update, quiet ones included: Con ≥ 0
+  // (0.3 of cell 1, and the quiet one below, counted from the update counts).
+  ctx.sweep = {{0.05, 0.5}, {0.0, 0.3}};
+  ind->reset(ctx);
+  const std::vector<CellUpdate> v = {update(1, 0.0)};
+  ind->observe(u);
+  ind->observe(test::conflicting(v));  // the quiet update not observed
+  m = evaluate(*ind, {0.5, 0.0});
+  EXPECT_EQ(m.suspect, (Mask{1, 1}));  // 2/2 and 2/2
+  EXPECT_FLOAT_EQ(m.value[1], 1.0F);
+  m = evaluate(*ind, {0.5, 0.3});
+  EXPECT_EQ(m.suspect, (Mask{1, 1}));  // 1/2 and 1/2
+  EXPECT_FLOAT_EQ(m.value[1], 0.5F);
   // A sweep with the wrong number of lists is a config error.
   ctx.sweep = {{0.5}};
   EXPECT_THROW(ind->reset(ctx), ConfigError);

@@ -119,6 +119,10 @@ constexpr const char* kSourceTemplate =
 // flat arrays sized at reset_state(), no allocation; evaluate_into() is const
 // and must not change the state, so any number of sweep points can be
 // evaluated. dsconflict checks each point's size and sizes `out` first.
+// observed() says whether observe() may be given only the eventful updates
+// (Con > 0 or Smets m_empty changed; much faster on real logs): then it must
+// give the same results for any superset of them, and it reads what it needs
+// of the quiet ones from the context (update_counts) or CellUpdate::ordinal.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
 
@@ -167,6 +171,14 @@ class @CLASS@ final : public dsc::Indicator {
         live_.add(u.cell);  // the value can be > 0 here only
       }
     }
+  }
+
+  // A quiet update has Con = 0, which never passes `u.con > min_con`
+  // (min_con >= 0), so observe() ignores quiet updates and may be given only
+  // the eventful ones. Return kAllUpdates (the default) if yours reads quiet
+  // updates, e.g. counts every update (read context.update_counts instead).
+  [[nodiscard]] dsc::Observed observed() const override {
+    return dsc::Observed::kEventfulUpdates;
   }
 
  protected:

@@ -5,6 +5,15 @@
 // batch of CellUpdates inside the accumulator, with no call out of the plugin
 // and no allocation per update. Each is sized once by reset(cells). The cold
 // helpers (validation, connected components) live in core/src/indicators/.
+//
+// Every accumulator below is exact on the eventful updates
+// (Observed::kEventfulUpdates): it reads nothing from a quiet update (Con =
+// +0, m∅ unchanged), so observing only the eventful updates, or any superset
+// of them in time order, gives the same bits. Update counts come from the
+// context (IndicatorContext::update_counts), runs are told apart by
+// CellUpdate::ordinal. A plugin built on them alone may declare
+// kEventfulUpdates (EventCount: if its predicate is false for every quiet
+// update).
 #pragma once
 
 #include <algorithm>
@@ -226,7 +235,8 @@ class ConMax {
   LiveRange live_;
 };
 
-// Per cell: the number of updates, and the number with Con > 0 (conflicting).
+// Per cell: the number of updates (from the context's update counts), and
+// the number with Con > 0 (conflicting).
 class UpdateCounts {
  public:
   struct Cell {
@@ -234,33 +244,40 @@ class UpdateCounts {
     std::uint32_t conflicting = 0;
   };
 
-  void reset(std::size_t cells) {
-    cells_.assign(cells, Cell{});
+  // `update_counts`: IndicatorContext::update_counts, one count per cell,
+  // read at every operator[] (it must stay valid until the next reset).
+  void reset(std::size_t cells, std::span<const std::uint32_t> update_counts) {
+    conflicting_.assign(cells, 0U);
+    updates_ = update_counts;
     live_.reset();
   }
 
+  // Updates with Con = 0 change nothing.
   void observe(std::span<const CellUpdate> updates) noexcept {
-    Cell* c = cells_.data();
+    std::uint32_t* conflicting = conflicting_.data();
     for (const CellUpdate& u : updates) {
-      ++c[u.cell].updates;
       if (u.con > 0.0) {
-        ++c[u.cell].conflicting;
+        ++conflicting[u.cell];
         live_.add(u.cell);
       }
     }
   }
 
-  [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
-  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  [[nodiscard]] Cell operator[](std::size_t i) const noexcept {
+    return Cell{updates_[i], conflicting_[i]};
+  }
+  [[nodiscard]] std::size_t size() const noexcept { return conflicting_.size(); }
   // The cells with conflicting > 0 lie in this range.
   [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
-  std::vector<Cell> cells_;
+  std::vector<std::uint32_t> conflicting_;
+  std::span<const std::uint32_t> updates_;  // the context's update counts
   LiveRange live_;
 };
 
-// Per cell: Σ Con and the number of updates (for means).
+// Per cell: Σ Con and the number of updates (from the context's update
+// counts), for means.
 class ConSumCount {
  public:
   struct Cell {
@@ -268,45 +285,62 @@ class ConSumCount {
     std::uint32_t updates = 0;
   };
 
-  void reset(std::size_t cells) {
-    cells_.assign(cells, Cell{});
+  // `update_counts` as UpdateCounts::reset.
+  void reset(std::size_t cells, std::span<const std::uint32_t> update_counts) {
+    sum_.assign(cells, 0.0);
+    updates_ = update_counts;
     live_.reset();
   }
 
+  // Quiet updates are skipped as in ConSum (adding +0 to a sum ≥ +0).
   void observe(std::span<const CellUpdate> updates) noexcept {
-    Cell* c = cells_.data();
+    double* sum = sum_.data();
     for (const CellUpdate& u : updates) {
-      c[u.cell].sum += u.con;
-      ++c[u.cell].updates;
-      if (u.con > 0.0) live_.add(u.cell);
+      if (u.con != 0.0) {
+        sum[u.cell] += u.con;
+        live_.add(u.cell);
+      }
     }
   }
 
   // Σ Con / updates, 0 for a cell never updated.
   [[nodiscard]] double mean(std::size_t i) const noexcept {
-    const Cell& c = cells_[i];
-    return c.updates == 0 ? 0.0 : c.sum / static_cast<double>(c.updates);
+    const std::uint32_t n = updates_[i];
+    return n == 0 ? 0.0 : sum_[i] / static_cast<double>(n);
   }
-  [[nodiscard]] const Cell& operator[](std::size_t i) const noexcept { return cells_[i]; }
-  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  [[nodiscard]] Cell operator[](std::size_t i) const noexcept { return Cell{sum_[i], updates_[i]}; }
+  [[nodiscard]] std::size_t size() const noexcept { return sum_.size(); }
   // The cells with a sum > 0 lie in this range.
   [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
-  std::vector<Cell> cells_;
+  std::vector<double> sum_;
+  std::span<const std::uint32_t> updates_;  // the context's update counts
   LiveRange live_;
 };
 
 // Per cell and per level m_j (fixed at reset): the number of updates with
 // Con ≥ m_j (exact comparison: levels are magnitudes of Con itself), and the
-// number of updates. Storage: cells × (levels + 1) counters.
+// number of updates (from the context's update counts). Storage: cells ×
+// levels counters. A level m_j ≤ 0 is reached by every update (Con ≥ 0), so
+// its count is the update count; the levels > 0 are counted from the updates
+// with Con ≥ the smallest of them (never a quiet one).
 class AtLeastCounts {
  public:
-  void reset(std::size_t cells, std::span<const double> levels) {
+  // `update_counts` as UpdateCounts::reset.
+  void reset(std::size_t cells, std::span<const double> levels,
+             std::span<const std::uint32_t> update_counts) {
     levels_.assign(levels.begin(), levels.end());
-    stride_ = levels_.size() + 1;
+    stride_ = levels_.size();
     counts_.assign(cells * stride_, 0U);
-    min_level_ = levels_.empty() ? HUGE_VAL : *std::min_element(levels_.begin(), levels_.end());
+    cells_ = cells;
+    updates_ = update_counts;
+    min_positive_ = HUGE_VAL;
+    every_update_ = false;
+    for (const double m : levels_) {
+      if (m > 0.0) min_positive_ = std::min(min_positive_, m);
+      every_update_ |= !(m > 0.0);
+    }
     live_.reset();
   }
 
@@ -315,45 +349,51 @@ class AtLeastCounts {
     const double* lv = levels_.data();
     const std::size_t n = levels_.size();
     for (const CellUpdate& u : updates) {
+      if (!(u.con >= min_positive_)) continue;  // reaches no level > 0
       std::uint32_t* c = counts + static_cast<std::size_t>(u.cell) * stride_;
-      ++c[0];
-      for (std::size_t j = 0; j < n; ++j) c[j + 1] += u.con >= lv[j] ? 1U : 0U;
-      if (u.con >= min_level_) live_.add(u.cell);
+      for (std::size_t j = 0; j < n; ++j) c[j] += u.con >= lv[j] ? 1U : 0U;
+      live_.add(u.cell);
     }
   }
 
-  [[nodiscard]] std::uint32_t updates(std::size_t cell) const noexcept {
-    return counts_[cell * stride_];
-  }
+  [[nodiscard]] std::uint32_t updates(std::size_t cell) const noexcept { return updates_[cell]; }
   [[nodiscard]] std::uint32_t at_least(std::size_t cell, std::size_t level) const noexcept {
-    return counts_[cell * stride_ + level + 1];
+    return levels_[level] > 0.0 ? counts_[cell * stride_ + level] : updates_[cell];
   }
   [[nodiscard]] std::span<const double> levels() const noexcept { return levels_; }
-  [[nodiscard]] std::size_t size() const noexcept {
-    return stride_ == 0 ? 0 : counts_.size() / stride_;
+  [[nodiscard]] std::size_t size() const noexcept { return cells_; }
+  // The cells with at_least(cell, j) > 0 for some level j lie in this range
+  // (every cell when a level is ≤ 0: every updated cell reaches it).
+  [[nodiscard]] CellRange conflicted() const noexcept {
+    return every_update_ ? CellRange{0, cells_} : live_.range();
   }
-  // The cells with at_least(cell, j) > 0 for some level j lie in this range.
-  [[nodiscard]] CellRange conflicted() const noexcept { return live_.range(); }
 
  private:
   std::vector<double> levels_;
   std::size_t stride_ = 0;
+  std::size_t cells_ = 0;
   std::vector<std::uint32_t> counts_;
-  double min_level_ = HUGE_VAL;
+  std::span<const std::uint32_t> updates_;  // the context's update counts
+  double min_positive_ = HUGE_VAL;          // the smallest level > 0
+  bool every_update_ = false;               // some level is ≤ 0
   LiveRange live_;
 };
 
 // Per cell: the most recent run of consecutive conflicting (Con > 0) updates.
-// A conflicting update extends the open run, or opens a new one (discarding
-// the previous run) if the cell's last update was quiet (Con = 0). A quiet
-// update closes the run but keeps its statistics: they describe "the last
-// contiguous set of conflicting updates" until the next run opens.
+// A conflicting update extends the cell's run if the cell's previous update
+// was conflicting too, else it opens a new run (discarding the previous
+// one). A quiet update (Con = 0) thus ends the run but keeps its statistics:
+// they describe "the last contiguous set of conflicting updates" until the
+// next run opens. "Previous update conflicting" is read from the ordinals
+// (CellUpdate::ordinal), so updates with Con = 0 need not be observed: the
+// run goes on iff the update's ordinal is the ordinal of the cell's last
+// conflicting update + 1.
 class LastRun {
  public:
   struct Cell {
     double sum = 0.0;          // Σ Con over the run
     std::uint32_t length = 0;  // updates in the run (0: no run yet)
-    std::uint32_t open = 0;    // 1 while the cell's last update was conflicting
+    std::uint32_t last = 0;    // ordinal of the cell's last conflicting update (0: none)
   };
 
   void reset(std::size_t cells) {
@@ -361,22 +401,21 @@ class LastRun {
     live_.reset();
   }
 
+  // A cell without a run has sum = 0, length = 0, so extending it equals
+  // opening a run.
   void observe(std::span<const CellUpdate> updates) noexcept {
     Cell* cells = cells_.data();
     for (const CellUpdate& u : updates) {
+      if (!(u.con > 0.0)) continue;
       Cell& c = cells[u.cell];
-      if (u.con > 0.0) {
-        live_.add(u.cell);
-        if (c.open == 0) {
-          c.sum = 0.0;
-          c.length = 0;
-          c.open = 1;
-        }
-        c.sum += u.con;
-        ++c.length;
-      } else {
-        c.open = 0;
+      live_.add(u.cell);
+      if (u.ordinal != c.last + 1U) {
+        c.sum = 0.0;
+        c.length = 0;
       }
+      c.sum += u.con;
+      ++c.length;
+      c.last = u.ordinal;
     }
   }
 

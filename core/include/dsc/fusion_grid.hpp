@@ -54,13 +54,29 @@ class FusionGrid {
   std::size_t apply_into(std::uint16_t sensor, std::uint32_t reading,
                          std::span<const CellEvidence> evidence, std::span<CellUpdate> out);
 
+  // The same combination, writing only the records of the eventful updates
+  // (CellUpdate::kEventful) to out[0, n), in evidence order, and returning n:
+  // the records are bit for bit those apply_into() would write, with the
+  // quiet ones left out. Each update's record is written to the next free
+  // slot, which advances only if the update was eventful (no branch per
+  // cell), so out[n, evidence.size()) may be overwritten too: the same size
+  // requirement and std::length_error as apply_into(). Con is computed for
+  // the written records only. The grid's states, update counts and counters
+  // are those of apply_into().
+  std::size_t apply_eventful_into(std::uint16_t sensor, std::uint32_t reading,
+                                  std::span<const CellEvidence> evidence,
+                                  std::span<CellUpdate> out);
+
   // The same combination without emitting records (used by benchmarks and by
   // callers that only want the map).
   void apply(std::span<const CellEvidence> evidence) noexcept;
 
   [[nodiscard]] const CellState& cell(std::uint32_t index) const noexcept { return cells_[index]; }
   [[nodiscard]] std::span<const CellState> cells() const noexcept { return cells_; }
-  // Number of updates each cell has received.
+  // Number of updates each cell has received (every update, recorded or
+  // not; CellUpdate::ordinal is the count after the update). The storage is
+  // allocated once by the constructor: the span stays valid, and current,
+  // for the grid's lifetime (reset() clears it in place).
   [[nodiscard]] std::span<const std::uint32_t> update_counts() const noexcept {
     return update_counts_;
   }

@@ -4,7 +4,10 @@
 // conflict history. Two phases:
 //  * observe(): called with each batch of CellUpdates (one reading, or a few
 //    readings in time order) to update plugin-owned per-cell state sized at
-//    reset(). Hot path: no allocation, no virtual call per cell.
+//    reset(). Hot path: no allocation, no virtual call per cell. An
+//    indicator whose observed() is Observed::kEventfulUpdates is given only
+//    the eventful updates when every indicator of the run says so (see
+//    Observed); the per-cell update counts come from the context.
 //  * evaluate(): at a sample point, for one point of the parameter sweep,
 //    writes the per-cell value after thresholding and the suspect mask. It
 //    must not change the state, so any number of points can be evaluated
@@ -49,6 +52,48 @@ struct IndicatorContext {
   // indicator whose per-cell state depends on a swept parameter (e.g.
   // increase_frequency's magnitude) prepares for exactly these values.
   std::vector<std::vector<double>> sweep;
+  // The number of updates each cell has received so far, every update
+  // counted whether or not it was given to observe() (FusionGrid::
+  // update_counts(); CellUpdate::ordinal is the count after each update).
+  // One count per cell of `geometry` (reset() checks the size); read-only,
+  // owned by the caller, valid until the next reset(), and current whenever
+  // evaluate() is called: it includes every update of the batches observed
+  // so far, and none of later ones. Hosts that feed records by hand keep it
+  // with dsc::UpdateCounter.
+  std::span<const std::uint32_t> update_counts;
+};
+
+// Which updates an indicator's observe() needs (Indicator::observed()).
+//  kAllUpdates      — every update of the run, in time order (the default).
+//  kEventfulUpdates — the eventful updates (CellUpdate::kEventful: k ≠ +0,
+//                     hence every update with Con > 0, or Smets m∅ changed),
+//                     in time order. The indicator promises that observing
+//                     any superset of them in time order (e.g. every update)
+//                     gives the same state, evaluate() for evaluate(), bit
+//                     for bit. What it cannot see of the quiet updates it
+//                     reads from the context (update_counts) or the records
+//                     (ordinal).
+enum class Observed : std::uint8_t { kAllUpdates = 0, kEventfulUpdates = 1 };
+
+// Keeps per-cell update counts and ordinals for a stream of records fed to
+// indicators by hand (tests, the plugin contract check, benchmarks), as the
+// fusion grid keeps them: give counts() as IndicatorContext::update_counts,
+// and pass every record through number() (hand-made records: ordinal =
+// ++count) or follow() (records a FusionGrid made: count = ordinal) before
+// observing it or a subset of it.
+class UpdateCounter {
+ public:
+  void reset(std::size_t cells) { counts_.assign(cells, 0U); }
+  void number(std::span<CellUpdate> updates) noexcept {
+    for (CellUpdate& u : updates) u.ordinal = ++counts_[u.cell];
+  }
+  void follow(std::span<const CellUpdate> updates) noexcept {
+    for (const CellUpdate& u : updates) counts_[u.cell] = u.ordinal;
+  }
+  [[nodiscard]] std::span<const std::uint32_t> counts() const noexcept { return counts_; }
+
+ private:
+  std::vector<std::uint32_t> counts_;
 };
 
 // A half-open range [begin, end) of linear cell indices (GridGeometry::index:
@@ -100,8 +145,9 @@ class Indicator {
 
   // Sizes and clears the per-cell state for a new run (remembers the grid's
   // cell count, then reset_state()). Throws dsc::DataError if the context
-  // cannot be used (e.g. a sensor trait the indicator divides by is not
-  // positive) and dsc::ConfigError for a sweep it cannot prepare.
+  // cannot be used (update_counts not one count per cell; a sensor trait the
+  // indicator divides by is not positive) and dsc::ConfigError for a sweep it
+  // cannot prepare.
   void reset(const IndicatorContext& context);
 
   // Accumulates a batch of updates, in time order. Every update's cell is
@@ -109,6 +155,12 @@ class Indicator {
   // that use sensor traits; others ignore the sensor). Observing a batch
   // equals observing its parts in order.
   virtual void observe(std::span<const CellUpdate> updates) = 0;
+
+  // Which updates observe() needs (see Observed); valid after reset(), and
+  // may depend on the fixed parameters and the reset's context (e.g.
+  // gambino's `increase`). The host asks once per run, after reset(). The
+  // default, kAllUpdates, is always correct.
+  [[nodiscard]] virtual Observed observed() const { return Observed::kAllUpdates; }
 
   // Writes the thresholded values and suspect mask for one sweep point (one
   // value per swept parameter, schema order): checks the point's size

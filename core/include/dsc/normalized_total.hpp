@@ -51,6 +51,9 @@ class NormalizedTotal : public Indicator {
     sum_.observe_divided(updates, divisor_);
   }
 
+  // Exact on the eventful updates (acc::ConSum skips Con = 0).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
+
  protected:
   void reset_state(const IndicatorContext& context) override {
     divisor_ = sensor_divisors(context, Trait, name());

@@ -37,7 +37,9 @@
 //    plugin's reset_state() and evaluate_into(), and it carries its name.
 // 6: Reading carries `direction`, (cos, sin) of the beam axis when the
 //    caller computed them (NaN otherwise).
-#define DSC_PLUGIN_ABI_VERSION 6
+// 7: CellUpdate carries `ordinal` (56 bytes, was 48) and the kEventful flag;
+//    IndicatorContext carries `update_counts`; Indicator has observed().
+#define DSC_PLUGIN_ABI_VERSION 7
 
 namespace dsc {
 

@@ -31,6 +31,12 @@
 //                  observing everything in one batch gives the same maps as
 //                  observing reading by reading
 //   reset        — reset() clears: nothing suspect afterwards
+//   eventful     — only for a plugin whose observed() is kEventfulUpdates:
+//                  observing only the eventful updates of "conflict" (the
+//                  update counts still following every update) gives the
+//                  same maps, midway and at the end, as observing them all
+// The context's update counts follow the records as the grid keeps them
+// (dsc::UpdateCounter::follow), every record counted, observed or not.
 // A check that throws fails with the exception's message.
 #pragma once
 

@@ -38,6 +38,7 @@ detail::RunReplay::RunReplay(const Config& config, const ResolvedPlugins& plugin
       sampler_(config.evaluation, geometry_, truth_ ? &*truth_ : nullptr) {
   IndicatorContext context;
   context.geometry = geometry_;
+  context.update_counts = grid_.update_counts();
   device_sensor_.assign(devices.size(), -1);
   for (std::size_t k = 0; k < job.sensors.size(); ++k) {
     const SensorConfig& sc = config.sensors[job.sensors[k]];
@@ -71,6 +72,13 @@ detail::RunReplay::RunReplay(const Config& config, const ResolvedPlugins& plugin
     ctx.sweep = rp.sweep;
     indicators_[i].indicator->reset(ctx);
   }
+  // Only the eventful records when every indicator needs only those and the
+  // attribution (which reads every record: ShadowStates::apply) is off.
+  eventful_only_ =
+      !attributing_ && !indicators_.empty() &&
+      std::all_of(indicators_.begin(), indicators_.end(), [](const IndicatorState& st) {
+        return st.indicator->observed() == Observed::kEventfulUpdates;
+      });
   evidence_.resize(max_cells_);
   updates_.resize(max_scan_updates_);
 }
@@ -95,7 +103,7 @@ void detail::RunReplay::add_scan(const Scan& scan, RunResult& result, std::strin
   const std::size_t n = integrate_scan(
       scan, device, sensor, *models_[static_cast<std::size_t>(sensor)], reading_index_, evidence_,
       beam_ends_, grid_, records ? std::span<CellUpdate>(updates_) : std::span<CellUpdate>(),
-      result, attributing_ ? &shadows_ : nullptr);
+      result, attributing_ ? &shadows_ : nullptr, eventful_only_);
   const auto made = std::span<const CellUpdate>(updates_).first(n);
   for (IndicatorState& st : indicators_) st.indicator->observe(made);
 }
@@ -118,9 +126,10 @@ std::size_t detail::integrate_scan(const Scan& scan, const Device& device, int s
                                    const SensorModel& model, std::uint32_t& reading_index,
                                    std::vector<CellEvidence>& evidence, BeamEnds& ends,
                                    FusionGrid& grid, std::span<CellUpdate> records,
-                                   RunResult& result, ShadowStates* shadows) {
+                                   RunResult& result, ShadowStates* shadows, bool eventful_only) {
   const bool recording = records.data() != nullptr;
   std::size_t cell_updates = 0;
+  std::size_t written = 0;  // records in records[0, written)
   ends.compute(scan.robot, device, scan.ranges);
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double range = scan.ranges[b];
@@ -141,16 +150,19 @@ std::size_t detail::integrate_scan(const Scan& scan, const Device& device, int s
     const std::span<const CellEvidence> cells = std::span<const CellEvidence>(evidence).first(n);
     if (!recording) {
       grid.apply(cells);
+    } else if (eventful_only) {
+      written += grid.apply_eventful_into(r.sensor, r.index, cells, records.subspan(written));
     } else {
-      const std::span<CellUpdate> slots = records.subspan(cell_updates);
+      const std::span<CellUpdate> slots = records.subspan(written);
       const std::size_t made = grid.apply_into(r.sensor, r.index, cells, slots);
       if (shadows != nullptr) shadows->apply(r.sensor, cells, slots.first(made));
+      written += made;
     }
     cell_updates += n;
     ++result.readings;
   }
   result.cell_updates += cell_updates;
-  return recording ? cell_updates : 0;
+  return written;
 }
 
 namespace {

@@ -62,7 +62,10 @@ class Sampler {
 // Rasterizes every valid beam of a scan (posed by scan.robot) into the grid;
 // the records of the scan's updates in records[0, n), n returned, or none
 // when `records` is null (nothing reads them: no indicator, no attribution;
-// the grid's states are the same bits either way). `records` has room for
+// the grid's states are the same bits either way). With `eventful_only`,
+// only the eventful updates' records (FusionGrid::apply_eventful_into: the
+// same records with the quiet ones left out); not with `shadows`, which
+// read every record. `records` has room for
 // every update of the scan: device.beams.size() × model.max_cells_per_reading()
 // (sized once, so nothing is zeroed per reading). Counts readings,
 // skipped readings and cell updates in `result`. The neighbouring returns of
@@ -74,7 +77,7 @@ std::size_t integrate_scan(const Scan& scan, const Device& device, int sensor,
                            const SensorModel& model, std::uint32_t& reading_index,
                            std::vector<CellEvidence>& evidence, BeamEnds& ends, FusionGrid& grid,
                            std::span<CellUpdate> records, RunResult& result,
-                           ShadowStates* shadows = nullptr);
+                           ShadowStates* shadows = nullptr, bool eventful_only = false);
 
 // The state of one run between two scans (DESIGN §6): the grid, the sensor
 // models bound to it, the indicators, the shadow states (attribution on and
@@ -98,7 +101,8 @@ class RunReplay {
 
   // Counts one scan in result.scans and, if its device feeds a sensor of the
   // run, integrates it (integrate_scan) and lets every indicator observe its
-  // updates (one virtual call per indicator). Throws DataError at
+  // updates (one virtual call per indicator): only the eventful ones when
+  // eventful_only(). Throws DataError at
   // {source, scan.source_line} for a device index out of range or a scan
   // whose range count is not the device's beam count. Allocates nothing.
   void add_scan(const Scan& scan, RunResult& result, std::string_view source);
@@ -112,6 +116,10 @@ class RunReplay {
   [[nodiscard]] const std::optional<LabelMap>& truth() const noexcept { return truth_; }
   [[nodiscard]] std::vector<IndicatorState>& indicators() noexcept { return indicators_; }
   [[nodiscard]] bool attributing() const noexcept { return attributing_; }
+  // The indicators observe only the eventful updates: every indicator's
+  // observed() is Observed::kEventfulUpdates, there is at least one, and the
+  // attribution is off.
+  [[nodiscard]] bool eventful_only() const noexcept { return eventful_only_; }
   [[nodiscard]] const ShadowStates& shadows() const noexcept { return shadows_; }
   // Per device: the index of the sensor (in RunJob::sensors) it feeds, or -1.
   [[nodiscard]] const std::vector<int>& device_sensor() const noexcept { return device_sensor_; }
@@ -128,6 +136,7 @@ class RunReplay {
   std::size_t max_scan_updates_ = 0;  // most cell updates one scan can make
   FusionGrid grid_;
   bool attributing_ = false;
+  bool eventful_only_ = false;
   ShadowStates shadows_;
   Sampler sampler_;
   std::vector<CellEvidence> evidence_;  // every model's rasterize() buffer

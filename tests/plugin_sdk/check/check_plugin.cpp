@@ -6,7 +6,9 @@
 //   cell 1: Con 0.2                 -> 0.2
 //   cell 2: quiet only              -> 0
 // At threshold 0.3: only cell 0 is suspect, value 0.4. At 0.2 (exactly cell
-// 1's value): cells 0 and 1. At 0.5: none.
+// 1's value): cells 0 and 1. At 0.5: none. The skeleton declares that it
+// needs only the eventful updates; fed only the conflicting ones (the update
+// counts still counting all five), it gives the same maps.
 #include <cmath>
 #include <cstdio>
 #include <dsc/error.hpp>
@@ -45,24 +47,41 @@ int main(int argc, char** argv) {
     failures += check(p.info->kind == dsc::PluginKind::kIndicator, "kind is indicator");
     failures += check(p.info->abi_version == DSC_PLUGIN_ABI_VERSION, "ABI version");
     auto ind = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+    auto eventful = p.create_indicator(dsc::default_fixed_params(p.info->schema));
+    dsc::UpdateCounter counter;
+    counter.reset(3);
     dsc::IndicatorContext ctx;
     ctx.geometry = dsc::GridGeometry(3, 1, 0.1, dsc::Point2{0.0, 0.0});
     ctx.sensors.push_back(dsc::SensorTraits{1.0, 1.0, 10.0, 8.0, 0.0});
+    ctx.update_counts = counter.counts();
     ind->reset(ctx);
-    const std::vector<dsc::CellUpdate> updates = {update(0, 0.5), update(0, 0.0), update(0, 0.3),
-                                                  update(1, 0.2), update(2, 0.0)};
+    eventful->reset(ctx);
+    failures += check(eventful->observed() == dsc::Observed::kEventfulUpdates, "eventful only");
+    std::vector<dsc::CellUpdate> updates = {update(0, 0.5), update(0, 0.0), update(0, 0.3),
+                                            update(1, 0.2), update(2, 0.0)};
+    counter.number(updates);
     ind->observe(updates);
-    dsc::IndicatorMap m;
-    std::vector<double> point = {0.3};
-    ind->evaluate(dsc::ParamPoint{point}, m);
-    failures += check(m.suspect == std::vector<std::uint8_t>{1, 0, 0}, "suspect at 0.3");
-    failures += check(std::abs(m.value[0] - 0.4F) < 1e-6F, "value 0.4 at cell 0");
-    point = {0.2};
-    ind->evaluate(dsc::ParamPoint{point}, m);
-    failures += check(m.suspect == std::vector<std::uint8_t>{1, 1, 0}, "suspect at 0.2");
-    point = {0.5};
-    ind->evaluate(dsc::ParamPoint{point}, m);
-    failures += check(m.suspect == std::vector<std::uint8_t>{0, 0, 0}, "nothing at 0.5");
+    const std::vector<dsc::CellUpdate> conflicting = {updates[0], updates[2], updates[3]};
+    eventful->observe(conflicting);
+    const struct {
+      double threshold;
+      std::vector<std::uint8_t> suspect;
+      const char* what;
+    } expected[] = {{0.3, {1, 0, 0}, "suspect at 0.3"},
+                    {0.2, {1, 1, 0}, "suspect at 0.2"},
+                    {0.5, {0, 0, 0}, "nothing at 0.5"}};
+    for (const auto& e : expected) {
+      std::vector<double> point = {e.threshold};
+      dsc::IndicatorMap m;
+      dsc::IndicatorMap me;
+      ind->evaluate(dsc::ParamPoint{point}, m);
+      eventful->evaluate(dsc::ParamPoint{point}, me);
+      failures += check(m.suspect == e.suspect, e.what);
+      failures += check(me.suspect == m.suspect && me.value == m.value, "same, eventful only");
+      if (e.threshold == 0.3) {
+        failures += check(std::abs(m.value[0] - 0.4F) < 1e-6F, "value 0.4 at cell 0");
+      }
+    }
     return failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "check_plugin: %s\n", e.what());
