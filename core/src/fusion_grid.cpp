@@ -180,9 +180,12 @@ struct Tally {
   std::size_t written = 0;
 };
 
-// CellUpdate::kEventful from the double values of one update: k is not +0
-// (bits), or Smets m∅ changed. The AVX2 loop computes the same per lane.
-[[nodiscard]] inline bool eventful(double k, double phi_before, double phi_after) noexcept {
+// CellUpdate::kEventful of one update: its double k is not +0 (bits), or
+// the record's Smets m∅ (float) changed. The AVX2 loop computes the same per
+// lane. (Not the double m∅: on a firm cell, m∅ near 1 moves in its last
+// double bits at updates whose k is exactly 0 — 18 % of the CSAIL log's
+// updates — which no record shows.)
+[[nodiscard]] inline bool eventful(double k, float phi_before, float phi_after) noexcept {
   return (std::bit_cast<std::uint64_t>(k) != 0U) | (phi_after != phi_before);
 }
 
@@ -199,17 +202,16 @@ inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
     u.sensor = b.sensor;
     u.o_before = static_cast<float>(c.shafer.o);
     u.e_before = static_cast<float>(c.shafer.e);
-    const double phi_before = c.smets.empty_set;
-    u.phi_before = static_cast<float>(phi_before);
+    u.phi_before = static_cast<float>(c.smets.empty_set);
     const CellResult d = combine_cell(c, ev);
-    const bool is_eventful = eventful(d.k, phi_before, c.smets.empty_set);
+    u.phi_after = static_cast<float>(c.smets.empty_set);
+    const bool is_eventful = eventful(d.k, u.phi_before, u.phi_after);
     u.k = static_cast<float>(d.k);
     u.con = d.k;
     u.flags = static_cast<std::uint16_t>((d.clamped ? CellUpdate::kClamped : 0U) |
                                          (is_eventful ? CellUpdate::kEventful : 0U));
     u.o_after = static_cast<float>(c.shafer.o);
     u.e_after = static_cast<float>(c.shafer.e);
-    u.phi_after = static_cast<float>(c.smets.empty_set);
     u.ordinal = ++b.counts[ev.cell];
     u.unused = 0;
     tally.clamped += d.clamped ? 1U : 0U;
@@ -270,13 +272,17 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
                                         __m256d k, __m256d s_tail, __m256d s_new_tail,
                                         const std::uint32_t (&ordinals)[2], __m256i& no_conflict,
                                         Tally& tally) noexcept {
-  // eventful() per lane: k (lanes 0, 2) has bits other than 0, or m∅ (lanes
-  // 1, 3 of the Smets tails) changed; != is unordered-or-unequal, as NEQ_UQ.
+  // The m∅ floats (before, after) of each cell, as update_one() rounds them.
+  const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
+  // eventful() per lane: k (lanes 0, 2) has bits other than 0, or the m∅
+  // float after differs from the one before (lanes 0, 2 of the comparison
+  // with the pairs swapped); != is unordered-or-unequal, as NEQ_UQ.
   const __m256i k_zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256());
   const int k_zero_bits = _mm256_movemask_pd(_mm256_castsi256_pd(k_zero));
-  const int phi_bits = _mm256_movemask_pd(_mm256_cmp_pd(s_tail, s_new_tail, _CMP_NEQ_UQ));
-  const bool ev1 = ((k_zero_bits & 0b0001) == 0) | ((phi_bits & 0b0010) != 0);
-  const bool ev2 = ((k_zero_bits & 0b0100) == 0) | ((phi_bits & 0b1000) != 0);
+  const __m128 phis_swapped = _mm_shuffle_ps(phis, phis, 0b10110001);
+  const int phi_bits = _mm_movemask_ps(_mm_cmp_ps(phis, phis_swapped, _CMP_NEQ_UQ));
+  const bool ev1 = ((k_zero_bits & 0b0001) == 0) | ((phi_bits & 0b0001) != 0);
+  const bool ev2 = ((k_zero_bits & 0b0100) == 0) | ((phi_bits & 0b0100) != 0);
   const std::size_t slot1 = tally.written;
   const std::size_t slot2 =
       slot1 + (kRecords == Records::kAll ? 1U : static_cast<std::size_t>(ev1));
@@ -285,7 +291,6 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
   CellUpdate& u2 = bt_.out[slot2];
   const __m128d before = _mm_castps_pd(_mm256_cvtpd_ps(a));  // (O, E) floats per cell
   const __m128d after = _mm_castps_pd(_mm256_cvtpd_ps(q));
-  const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
   const __m128 kf = _mm256_cvtpd_ps(k);
   u1.cell = bt_.ev[i].cell;
   u2.cell = bt_.ev[i + 1].cell;

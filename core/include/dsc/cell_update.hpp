@@ -28,11 +28,11 @@ struct CellUpdate {
 
   // 1 − k was clamped (total conflict, combine.hpp).
   static constexpr std::uint16_t kClamped = 1U;
-  // The update is eventful: its conflict mass k is not +0 (so every update
-  // with Con > 0 is eventful) or the Smets m∅ changed (as doubles, so a
-  // quiet update has phi_after == phi_before exactly). Set by the fusion
-  // grid from the double values; a quiet update (not eventful) has Con = +0,
-  // k = 0 and leaves m∅ unchanged. See Indicator::observed().
+  // The update is eventful: its conflict mass k (double) is not +0, so every
+  // update with Con > 0 is eventful, or the record's Smets m∅ changed
+  // (phi_after != phi_before). Set by the fusion grid; a quiet update (not
+  // eventful) has Con = +0, k = 0 and phi_after == phi_before exactly. See
+  // Indicator::observed().
   static constexpr std::uint16_t kEventful = 2U;
 };
 
