@@ -180,13 +180,14 @@ struct Tally {
   std::size_t written = 0;
 };
 
-// CellUpdate::kEventful of one update: its double k is not +0 (bits), or
-// the record's Smets m∅ (float) changed. The AVX2 loop computes the same per
-// lane. (Not the double m∅: on a firm cell, m∅ near 1 moves in its last
-// double bits at updates whose k is exactly 0 — 18 % of the CSAIL log's
-// updates — which no record shows.)
-[[nodiscard]] inline bool eventful(double k, float phi_before, float phi_after) noexcept {
-  return (std::bit_cast<std::uint64_t>(k) != 0U) | (phi_after != phi_before);
+// CellUpdate::kEventful of one update, from its record's floats: k is not
+// +0 (bits), or Smets m∅ changed. Every update with Con > 0 is eventful: Con
+// = −ln(1 − k) is +0 unless k ≥ 2⁻⁵³, far above float's smallest value. The
+// AVX2 loop computes the same per lane. (Not from the doubles: on a firm cell
+// a k of 1e-300 and a change of m∅ in its last double bits, which no record
+// field shows, are common — 18 % of the CSAIL log's updates.)
+[[nodiscard]] inline bool eventful(float k, float phi_before, float phi_after) noexcept {
+  return (std::bit_cast<std::uint32_t>(k) != 0U) | (phi_after != phi_before);
 }
 
 // One update with its record (in slot tally.written; see Records); `Con` is
@@ -205,8 +206,8 @@ inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
     u.phi_before = static_cast<float>(c.smets.empty_set);
     const CellResult d = combine_cell(c, ev);
     u.phi_after = static_cast<float>(c.smets.empty_set);
-    const bool is_eventful = eventful(d.k, u.phi_before, u.phi_after);
     u.k = static_cast<float>(d.k);
+    const bool is_eventful = eventful(u.k, u.phi_before, u.phi_after);
     u.con = d.k;
     u.flags = static_cast<std::uint16_t>((d.clamped ? CellUpdate::kClamped : 0U) |
                                          (is_eventful ? CellUpdate::kEventful : 0U));
@@ -272,17 +273,20 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
                                         __m256d k, __m256d s_tail, __m256d s_new_tail,
                                         const std::uint32_t (&ordinals)[2], __m256i& no_conflict,
                                         Tally& tally) noexcept {
-  // The m∅ floats (before, after) of each cell, as update_one() rounds them.
+  // The floats of the records, as update_one() rounds them: m∅ (before,
+  // after) of each cell, and k (lanes 0, 2).
   const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
-  // eventful() per lane: k (lanes 0, 2) has bits other than 0, or the m∅
-  // float after differs from the one before (lanes 0, 2 of the comparison
-  // with the pairs swapped); != is unordered-or-unequal, as NEQ_UQ.
-  const __m256i k_zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256());
-  const int k_zero_bits = _mm256_movemask_pd(_mm256_castsi256_pd(k_zero));
+  const __m128 kf = _mm256_cvtpd_ps(k);
+  // eventful() per lane: the k float (lanes 0, 2) has bits other than 0, or
+  // the m∅ float after differs from the one before (lanes 0, 2 of the
+  // comparison with the pairs swapped; NEQ_UQ is the scalar !=).
+  const int kf_zero_bits =
+      _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_castps_si128(kf), _mm_setzero_si128())));
   const __m128 phis_swapped = _mm_shuffle_ps(phis, phis, 0b10110001);
   const int phi_bits = _mm_movemask_ps(_mm_cmp_ps(phis, phis_swapped, _CMP_NEQ_UQ));
-  const bool ev1 = ((k_zero_bits & 0b0001) == 0) | ((phi_bits & 0b0001) != 0);
-  const bool ev2 = ((k_zero_bits & 0b0100) == 0) | ((phi_bits & 0b0100) != 0);
+  const bool ev1 = ((kf_zero_bits & 0b0001) == 0) | ((phi_bits & 0b0001) != 0);
+  const bool ev2 = ((kf_zero_bits & 0b0100) == 0) | ((phi_bits & 0b0100) != 0);
+  const __m256i k_zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256());
   const std::size_t slot1 = tally.written;
   const std::size_t slot2 =
       slot1 + (kRecords == Records::kAll ? 1U : static_cast<std::size_t>(ev1));
@@ -291,7 +295,6 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
   CellUpdate& u2 = bt_.out[slot2];
   const __m128d before = _mm_castps_pd(_mm256_cvtpd_ps(a));  // (O, E) floats per cell
   const __m128d after = _mm_castps_pd(_mm256_cvtpd_ps(q));
-  const __m128 kf = _mm256_cvtpd_ps(k);
   u1.cell = bt_.ev[i].cell;
   u2.cell = bt_.ev[i + 1].cell;
   u1.reading = bt_.reading;
