@@ -180,14 +180,15 @@ struct Tally {
   std::size_t written = 0;
 };
 
-// CellUpdate::kEventful of one update, from its record's floats: k is not
-// +0 (bits), or Smets m∅ changed. Every update with Con > 0 is eventful: Con
-// = −ln(1 − k) is +0 unless k ≥ 2⁻⁵³, far above float's smallest value. The
-// AVX2 loop computes the same per lane. (Not from the doubles: on a firm cell
-// a k of 1e-300 and a change of m∅ in its last double bits, which no record
-// field shows, are common — 18 % of the CSAIL log's updates.)
-[[nodiscard]] inline bool eventful(float k, float phi_before, float phi_after) noexcept {
-  return (std::bit_cast<std::uint32_t>(k) != 0U) | (phi_after != phi_before);
+// CellUpdate::kEventful of one update: its Con is not +0, or the record's
+// Smets m∅ (float) changed. Con = con_of_k(k) = 0 − ln(max(1 − k, ·)) is +0
+// exactly when 1 − k rounds to 1 (k = ±0 or k < 2⁻⁵³), so the test needs no
+// log. The AVX2 loop computes the same per lane. (Not k ≠ 0 nor the double
+// m∅: on firm cells a k of 1e-300 and moves of m∅ in its last double bits,
+// which leave Con and the record's m∅ as they are, are common: 29 % of the
+// CSAIL log's updates against 7.9 % with Con > 0.)
+[[nodiscard]] inline bool eventful(double k, float phi_before, float phi_after) noexcept {
+  return ((1.0 - k) != 1.0) | (phi_after != phi_before);
 }
 
 // One update with its record (in slot tally.written; see Records); `Con` is
@@ -207,7 +208,7 @@ inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
     const CellResult d = combine_cell(c, ev);
     u.phi_after = static_cast<float>(c.smets.empty_set);
     u.k = static_cast<float>(d.k);
-    const bool is_eventful = eventful(u.k, u.phi_before, u.phi_after);
+    const bool is_eventful = eventful(d.k, u.phi_before, u.phi_after);
     u.con = d.k;
     u.flags = static_cast<std::uint16_t>((d.clamped ? CellUpdate::kClamped : 0U) |
                                          (is_eventful ? CellUpdate::kEventful : 0U));
@@ -273,19 +274,19 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
                                         __m256d k, __m256d s_tail, __m256d s_new_tail,
                                         const std::uint32_t (&ordinals)[2], __m256i& no_conflict,
                                         Tally& tally) noexcept {
-  // The floats of the records, as update_one() rounds them: m∅ (before,
-  // after) of each cell, and k (lanes 0, 2).
+  // The record floats m∅ (before, after) of each cell, as update_one()
+  // rounds them, and k in floats (lanes 0, 2).
   const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
   const __m128 kf = _mm256_cvtpd_ps(k);
-  // eventful() per lane: the k float (lanes 0, 2) has bits other than 0, or
-  // the m∅ float after differs from the one before (lanes 0, 2 of the
-  // comparison with the pairs swapped; NEQ_UQ is the scalar !=).
-  const int kf_zero_bits =
-      _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(_mm_castps_si128(kf), _mm_setzero_si128())));
+  // eventful() per lane: 1 − k ≠ 1 (k in lanes 0, 2), or the m∅ float after
+  // differs from the one before (lanes 0, 2 of the comparison with the pairs
+  // swapped); NEQ_UQ is the scalar !=.
+  const __m256d one = _mm256_set1_pd(1.0);
+  const int con_bits = _mm256_movemask_pd(_mm256_cmp_pd(one - k, one, _CMP_NEQ_UQ));
   const __m128 phis_swapped = _mm_shuffle_ps(phis, phis, 0b10110001);
   const int phi_bits = _mm_movemask_ps(_mm_cmp_ps(phis, phis_swapped, _CMP_NEQ_UQ));
-  const bool ev1 = ((kf_zero_bits & 0b0001) == 0) | ((phi_bits & 0b0001) != 0);
-  const bool ev2 = ((kf_zero_bits & 0b0100) == 0) | ((phi_bits & 0b0100) != 0);
+  const bool ev1 = ((con_bits & 0b0001) != 0) | ((phi_bits & 0b0001) != 0);
+  const bool ev2 = ((con_bits & 0b0100) != 0) | ((phi_bits & 0b0100) != 0);
   const __m256i k_zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256());
   const std::size_t slot1 = tally.written;
   const std::size_t slot2 =

@@ -418,7 +418,7 @@ struct ProtoGrid {
       u.k = static_cast<float>(k);
       u.con = k;
       const bool clamped = k > 0.999 && 1.0 - k < dsc::kMinOneMinusK;
-      const bool eventful = std::bit_cast<std::uint32_t>(static_cast<float>(k)) != 0 ||
+      const bool eventful = std::bit_cast<std::uint64_t>(dsc::con_of_k(k)) != 0 ||
                             static_cast<float>(c.phi) != static_cast<float>(phi_before);
       u.flags = static_cast<std::uint16_t>((clamped ? dsc::CellUpdate::kClamped : 0U) |
                                            (eventful ? dsc::CellUpdate::kEventful : 0U));

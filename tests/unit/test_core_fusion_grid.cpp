@@ -455,9 +455,9 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
       sm[ev.cell] = dsc::smets(sm[ev.cell], ev.mass());
       sum_con[ev.cell] += d.con;
       const CellUpdate& rec = out[i];
-      // Eventful: the k float ≠ +0 or the m∅ float changed.
+      // Eventful: Con ≠ +0 (the reference's dempster()) or the m∅ float changed.
       const bool eventful =
-          std::bit_cast<std::uint32_t>(static_cast<float>(d.k)) != 0U ||
+          std::bit_cast<std::uint64_t>(d.con) != 0U ||
           static_cast<float>(sm[ev.cell].empty_set) != static_cast<float>(phi_before);
       ASSERT_EQ(rec.flags, eventful ? CellUpdate::kEventful : 0U);
       ASSERT_EQ(rec.ordinal, ++ordinals[ev.cell]);

@@ -28,10 +28,10 @@ struct CellUpdate {
 
   // 1 − k was clamped (total conflict, combine.hpp).
   static constexpr std::uint16_t kClamped = 1U;
-  // The update is eventful: the record's k is not +0 (every update with Con
-  // > 0 is eventful) or its Smets m∅ changed (phi_after != phi_before). Set
-  // by the fusion grid; a quiet update (not eventful) has Con = +0, k = +0
-  // and phi_after == phi_before exactly. See Indicator::observed().
+  // The update is eventful: Con > 0, or the record's Smets m∅ changed
+  // (phi_after != phi_before). Set by the fusion grid; a quiet update (not
+  // eventful) has Con = +0 (so k < 2⁻⁵³: 1 − k rounds to 1) and phi_after ==
+  // phi_before exactly. See Indicator::observed().
   static constexpr std::uint16_t kEventful = 2U;
 };
 

@@ -65,10 +65,10 @@ struct IndicatorContext {
 
 // Which updates an indicator's observe() needs (Indicator::observed()).
 //  kAllUpdates      — every update of the run, in time order (the default).
-//  kEventfulUpdates — the eventful updates (CellUpdate::kEventful: the
-//                     record's k ≠ +0, hence every update with Con > 0, or
-//                     its Smets m∅ changed; a quiet update has Con = +0,
-//                     k = +0 and phi_after == phi_before), in time order. The indicator promises
+//  kEventfulUpdates — the eventful updates (CellUpdate::kEventful: Con > 0,
+//                     or the record's Smets m∅ changed; a quiet update has
+//                     Con = +0, k < 2⁻⁵³ and phi_after == phi_before), in
+//                     time order. The indicator promises
 //                     that observing any superset of them in time order (e.g. every update) gives
 //                     the same state, evaluate() for evaluate(), bit for bit. What it cannot see of
 //                     the quiet updates it reads from the context (update_counts) or the records
