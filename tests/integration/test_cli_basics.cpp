@@ -35,6 +35,7 @@ TEST(Cli, CheckPluginHoldsAPluginToTheIndicatorContract) {
   auto r = run_cli("check-plugin '" + plugins + "/dsc_total.so'");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("ok   monotone"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ok   eventful"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("total: keeps the contract"), std::string::npos) << r.output;
   r = run_cli("check-plugin '" + plugins + "/dsc_total.so' '" + fixtures +
               "/dsc_fixture_broken_indicator.so'");

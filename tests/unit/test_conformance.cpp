@@ -241,8 +241,10 @@ TEST(Conformance, EventfulOnlyPluginsGiveTheSameMapsOnTheEventfulUpdates) {
   EXPECT_EQ(checked, 12U);  // the eleven and gambino's relative rise
 }
 
-// The fixture suspects cells without conflict and grows its map with the
-// threshold: exactly no_conflict and monotone fail, naming what they saw.
+// The fixture suspects cells without conflict, grows its map with the
+// threshold and says it needs only the eventful updates while it counts the
+// quiet ones: exactly no_conflict, monotone and eventful fail, naming what
+// they saw.
 TEST(Conformance, TheCheckerCatchesABrokenPlugin) {
   const LoadedPlugin& broken = PluginRegistry::instance().load_file(
       std::filesystem::path(DSC_TEST_FIXTURE_DIR) / "dsc_fixture_broken_indicator.so");
@@ -252,7 +254,11 @@ TEST(Conformance, TheCheckerCatchesABrokenPlugin) {
   for (const ContractCheck& c : report.checks) {
     if (!c.passed) failed.push_back(c.name);
   }
-  EXPECT_EQ(failed, (std::vector<std::string>{"no_conflict", "monotone"})) << report.text();
+  EXPECT_EQ(failed, (std::vector<std::string>{"no_conflict", "monotone", "eventful"}))
+      << report.text();
+  EXPECT_NE(report.text().find("the eventful updates only give another map midway"),
+            std::string::npos)
+      << report.text();
   EXPECT_NE(report.text().find("without any conflict"), std::string::npos) << report.text();
   EXPECT_NE(report.text().find("when 'threshold' grows"), std::string::npos) << report.text();
 }
