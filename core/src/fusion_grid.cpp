@@ -185,7 +185,7 @@ struct Tally {
 // exactly when 1 − k rounds to 1 (k = ±0 or k < 2⁻⁵³), so the test needs no
 // log. The AVX2 loop computes the same per lane. (Not k ≠ 0 nor the double
 // m∅: on firm cells a k of 1e-300 and moves of m∅ in its last double bits,
-// which leave Con and the record's m∅ as they are, are common: 29 % of the
+// which leave Con and the record's m∅ as they are, are common: 25.6 % of the
 // CSAIL log's updates against 7.9 % with Con > 0.)
 [[nodiscard]] inline bool eventful(double k, float phi_before, float phi_after) noexcept {
   return ((1.0 - k) != 1.0) | (phi_after != phi_before);
