@@ -1,6 +1,8 @@
 // average — the mean Con per update of a cell, Σ Con / number of updates
 // (paper §4.1, Table 1); 0 for a cell never updated. Suspect when the mean is
-// > 0 and reaches the threshold.
+// > 0 and reaches the threshold. The number of updates is the grid's count
+// (IndicatorContext::update_counts), so only the eventful updates need be
+// observed.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
 

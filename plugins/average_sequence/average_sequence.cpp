@@ -6,7 +6,9 @@
 // an update with Con = 0 (quiet) ends it. The value is the mean Con of the
 // most recent run, whether it is still open or was ended by quiet updates:
 // quiet updates after a run do not erase it, the next conflicting update
-// starts a new run that replaces it. 0 if the cell never had conflict.
+// starts a new run that replaces it. 0 if the cell never had conflict. Runs
+// are told apart by CellUpdate::ordinal (acc::LastRun), so the quiet updates
+// need not be observed.
 // Suspect when the mean is > 0 and reaches the threshold.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>

@@ -2,6 +2,8 @@
 // #(updates with Con > 0) / #updates (paper §4.1, Table 1); 0 for a cell
 // never updated. Bounded in [0, 1] (paper §5: its best correlation is the one
 // of largest |r|). Suspect when the fraction is > 0 and reaches the threshold.
+// #updates is the grid's count (IndicatorContext::update_counts), so only the
+// eventful updates need be observed.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
 

@@ -6,8 +6,10 @@
 // Evaluating must not replay data, so the per-cell counts are kept for each
 // magnitude of the run's sweep, given at reset (IndicatorContext::sweep, or
 // the default sweep 0.5, 1.0, 1.5, 2.0): cells × (magnitudes + 1) counters.
-// Con ≥ magnitude is compared exactly. Suspect when the fraction is > 0 and
-// reaches the threshold.
+// Con ≥ magnitude is compared exactly; a magnitude ≤ 0 is reached by every
+// update. #updates is the grid's count (IndicatorContext::update_counts), so
+// only the eventful updates need be observed. Suspect when the fraction is > 0
+// and reaches the threshold.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
 

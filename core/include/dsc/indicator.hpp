@@ -68,11 +68,12 @@ struct IndicatorContext {
 //  kEventfulUpdates — the eventful updates (CellUpdate::kEventful: Con > 0,
 //                     or the record's Smets m∅ changed; a quiet update has
 //                     Con = +0, k < 2⁻⁵³ and phi_after == phi_before), in
-//                     time order. The indicator promises
-//                     that observing any superset of them in time order (e.g. every update) gives
-//                     the same state, evaluate() for evaluate(), bit for bit. What it cannot see of
-//                     the quiet updates it reads from the context (update_counts) or the records
-//                     (ordinal).
+//                     time order. The indicator promises that observing
+//                     any superset of them in time order (e.g. every
+//                     update) gives the same state, evaluate() for
+//                     evaluate(), bit for bit. What it cannot see of the
+//                     quiet updates it reads from the context
+//                     (update_counts) or the records (ordinal).
 enum class Observed : std::uint8_t { kAllUpdates = 0, kEventfulUpdates = 1 };
 
 // Keeps per-cell update counts and ordinals for a stream of records fed to
