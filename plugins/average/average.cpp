@@ -1,6 +1,8 @@
 // average — the mean Con per update of a cell, Σ Con / number of updates
 // (paper §4.1, Table 1); 0 for a cell never updated. Suspect when the mean is
-// > 0 and reaches the threshold.
+// > 0 and reaches the threshold. The number of updates is the grid's count
+// (IndicatorContext::update_counts), so only the eventful updates need be
+// observed.
 #include <dsc/accumulators.hpp>
 #include <dsc/plugin.hpp>
 
@@ -27,10 +29,13 @@ class Average final : public Indicator {
   }
 
   void reset_state(const IndicatorContext& context) override {
-    acc_.reset(context.geometry.cell_count());
+    acc_.reset(context.geometry.cell_count(), context.update_counts);
   }
 
   void observe(std::span<const CellUpdate> updates) override { acc_.observe(updates); }
+
+  // Exact on the eventful updates (see acc:: in dsc/accumulators.hpp).
+  [[nodiscard]] Observed observed() const override { return Observed::kEventfulUpdates; }
 
   void evaluate_into(ParamPoint point, IndicatorMap& out) const override {
     threshold_map(
