@@ -288,6 +288,12 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
   const bool ev1 = ((con_bits & 0b0001) != 0) | ((phi_bits & 0b0001) != 0);
   const bool ev2 = ((con_bits & 0b0100) != 0) | ((phi_bits & 0b0100) != 0);
   const __m256i k_zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(k), _mm256_setzero_si256());
+  no_conflict = _mm256_and_si256(no_conflict, k_zero);
+  // Most pairs of a reading are quiet (92 % of the updates are): then there
+  // is nothing to write.
+  if constexpr (kRecords == Records::kEventful) {
+    if (!(ev1 | ev2)) return;
+  }
   const std::size_t slot1 = tally.written;
   const std::size_t slot2 =
       slot1 + (kRecords == Records::kAll ? 1U : static_cast<std::size_t>(ev1));
@@ -318,7 +324,6 @@ DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d
   std::memcpy(&u2.o_before, &ba2, sizeof ba2);
   store_float2(&u1.phi_before, phis);
   store_float2(&u2.phi_before, _mm_movehl_ps(phis, phis));
-  no_conflict = _mm256_and_si256(no_conflict, k_zero);
 }
 
 // Updates i and i + 1 (AVX2).
