@@ -7,10 +7,14 @@
 //    per beam (the neighbouring returns of the surface rule);
 //  * BM_Rasterize: laser_beam's rasterize() of every reading, the readings
 //    built beforehand exactly as the replay builds them;
-//  * BM_Combine: FusionGrid::apply() of every reading's evidence into a
-//    fresh grid, without records (the evidence made beforehand);
-//  * BM_CombineRecords: the same through apply_into() with one record per
-//    update, as a run with indicators makes them.
+//  * BM_Combine/records:0: FusionGrid::apply() of every reading's evidence
+//    into a fresh grid, without records (the evidence made beforehand);
+//  * BM_Combine/records:1: the same through apply_into(), one record per
+//    update (a run with attribution, or with an indicator that needs every
+//    update);
+//  * BM_Combine/records:2: through apply_eventful_into(), the records of the
+//    eventful updates only (a run whose indicators all say so: the main
+//    job's, the CSAIL studies').
 // The sum of the parts is the replay without indicators (bench_mrpt's
 // BM_Dsc/2, or BM_Dsc/0 with records). Counters give the CPU time per beam
 // and per cell update, the figures
@@ -166,14 +170,17 @@ void BM_Rasterize(benchmark::State& state) {
 
 void BM_Combine(benchmark::State& state) {
   const Replay& r = replay();
-  const bool records = state.range(0) == 1;
+  const bool records = state.range(0) >= 1;
+  const bool eventful = state.range(0) == 2;
   std::vector<dsc::CellUpdate> out(records ? r.model->max_cells_per_reading() : 0);
   for (auto _ : state) {
     state.PauseTiming();
     auto grid = std::make_unique<dsc::FusionGrid>(r.geometry);
     state.ResumeTiming();
     for (std::size_t i = 0; i + 1 < r.first.size(); ++i) {
-      if (records) {
+      if (eventful) {
+        grid->apply_eventful_into(0, static_cast<std::uint32_t>(i), evidence_of(r, i), out);
+      } else if (records) {
         grid->apply_into(0, static_cast<std::uint32_t>(i), evidence_of(r, i), out);
       } else {
         grid->apply(evidence_of(r, i));
@@ -189,7 +196,7 @@ void BM_Combine(benchmark::State& state) {
 
 BENCHMARK(BM_BeamEnds)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rasterize)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Combine)->ArgName("records")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Combine)->ArgName("records")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -58,8 +58,9 @@ class FusionGrid {
   // (CellUpdate::kEventful) to out[0, n), in evidence order, and returning n:
   // the records are bit for bit those apply_into() would write, with the
   // quiet ones left out. Each update's record is written to the next free
-  // slot, which advances only if the update was eventful (no branch per
-  // cell), so out[n, evidence.size()) may be overwritten too: the same size
+  // slot, which advances only if the update was eventful (the AVX2 loop
+  // skips the stores of a pair that is quiet on both cells, most pairs), so
+  // out[n, evidence.size()) may be overwritten too: the same size
   // requirement and std::length_error as apply_into(). Con is computed for
   // the written records only. The grid's states, update counts and counters
   // are those of apply_into().
