@@ -54,39 +54,19 @@
 #include <string>
 #include <vector>
 
+#include "csail_log.hpp"
+
 namespace {
 
-constexpr double kResolution = 0.1016;  // m
-constexpr double kGridSize = 80.0;      // m
-constexpr double kUsedRange = 8.0;      // m
-constexpr double kNoEcho = 32.0;        // m: a range ≥ this is invalid
-
-std::filesystem::path log_path() {
-  if (const char* p = std::getenv("DSC_CSAIL_LOG")) return p;
-  return std::filesystem::path(DSC_SHARED_DATA_DIR) / "mit-csail" / "mit-csail.clf";
-}
-
-struct Log {
-  std::vector<dsc::Scan> scans;
-  dsc::Device device;
-  dsc::GridGeometry geometry;
-};
-
-const Log& the_log() {
-  static const Log log = [] {
-    Log l;
-    dsc::CarmenOptions options;
-    options.pose = dsc::CarmenOptions::PoseSource::kOdometry;
-    options.max_range_m = kNoEcho;
-    dsc::CarmenReader reader(log_path(), options);
-    l.device = reader.devices().at(0);
-    l.scans = reader.scans();
-    const dsc::Pose2 first = l.scans.front().robot;
-    l.geometry = dsc::GridGeometry::centered(kGridSize, kResolution, {first.x, first.y});
-    return l;
-  }();
-  return log;
-}
+using csail::kGridSize;
+using csail::kNoEcho;
+using csail::kResolution;
+using csail::kUsedRange;
+using csail::laser_model;
+using csail::Log;
+using csail::log_path;
+using csail::plugin;
+using csail::the_log;
 
 // ---------------------------------------------------------------- MRPT ----
 
@@ -161,22 +141,6 @@ void BM_Mrpt(benchmark::State& state) {
 }
 
 // ----------------------------------------------------------- dsconflict ----
-
-const dsc::LoadedPlugin& plugin(dsc::PluginKind kind, const std::string& name) {
-  auto& reg = dsc::PluginRegistry::instance();
-  if (reg.try_find(kind, name) == nullptr) reg.scan(dsc::plugin_search_path());
-  return reg.find(kind, name);
-}
-
-std::unique_ptr<dsc::SensorModel> laser_model(const dsc::GridGeometry& g) {
-  const dsc::LoadedPlugin& p = plugin(dsc::PluginKind::kSensorModel, "laser_beam");
-  dsc::ParamValues params = dsc::default_fixed_params(p.info->schema);
-  params.set("max_range", kNoEcho);
-  params.set("max_used_range", kUsedRange);
-  auto model = p.create_sensor(params);
-  model->bind(g);
-  return model;
-}
 
 const std::vector<std::string>& indicator_names() {
   static const std::vector<std::string> names = {

@@ -40,17 +40,9 @@
 #include <span>
 #include <vector>
 
+#include "csail_log.hpp"
+
 namespace {
-
-constexpr double kResolution = 0.1016;  // m
-constexpr double kGridSize = 80.0;      // m
-constexpr double kUsedRange = 8.0;      // m
-constexpr double kNoEcho = 32.0;        // m: a range ≥ this is invalid
-
-std::filesystem::path log_path() {
-  if (const char* p = std::getenv("DSC_CSAIL_LOG")) return p;
-  return std::filesystem::path(DSC_SHARED_DATA_DIR) / "mit-csail" / "mit-csail.clf";
-}
 
 // The log, the laser model bound to the grid, and every reading of the
 // replay with its evidence, made once.
@@ -64,18 +56,6 @@ struct Replay {
   std::vector<std::size_t> first;           // reading i: evidence[first[i], first[i + 1])
 };
 
-std::unique_ptr<dsc::SensorModel> laser_model(const dsc::GridGeometry& g) {
-  auto& registry = dsc::PluginRegistry::instance();
-  registry.scan(dsc::plugin_search_path());
-  const dsc::LoadedPlugin& p = registry.find(dsc::PluginKind::kSensorModel, "laser_beam");
-  dsc::ParamValues params = dsc::default_fixed_params(p.info->schema);
-  params.set("max_range", kNoEcho);
-  params.set("max_used_range", kUsedRange);
-  auto model = p.create_sensor(params);
-  model->bind(g);
-  return model;
-}
-
 // Calls f(reading) for the readings of one scan, built as the replay builds
 // them (integrate_scan, core/src/experiment/replay.cpp).
 template <class F>
@@ -85,14 +65,9 @@ void scan_readings(const dsc::Scan& scan, const dsc::Device& device, dsc::BeamEn
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double range = scan.ranges[b];
     if (!std::isfinite(range) || range < device.min_range_m) continue;
-    dsc::Reading r;
-    r.pose = ends.pose(b);
-    r.direction = ends.direction(b);
-    r.no_echo = range >= device.max_range_m;
-    r.range = r.no_echo ? device.max_range_m : range;
+    dsc::Reading r = ends.reading(b, range, device);
     r.time = scan.time;
     r.index = index++;
-    ends.fill(b, r);
     f(r);
   }
 }
@@ -100,15 +75,11 @@ void scan_readings(const dsc::Scan& scan, const dsc::Device& device, dsc::BeamEn
 const Replay& replay() {
   static const Replay r = [] {
     Replay out;
-    dsc::CarmenOptions options;
-    options.pose = dsc::CarmenOptions::PoseSource::kOdometry;
-    options.max_range_m = kNoEcho;
-    dsc::CarmenReader reader(log_path(), options);
-    out.device = reader.devices().at(0);
-    out.scans = reader.scans();
-    const dsc::Pose2 start = out.scans.front().robot;
-    out.geometry = dsc::GridGeometry::centered(kGridSize, kResolution, {start.x, start.y});
-    out.model = laser_model(out.geometry);
+    const csail::Log& log = csail::the_log();
+    out.scans = log.scans;
+    out.device = log.device;
+    out.geometry = log.geometry;
+    out.model = csail::laser_model(out.geometry);
     dsc::BeamEnds ends;
     std::uint32_t index = 0;
     for (const dsc::Scan& s : out.scans) {
@@ -201,9 +172,9 @@ BENCHMARK(BM_Combine)->ArgName("records")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmar
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (!std::filesystem::exists(log_path())) {
+  if (!std::filesystem::exists(csail::log_path())) {
     std::printf("bench_replay_parts: skipped, no log at %s (set DSC_CSAIL_LOG)\n",
-                log_path().c_str());
+                csail::log_path().c_str());
     return 0;
   }
   benchmark::Initialize(&argc, argv);
@@ -215,7 +186,7 @@ int main(int argc, char** argv) {
     h = (h ^ bytes[i]) * 1099511628211ULL;
   }
   std::printf("log: %s, %zu scans, %zu readings, %zu cell updates; evidence fingerprint %016llx\n",
-              log_path().c_str(), r.scans.size(), r.readings.size(), r.evidence.size(),
+              csail::log_path().c_str(), r.scans.size(), r.readings.size(), r.evidence.size(),
               static_cast<unsigned long long>(h));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

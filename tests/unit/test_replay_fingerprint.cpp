@@ -185,12 +185,7 @@ TEST(ReplayFingerprint, CsailFinalGrid) {
     for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
       const double range = scan.ranges[b];
       if (!std::isfinite(range) || range < device.min_range_m) continue;
-      dsc::Reading r;
-      r.pose = ends.pose(b);
-      r.direction = ends.direction(b);
-      r.no_echo = range >= device.max_range_m;
-      r.range = r.no_echo ? device.max_range_m : range;
-      ends.fill(b, r);
+      const dsc::Reading r = ends.reading(b, range, device);
       const std::size_t n = model->rasterize(r, evidence);
       grid.apply(std::span<const dsc::CellEvidence>(evidence).first(n));
     }

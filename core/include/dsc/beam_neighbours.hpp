@@ -56,6 +56,22 @@ class BeamEnds {
   // both NaN for b ≥ size()). No allocation.
   void fill(std::size_t b, Reading& r) const noexcept;
 
+  // The reading of beam b of the last computed scan as the replay builds it
+  // (integrate_scan): pose(b), direction(b), the range — at or after
+  // device.max_range_m a no-echo reading at max_range_m — and the
+  // neighbouring returns (fill()); time, sensor and index are left for the
+  // caller. For a beam that has a reading: `range` (the scan's) finite and
+  // ≥ device.min_range_m, and `device` the one given to compute().
+  [[nodiscard]] Reading reading(std::size_t b, double range, const Device& device) const noexcept {
+    Reading r;
+    r.pose = pose(b);  // compose(robot, device.beams[b])
+    r.direction = direction(b);
+    r.no_echo = range >= device.max_range_m;
+    r.range = r.no_echo ? device.max_range_m : range;
+    fill(b, r);
+    return r;
+  }
+
   // The end point of beam b (NaN when it has none); b < size().
   [[nodiscard]] Point2 end(std::size_t b) const noexcept { return ends_[b]; }
   // Beam b's world pose, compose(robot, device.beams[b]) (the same bits; the

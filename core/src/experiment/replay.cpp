@@ -137,15 +137,10 @@ std::size_t detail::integrate_scan(const Scan& scan, const Device& device, int s
       ++result.skipped_readings;
       continue;
     }
-    Reading r;
-    r.pose = ends.pose(b);  // compose(scan.robot, device.beams[b])
-    r.direction = ends.direction(b);
-    r.no_echo = range >= device.max_range_m;
-    r.range = r.no_echo ? device.max_range_m : range;
+    Reading r = ends.reading(b, range, device);
     r.time = scan.time;
     r.sensor = static_cast<std::uint16_t>(sensor);
     r.index = reading_index++;
-    ends.fill(b, r);
     const std::size_t n = model.rasterize(r, std::span<CellEvidence>(evidence));
     const std::span<const CellEvidence> cells = std::span<const CellEvidence>(evidence).first(n);
     if (!recording) {
