@@ -255,6 +255,7 @@ TEST(FusionGrid, EventfulRecordsAreTheEventfulSubsetBitForBit) {
     for (FusionGrid& c : compact) {
       const std::size_t w = c.apply_eventful_into(2, r, reading, written);
       ASSERT_EQ(w, subset.size()) << "reading " << r;
+      if (w == 0) continue;  // subset.data() may be null: memcmp needs pointers
       ASSERT_EQ(std::memcmp(written.data(), subset.data(), w * sizeof(CellUpdate)), 0)
           << "reading " << r << ", loop " << static_cast<int>(c.simd());
     }
