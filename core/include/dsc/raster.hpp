@@ -231,6 +231,36 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
   return static_cast<std::size_t>(std::min(n * n, cap));
 }
 
+// One slab of the grid rectangle for the line p0 + t·(ux, uy): the
+// parameter interval [ta, tb] of the line between the slab's two lines, or,
+// for a component of 0 (parallel), whether the line lies outside the slab.
+// clip() narrows [t0, t1] to it (t1 = −1 when parallel and outside).
+struct GridSlab {
+  bool parallel = false;
+  bool outside = false;
+  double ta = 0.0;
+  double tb = 0.0;
+  GridSlab() = default;
+  GridSlab(double p, double u, double lo, double hi) noexcept {
+    if (u == 0.0) {
+      parallel = true;
+      outside = p < lo || p >= hi;
+      return;
+    }
+    ta = (lo - p) / u;
+    tb = (hi - p) / u;
+    if (ta > tb) std::swap(ta, tb);
+  }
+  void clip(double& t0, double& t1) const noexcept {
+    if (parallel) {
+      if (outside) t1 = -1.0;
+      return;
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+};
+
 // Clips the parameter interval [t0, t1] of the segment p0 + t·(ux, uy) to
 // the grid rectangle [x0, x1) × [y0, y1) by the slab method (a component of
 // 0 is parallel: inside or outside the whole slab). Returns whether a part of
@@ -239,19 +269,8 @@ void for_each_cone_cell(const GridGeometry& g, const Sector& s, F&& f) {
                                        double& t0, double& t1) noexcept {
   const double res = g.resolution();
   const Point2 o = g.origin();
-  const auto slab = [&](double p, double u, double lo, double hi) {
-    if (u == 0.0) {
-      if (p < lo || p >= hi) t1 = -1.0;  // parallel and outside
-      return;
-    }
-    double ta = (lo - p) / u;
-    double tb = (hi - p) / u;
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  };
-  slab(p0.x, ux, o.x, o.x + g.width() * res);
-  slab(p0.y, uy, o.y, o.y + g.height() * res);
+  GridSlab(p0.x, ux, o.x, o.x + g.width() * res).clip(t0, t1);
+  GridSlab(p0.y, uy, o.y, o.y + g.height() * res).clip(t0, t1);
   return t1 > t0;
 }
 
@@ -369,8 +388,8 @@ class BeamLine {
     if (!valid_) return;
     const double res = g.resolution();
     const Point2 o = g.origin();
-    x_ = Slab(p0.x, ux, o.x, o.x + g.width() * res);
-    y_ = Slab(p0.y, uy, o.y, o.y + g.height() * res);
+    x_ = GridSlab(p0.x, ux, o.x, o.x + g.width() * res);
+    y_ = GridSlab(p0.y, uy, o.y, o.y + g.height() * res);
     x_major_ = std::fabs(ux) >= std::fabs(uy);
     inv_res_ = 1.0 / res;
     u_major_ = x_major_ ? ux : uy;
@@ -402,40 +421,11 @@ class BeamLine {
   // on and near the grid, where truncation is floor.
   static constexpr double kOffset = 1024.0;
 
-  // One slab of clip_to_grid(): the parameter interval [ta, tb] of the line
-  // between the slab's two lines, or, for a component of 0, whether the line
-  // lies outside the slab.
-  struct Slab {
-    bool parallel = false;
-    bool outside = false;
-    double ta = 0.0;
-    double tb = 0.0;
-    Slab() = default;
-    Slab(double p, double u, double lo, double hi) noexcept {
-      if (u == 0.0) {
-        parallel = true;
-        outside = p < lo || p >= hi;
-        return;
-      }
-      ta = (lo - p) / u;
-      tb = (hi - p) / u;
-      if (ta > tb) std::swap(ta, tb);
-    }
-    void clip(double& t0, double& t1) const noexcept {
-      if (parallel) {
-        if (outside) t1 = -1.0;
-        return;
-      }
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    }
-  };
-
   const GridGeometry* g_;
   Point2 p0_;
   double ux_, uy_;
   bool valid_ = false;  // p0 and u finite
-  Slab x_, y_;
+  GridSlab x_, y_;      // clip_to_grid()'s slabs, prepared
   bool x_major_ = true;
   double inv_res_ = 0.0, u_major_ = 0.0, p_major_ = 0.0, p_minor_ = 0.0, slope_ = 0.0;
   long n_major_ = 0, n_minor_ = 0;
