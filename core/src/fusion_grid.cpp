@@ -54,8 +54,8 @@ using V2 = double __attribute__((vector_size(16)));
 
 // The pairs (O, E) and (Θ, ∅) of a Mass, the evidence pair (o, e) and the
 // record fields written together are adjacent in memory.
-static_assert(offsetof(Mass, e) == offsetof(Mass, o) + sizeof(double));
-static_assert(offsetof(Mass, empty_set) == offsetof(Mass, theta) + sizeof(double));
+static_assert(offsetof(CellState, e) == offsetof(CellState, o) + sizeof(double));
+static_assert(offsetof(CellState, conflict) == offsetof(CellState, theta) + sizeof(double));
 static_assert(offsetof(CellEvidence, e) == offsetof(CellEvidence, o) + sizeof(float));
 static_assert(offsetof(CellUpdate, e_before) == offsetof(CellUpdate, o_before) + sizeof(float));
 static_assert(offsetof(CellUpdate, o_after) == offsetof(CellUpdate, e_before) + sizeof(float));
@@ -91,17 +91,19 @@ struct CellResult {
 };
 
 // Both rules for one cell and one piece of sensor evidence b (b.∅ = 0,
-// b.Θ = 1 − b.O − b.E as CellEvidence::mass()). Shafer: Dempster's rule;
-// Smets: the same products, unnormalized, and m∅' = c.∅ + c.O·b.E + c.E·b.O
-// (docs/design.md §2). Con is not computed here (see apply()).
+// b.Θ = 1 − b.O − b.E as CellEvidence::mass()). Shafer: Dempster's rule.
+// Smets: the unnormalized rule's non-∅ part is (1 − m∅) times the Shafer
+// state, so only m∅ is updated: m∅' = m∅ + (1 − m∅)·k, k the Shafer update's
+// conflict (docs/math.md, "The Smets state from the Shafer state"). Con is
+// not computed here (see apply()).
 //
-// Contract: bit-identical to c.shafer = dempster_without_con(c.shafer,
-// ev.mass()).mass and c.smets = smets(c.smets, ev.mass()) for O, E, Θ
-// (checked by test_core_fusion_grid against dempster()/smets()). The O and E
-// lanes are computed side by side in one register with exactly the scalar
-// formulas' operations and order (a.O·(b.O + b.Θ) + a.Θ·b.O in lane 0, the E
-// analogue in lane 1); the cross products of k and ∅ (a.O·b.E, a.E·b.O) come
-// from the swapped evidence pair.
+// Contract: c.shafer() after is bit-identical to dempster_without_con(
+// c.shafer(), ev.mass()).mass (checked by test_core_fusion_grid against
+// dempster(); c.smets() against an independent chain of smets()). The O
+// and E lanes are computed side by side in one register with exactly the
+// scalar formulas' operations and order (a.O·(b.O + b.Θ) + a.Θ·b.O in lane
+// 0, the E analogue in lane 1); the cross products of k (a.O·b.E, a.E·b.O)
+// come from the swapped evidence pair.
 inline CellResult combine_cell(CellState& c, const CellEvidence& ev) noexcept {
   const V2 b = evidence_pair(ev);  // (b.O, b.E)
   const V2 b_swapped = __builtin_shufflevector(b, b, 1, 0);
@@ -110,29 +112,22 @@ inline CellResult combine_cell(CellState& c, const CellEvidence& ev) noexcept {
   const V2 keep = b + bt2;  // (b.O + b.Θ, b.E + b.Θ)
 
   // Shafer (Dempster, combine.hpp): survivors (O, E), Θ, k, O + E + Θ.
-  const V2 a = load2(&c.shafer.o);
-  const double at = c.shafer.theta;
+  const V2 a = load2(&c.o);
+  const double at = c.theta;
   const V2 cross = a * b_swapped;  // (a.O·b.E, a.E·b.O)
   const double k = cross[0] + cross[1];
   const V2 oe = a * keep + V2{at, at} * b;
   const double t = at * bt;
   const double survived = oe[0] + oe[1] + t;
   if (survived > 0.0) [[likely]] {
-    store2(&c.shafer.o, oe / V2{survived, survived});
-    c.shafer.theta = t / survived;
+    store2(&c.o, oe / V2{survived, survived});
+    c.theta = t / survived;
   } else {  // nothing survived: vacuous
-    store2(&c.shafer.o, V2{0.0, 0.0});
-    c.shafer.theta = 1.0;
+    store2(&c.o, V2{0.0, 0.0});
+    c.theta = 1.0;
   }
-
-  // Smets (smets(), combine.hpp, with b.∅ = 0).
-  const V2 s = load2(&c.smets.o);
-  const double st = c.smets.theta;
-  const V2 s_cross = s * b_swapped;  // (s.O·b.E, s.E·b.O)
-  const double phi = c.smets.empty_set + s_cross[0] + s_cross[1];
-  store2(&c.smets.o, s * keep + V2{st, st} * b);
-  c.smets.theta = st * bt;
-  c.smets.empty_set = phi;
+  // Smets: m∅' = m∅ + (1 − m∅)·k.
+  c.conflict = c.conflict + (1.0 - c.conflict) * k;
 
   if (k > kClampScreen) [[unlikely]]
     return CellResult{k, 1.0 - k < kMinOneMinusK};
@@ -140,7 +135,7 @@ inline CellResult combine_cell(CellState& c, const CellEvidence& ev) noexcept {
 }
 
 // A reading's cells are scattered over a grid of several MB (a laser beam
-// steps by a whole row, 64·width bytes, per y step), so most updates miss L1
+// steps by a whole row, 32·width bytes, per y step), so most updates miss L1
 // and many miss L2. The evidence list says which cells come next: the state
 // line and the update counter of the cell kPrefetchAhead entries ahead are
 // requested for writing while the current cell is combined. (A hint only;
@@ -202,18 +197,18 @@ inline void update_one(const Batch& b, std::size_t i, Tally& tally) noexcept {
     u.cell = ev.cell;
     u.reading = b.reading;
     u.sensor = b.sensor;
-    u.o_before = static_cast<float>(c.shafer.o);
-    u.e_before = static_cast<float>(c.shafer.e);
-    u.phi_before = static_cast<float>(c.smets.empty_set);
+    u.o_before = static_cast<float>(c.o);
+    u.e_before = static_cast<float>(c.e);
+    u.phi_before = static_cast<float>(c.conflict);
     const CellResult d = combine_cell(c, ev);
-    u.phi_after = static_cast<float>(c.smets.empty_set);
+    u.phi_after = static_cast<float>(c.conflict);
     u.k = static_cast<float>(d.k);
     const bool is_eventful = eventful(d.k, u.phi_before, u.phi_after);
     u.con = d.k;
     u.flags = static_cast<std::uint16_t>((d.clamped ? CellUpdate::kClamped : 0U) |
                                          (is_eventful ? CellUpdate::kEventful : 0U));
-    u.o_after = static_cast<float>(c.shafer.o);
-    u.e_after = static_cast<float>(c.shafer.e);
+    u.o_after = static_cast<float>(c.o);
+    u.e_after = static_cast<float>(c.e);
     u.ordinal = ++b.counts[ev.cell];
     u.unused = 0;
     tally.clamped += d.clamped ? 1U : 0U;
@@ -263,7 +258,8 @@ DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
 }
 
 // The records of the two updates i, i + 1 from a pair's registers: a = the
-// Shafer (O, E) before and q after, k, and the Smets (Θ, ∅) before and after.
+// Shafer (O, E) before and q after, k, and the cell's tails (Shafer Θ, Smets
+// m∅) before and after.
 // `no_conflict` keeps, per lane, whether every k so far was +0 (all bits 0).
 // `ordinals` are the two cells' update counts after the updates. The records
 // go to slots tally.written and on, as update_one() places them (Records).
@@ -271,12 +267,12 @@ DSC_AVX2_INLINE void store_float2(float* p, __m128 v) noexcept {
 // records as vector stores: docs/fusion-grid.md).
 template <Records kRecords>
 DSC_AVX2_INLINE void write_pair_records(const Batch& bt_, std::size_t i, __m256d a, __m256d q,
-                                        __m256d k, __m256d s_tail, __m256d s_new_tail,
+                                        __m256d k, __m256d tail, __m256d new_tail,
                                         const std::uint32_t (&ordinals)[2], __m256i& no_conflict,
                                         Tally& tally) noexcept {
   // The record floats m∅ (before, after) of each cell, as update_one()
   // rounds them, and k in floats (lanes 0, 2).
-  const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(s_tail, s_new_tail));
+  const __m128 phis = _mm256_cvtpd_ps(_mm256_unpackhi_pd(tail, new_tail));
   const __m128 kf = _mm256_cvtpd_ps(k);
   // eventful() per lane: 1 − k ≠ 1 (k in lanes 0, 2), or the m∅ float after
   // differs from the one before (lanes 0, 2 of the comparison with the pairs
@@ -345,8 +341,8 @@ DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_co
   const __m256d bt = _mm256_movedup_pd(d);  // b.Θ in every lane of its cell
   const __m256d keep = b + bt;
 
-  const __m256d a = load2x2(&c1.shafer.o, &c2.shafer.o);
-  const __m256d a_tail = load2x2(&c1.shafer.theta, &c2.shafer.theta);
+  const __m256d a = load2x2(&c1.o, &c2.o);
+  const __m256d a_tail = load2x2(&c1.theta, &c2.theta);  // (Θ, m∅) per cell
   const __m256d at = _mm256_movedup_pd(a_tail);
   const __m256d cross = a * b_swapped;
   const __m256d k = cross + _mm256_permute_pd(cross, 0b0101);
@@ -358,26 +354,15 @@ DSC_AVX2_INLINE bool update_pair(const Batch& bt_, std::size_t i, __m256i& no_co
   if (_mm256_movemask_pd(rare) != 0) [[unlikely]]
     return false;
   const __m256d q = oe / survived;
-  const __m256d tq = t / survived;
-
-  const __m256d s = load2x2(&c1.smets.o, &c2.smets.o);
-  const __m256d s_tail = load2x2(&c1.smets.theta, &c2.smets.theta);  // (Θ, ∅) per cell
-  const __m256d st = _mm256_movedup_pd(s_tail);
-  const __m256d s_cross = s * b_swapped;
-  // Lanes 1, 3: c.∅ + s.O·b.E + s.E·b.O.
-  const __m256d phi = (s_tail + _mm256_movedup_pd(s_cross)) + _mm256_permute_pd(s_cross, 0b1111);
-  const __m256d s_oe = s * keep + st * b;
-  const __m256d s_new_tail = _mm256_blend_pd(st * bt, phi, 0b1010);
+  // Lanes 0, 2: Θ / survived; lanes 1, 3: m∅ + (1 − m∅)·k (k is in every lane).
+  const __m256d new_tail = _mm256_blend_pd(t / survived, a_tail + (one - a_tail) * k, 0b1010);
 
   const std::uint32_t ordinals[2] = {++bt_.counts[e1.cell], ++bt_.counts[e2.cell]};
   if constexpr (kRecords != Records::kNone) {
-    write_pair_records<kRecords>(bt_, i, a, q, k, s_tail, s_new_tail, ordinals, no_conflict, tally);
+    write_pair_records<kRecords>(bt_, i, a, q, k, a_tail, new_tail, ordinals, no_conflict, tally);
   }
-  store2x2(&c1.shafer.o, &c2.shafer.o, q);
-  c1.shafer.theta = tq[0];
-  c2.shafer.theta = tq[2];
-  store2x2(&c1.smets.o, &c2.smets.o, s_oe);
-  store2x2(&c1.smets.theta, &c2.smets.theta, s_new_tail);
+  store2x2(&c1.o, &c2.o, q);
+  store2x2(&c1.theta, &c2.theta, new_tail);
   return true;
 }
 

@@ -305,270 +305,6 @@ void BM_Dsc(benchmark::State& state) {
       static_cast<double>(updates) / static_cast<double>(state.iterations() * l.scans.size());
 }
 
-// ------------------------------------------- float cell state prototype ----
-//
-// Measured, not used by any run (issue 13): what single-precision cell state
-// would give. ProtoGrid<T> is a copy of the fusion grid's update with
-// records (the scalar formulas of combine_cell(), fusion_grid.cpp, one cell
-// at a time, the same prefetch, Con in a second pass) over a state of
-// Shafer (O, E, Θ) and Smets (O, E, Θ) in T and the Smets m∅ in double: 32
-// bytes per cell for float (two cells per cache line), 64 for double. The
-// arithmetic is in double; only the stored state is rounded to T. With T =
-// double it must give the fusion grid's states and records bit for bit
-// (print_float_deviation checks it), so the float figures differ from the
-// real grid only by the rounding of the state.
-template <typename T>
-struct alignas(sizeof(T) == 4 ? 32 : 64) ProtoCell {
-  T so = 0, se = 0, st = 1;  // Shafer O, E, Θ
-  T mo = 0, me = 0, mt = 1;  // Smets O, E, Θ
-  double phi = 0.0;          // Smets m∅
-};
-static_assert(sizeof(ProtoCell<float>) == 32 && sizeof(ProtoCell<double>) == 64);
-
-template <typename T>
-struct ProtoGrid {
-  std::vector<ProtoCell<T>> cells;
-  std::vector<std::uint32_t> counts;
-  explicit ProtoGrid(const dsc::GridGeometry& g) : cells(g.cell_count()), counts(g.cell_count()) {}
-
-  void apply(std::uint16_t sensor, std::uint32_t reading, std::span<const dsc::CellEvidence> ev,
-             std::vector<dsc::CellUpdate>& out) {
-    const std::size_t first = out.size();
-    out.resize(first + ev.size());
-    dsc::CellUpdate* const rec = out.data() + first;
-    bool conflict = false;
-    for (std::size_t i = 0; i < ev.size(); ++i) {
-      if (i + 16 < ev.size()) {
-        __builtin_prefetch(cells.data() + ev[i + 16].cell, 1, 3);
-        __builtin_prefetch(counts.data() + ev[i + 16].cell, 1, 3);
-      }
-      const dsc::CellEvidence& e = ev[i];
-      ProtoCell<T>& c = cells[e.cell];
-      const double bo = e.o;
-      const double be = e.e;
-      const double bt = (1.0 - bo) - be;
-      const double ao = c.so;
-      const double ae = c.se;
-      const double at = c.st;
-      const double k = ao * be + ae * bo;
-      const double oo = ao * (bo + bt) + at * bo;
-      const double ee = ae * (be + bt) + at * be;
-      const double t = at * bt;
-      const double survived = oo + ee + t;
-      dsc::CellUpdate& u = rec[i];
-      u.cell = e.cell;
-      u.reading = reading;
-      u.sensor = sensor;
-      u.o_before = static_cast<float>(ao);
-      u.e_before = static_cast<float>(ae);
-      const double phi_before = c.phi;
-      u.phi_before = static_cast<float>(phi_before);
-      if (survived > 0.0) {
-        c.so = static_cast<T>(oo / survived);
-        c.se = static_cast<T>(ee / survived);
-        c.st = static_cast<T>(t / survived);
-      } else {
-        c.so = 0;
-        c.se = 0;
-        c.st = 1;
-      }
-      const double so = c.mo;
-      const double se = c.me;
-      const double st = c.mt;
-      c.phi = (c.phi + so * be) + se * bo;
-      c.mo = static_cast<T>(so * (bo + bt) + st * bo);
-      c.me = static_cast<T>(se * (be + bt) + st * be);
-      c.mt = static_cast<T>(st * bt);
-      u.k = static_cast<float>(k);
-      u.con = k;
-      const bool clamped = k > 0.999 && 1.0 - k < dsc::kMinOneMinusK;
-      const bool eventful = std::bit_cast<std::uint64_t>(dsc::con_of_k(k)) != 0 ||
-                            static_cast<float>(c.phi) != static_cast<float>(phi_before);
-      u.flags = static_cast<std::uint16_t>((clamped ? dsc::CellUpdate::kClamped : 0U) |
-                                           (eventful ? dsc::CellUpdate::kEventful : 0U));
-      u.o_after = static_cast<float>(c.so);
-      u.e_after = static_cast<float>(c.se);
-      u.phi_after = static_cast<float>(c.phi);
-      u.ordinal = ++counts[e.cell];
-      u.unused = 0;
-      conflict |= k != 0.0;
-    }
-    if (conflict) {
-      for (std::size_t i = 0; i < ev.size(); ++i) rec[i].con = dsc::con_of_k(rec[i].con);
-    }
-  }
-};
-
-// OurMapper's per-scan work with a ProtoGrid (records, no indicator).
-template <typename T>
-struct ProtoMapper {
-  const Log& log;
-  std::unique_ptr<dsc::SensorModel> model;
-  ProtoGrid<T> grid;
-  std::vector<dsc::CellEvidence> evidence;
-  std::vector<dsc::CellUpdate> updates;
-  dsc::BeamEnds ends;
-
-  explicit ProtoMapper(const Log& l) : log(l), model(laser_model(l.geometry)), grid(l.geometry) {
-    evidence.resize(model->max_cells_per_reading());
-    updates.reserve(l.device.beams.size() * model->max_cells_per_reading());
-  }
-
-  void insert(const dsc::Scan& scan, std::uint32_t& reading_index) {
-    updates.clear();
-    ends.compute(scan.robot, log.device, scan.ranges);
-    for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
-      const double range = scan.ranges[b];
-      if (!std::isfinite(range) || range < log.device.min_range_m) continue;
-      dsc::Reading r;
-      r.pose = ends.pose(b);
-      r.direction = ends.direction(b);
-      r.no_echo = range >= kNoEcho;
-      r.range = r.no_echo ? kNoEcho : range;
-      r.index = reading_index++;
-      ends.fill(b, r);
-      const std::size_t n = model->rasterize(r, std::span<dsc::CellEvidence>(evidence));
-      grid.apply(0, r.index, std::span<const dsc::CellEvidence>(evidence).first(n), updates);
-    }
-  }
-};
-
-// 0: ProtoGrid<double> (64-byte cells, the same results as the fusion
-// grid); 1: ProtoGrid<float> (32-byte cells).
-template <typename T>
-void run_proto(benchmark::State& state) {
-  const Log& l = the_log();
-  for (auto _ : state) {
-    state.PauseTiming();
-    auto mapper = std::make_unique<ProtoMapper<T>>(l);
-    state.ResumeTiming();
-    std::uint32_t reading_index = 0;
-    for (const dsc::Scan& s : l.scans) mapper->insert(s, reading_index);
-    benchmark::DoNotOptimize(mapper->grid.cells.data());
-    state.PauseTiming();
-    mapper.reset();
-    state.ResumeTiming();
-  }
-  state.counters["scans_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * l.scans.size()), benchmark::Counter::kIsRate);
-}
-void BM_DscState(benchmark::State& state) {
-  if (state.range(0) == 0) {
-    run_proto<double>(state);
-  } else {
-    run_proto<float>(state);
-  }
-}
-
-// How far the float state moves the results (print_float_deviation).
-struct FloatDeviation {
-  bool double_same = true;  // ProtoGrid<double> equals the fusion grid
-  double dk = 0.0;          // max |Δ| of a record's k, Con, mO/mE after
-  double dcon = 0.0;
-  double dmass_rec = 0.0;
-  std::uint64_t records_differ = 0;
-  std::uint64_t records = 0;
-  double dshafer = 0.0;  // max |Δ| of the final Shafer, Smets masses, Smets m∅
-  double dsmets = 0.0;
-  double dphi = 0.0;
-  double dsum = 0.0;  // max |Δ| (absolute, relative) of a cell's ΣCon
-  double rsum = 0.0;
-  std::uint64_t cells_far = 0;       // |Δ| of a Shafer mass > 0.1
-  std::uint64_t cells_far_lost = 0;  // of which a mass is 0 in float, > 0 in double
-};
-
-// One scan's records of the fusion grid (a) against ProtoGrid<double> (d)
-// and ProtoGrid<float> (f); adds each record's Con to its cell's sum.
-void compare_records(std::span<const dsc::CellUpdate> a, std::span<const dsc::CellUpdate> d,
-                     std::span<const dsc::CellUpdate> f, std::vector<double>& con_ref,
-                     std::vector<double>& con_f, FloatDeviation& dev) {
-  dev.double_same = dev.double_same && d.size() == a.size() &&
-                    std::memcmp(d.data(), a.data(), a.size() * sizeof a[0]) == 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    dev.dk = std::max(dev.dk, std::fabs(static_cast<double>(f[i].k) - a[i].k));
-    dev.dcon = std::max(dev.dcon, std::fabs(f[i].con - a[i].con));
-    dev.dmass_rec =
-        std::max({dev.dmass_rec, std::fabs(static_cast<double>(f[i].o_after) - a[i].o_after),
-                  std::fabs(static_cast<double>(f[i].e_after) - a[i].e_after)});
-    // Bits, not values: a record that differs only in a zero's sign differs.
-    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-    dev.records_differ += std::memcmp(&f[i], &a[i], sizeof f[i]) != 0 ? 1 : 0;
-    con_ref[a[i].cell] += a[i].con;
-    con_f[f[i].cell] += f[i].con;
-  }
-  dev.records += a.size();
-}
-
-// The final cell states of the three grids, and the cells' ΣCon.
-void compare_cells(const OurMapper& ref, const ProtoMapper<double>& pd,
-                   const ProtoMapper<float>& pf, const std::vector<double>& con_ref,
-                   const std::vector<double>& con_f, FloatDeviation& dev) {
-  for (std::size_t i = 0; i < con_ref.size(); ++i) {
-    const dsc::CellState& c = ref.grid.cells()[i];
-    const ProtoCell<double>& d = pd.grid.cells[i];
-    const ProtoCell<float>& f = pf.grid.cells[i];
-    dev.double_same = dev.double_same && d.so == c.shafer.o && d.se == c.shafer.e &&
-                      d.st == c.shafer.theta && d.mo == c.smets.o && d.me == c.smets.e &&
-                      d.mt == c.smets.theta && d.phi == c.smets.empty_set;
-    const double far = std::max({std::fabs(f.so - c.shafer.o), std::fabs(f.se - c.shafer.e),
-                                 std::fabs(f.st - c.shafer.theta)});
-    dev.dshafer = std::max(dev.dshafer, far);
-    dev.dsmets = std::max({dev.dsmets, std::fabs(f.mo - c.smets.o), std::fabs(f.me - c.smets.e),
-                           std::fabs(f.mt - c.smets.theta)});
-    dev.dphi = std::max(dev.dphi, std::fabs(f.phi - c.smets.empty_set));
-    if (far > 0.1) {
-      ++dev.cells_far;
-      // A mass that float lost: 0 in float, > 0 in double (it fell below
-      // float's smallest value, 1.4e-45, on the way, and a zero mass never
-      // grows back under Dempster's rule).
-      const auto lost = [](float f_m, double d_m) { return f_m == 0.0F && d_m > 0.0; };
-      dev.cells_far_lost +=
-          lost(f.so, c.shafer.o) || lost(f.se, c.shafer.e) || lost(f.st, c.shafer.theta) ? 1 : 0;
-    }
-    dev.dsum = std::max(dev.dsum, std::fabs(con_f[i] - con_ref[i]));
-    if (con_ref[i] > 0.0) {
-      dev.rsum = std::max(dev.rsum, std::fabs(con_f[i] - con_ref[i]) / con_ref[i]);
-    }
-  }
-}
-
-// How far the float state moves the results: the CSAIL log through the
-// fusion grid, ProtoGrid<double> and ProtoGrid<float> side by side, scan by
-// scan; max |Δ| of each record's k and Con and of each cell's ΣCon, and of
-// the final masses.
-void print_float_deviation() {
-  const Log& l = the_log();
-  OurMapper ref(l, false);
-  ProtoMapper<double> pd(l);
-  ProtoMapper<float> pf(l);
-  std::uint32_t ri = 0;
-  std::uint32_t rd = 0;
-  std::uint32_t rf = 0;
-  std::vector<double> con_ref(l.geometry.cell_count(), 0.0);
-  std::vector<double> con_f(l.geometry.cell_count(), 0.0);
-  FloatDeviation dev;
-  for (const dsc::Scan& s : l.scans) {
-    ref.insert(s, ri);
-    pd.insert(s, rd);
-    pf.insert(s, rf);
-    compare_records(ref.updates, pd.updates, pf.updates, con_ref, con_f, dev);
-  }
-  compare_cells(ref, pd, pf, con_ref, con_f, dev);
-  std::printf(
-      "\nFloat cell state (ProtoGrid, after the whole log)\n"
-      "  ProtoGrid<double> equals the fusion grid (states, records): %s\n"
-      "  ProtoGrid<float> against it: max |dm| Shafer %.3g, Smets %.3g, Smets m0 %.3g\n"
-      "  records: %llu of %llu differ; max |dk| %.3g, max |dCon| %.3g, max |dm_after| %.3g\n"
-      "  per-cell sum of Con: max |d| %.3g, max relative %.3g\n"
-      "  cells with a Shafer |dm| > 0.1: %llu, of which %llu have a mass that is 0 in float\n"
-      "  and > 0 in double\n",
-      dev.double_same ? "bit-identical" : "DIFFERENT", dev.dshafer, dev.dsmets, dev.dphi,
-      static_cast<unsigned long long>(dev.records_differ),
-      static_cast<unsigned long long>(dev.records), dev.dk, dev.dcon, dev.dmass_rec, dev.dsum,
-      dev.rsum, static_cast<unsigned long long>(dev.cells_far),
-      static_cast<unsigned long long>(dev.cells_far_lost));
-}
-
 // Cost growth (issue 13, Deliver 4), 1: the replay with all 11 indicators
 // over the first N scans of the log (N = a quarter, half, all): time per
 // scan should not grow with N.
@@ -737,7 +473,7 @@ void print_agreement() {
     for (int x = 0; x < g.width(); ++x) {
       const std::uint32_t i = g.index({x, y});
       const bool we_known = ours.grid.update_counts()[i] > 0;
-      const dsc::Mass& s = ours.grid.cell(i).shafer;
+      const dsc::Mass s = ours.grid.cell(i).shafer();
       const double betp = s.o + 0.5 * s.theta;
       const dsc::Point2 c = g.center({x, y});
       // getCell() is MRPT's probability that the cell is free (isStaticCell:
@@ -763,8 +499,7 @@ void print_agreement() {
   }
   std::uint64_t grid_hash = kFnvBasis;
   for (const dsc::CellState& c : ours.grid.cells()) {
-    grid_hash = fnv1a(grid_hash, &c.shafer, sizeof c.shafer);
-    grid_hash = fnv1a(grid_hash, &c.smets, sizeof c.smets);
+    grid_hash = fnv1a(grid_hash, &c, sizeof c);
   }
   const auto counts = ours.grid.update_counts();
   grid_hash = fnv1a(grid_hash, counts.data(), counts.size_bytes());
@@ -819,7 +554,6 @@ void print_memory() {
 
 BENCHMARK(BM_Mrpt)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Dsc)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_DscState)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_DscScans)->Arg(497)->Arg(994)->Arg(1988)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Evaluate)->ArgsProduct({{20, 40, 80}, {1, 4, 16}})->Unit(benchmark::kMillisecond);
 
@@ -855,7 +589,6 @@ int main(int argc, char** argv) {
   }
   print_agreement();
   print_observe_times();
-  print_float_deviation();
   print_memory();
   benchmark::Shutdown();
   return 0;

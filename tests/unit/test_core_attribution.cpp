@@ -75,8 +75,8 @@ TEST(Attribution, SelfAndCrossConflictSplitTheFusedConflictByHand) {
   EXPECT_NEAR(a0.fused_con + b0.fused_con, a0.self_con + b0.self_con + dsc::cross_conflict(m),
               1e-12);
   const dsc::Mass fused = dsc::dempster(m[0], m[1]).mass;
-  EXPECT_NEAR(t.grid.cell(0).shafer.o, fused.o, 1e-12);
-  EXPECT_NEAR(t.grid.cell(0).shafer.e, fused.e, 1e-12);
+  EXPECT_NEAR(t.grid.cell(0).shafer().o, fused.o, 1e-12);
+  EXPECT_NEAR(t.grid.cell(0).shafer().e, fused.e, 1e-12);
   // Cell 2 is the mirror image.
   EXPECT_NEAR(t.shadows.at(1, 2).self_con, kSelf, kTol);
   EXPECT_NEAR(t.shadows.at(1, 2).fused_con, kFused, kTol);
@@ -175,7 +175,7 @@ TEST(Attribution, AccuracyAgainstATruthMapByHand) {
   // Both sensors combined at cell 0 = the fused mass there.
   const std::size_t both[] = {0, 1};
   EXPECT_NEAR(dsc::shadow_error(t.shadows, both, truth, cell0),
-              dsc::cell_error(t.grid.cell(0).shafer, dsc::CellLabel::occupied), 1e-12);
+              dsc::cell_error(t.grid.cell(0).shafer(), dsc::CellLabel::occupied), 1e-12);
 }
 
 // A result folder written by hand (manifest) and by write_samples_csv

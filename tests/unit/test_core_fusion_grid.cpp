@@ -59,8 +59,9 @@ TEST(FusionGrid, StartsVacuous) {
   ASSERT_EQ(g.cells().size(), 16U);
   ASSERT_EQ(g.update_counts().size(), 16U);
   for (const dsc::CellState& c : g.cells()) {
-    EXPECT_EQ(c.shafer, Mass{});
-    EXPECT_EQ(c.smets, Mass{});
+    EXPECT_EQ(c.shafer(), Mass{});
+    EXPECT_EQ(c.smets(), Mass{});
+    EXPECT_EQ(c.conflict, 0.0);
   }
   for (std::uint32_t n : g.update_counts()) EXPECT_EQ(n, 0U);
   EXPECT_EQ(g.total_updates(), 0U);
@@ -78,6 +79,9 @@ TEST(FusionGrid, StartsVacuous) {
 //    O = .5·.25 + .5·.25 + .0625·.25 = .265625 (17/64),
 //    E = .1875·.5 + .1875·.25 + .0625·.5 = .171875 (11/64), Θ = .015625 (1/64);
 //    Shafer = {17/29, 11/29, 1/29} (the Smets non-∅ part is 29/64).
+// The grid keeps the Smets state as its m∅ (m∅' = m∅ + (1 − m∅)·k: .25, then
+// .25 + .75·19/48 = .546875) and gives the rest as (1 − m∅)·Shafer; only the
+// first m∅ is exact in doubles (k = 19/48 is not a double).
 TEST(FusionGrid, HandSequenceRecordsAndStates) {
   FusionGrid g(geometry_4x4());
   std::vector<CellUpdate> out;
@@ -103,10 +107,14 @@ TEST(FusionGrid, HandSequenceRecordsAndStates) {
   EXPECT_EQ(out[1].e_after, 0.25F);
   EXPECT_EQ(out[1].phi_before, 0.0F);
   EXPECT_EQ(out[1].phi_after, 0.25F);
-  EXPECT_EQ(g.cell(5).smets, (Mass{0.5, 0.1875, 0.0625, 0.25}));
-  EXPECT_NEAR(g.cell(5).shafer.o, 2.0 / 3.0, 1e-16);
-  EXPECT_NEAR(g.cell(5).shafer.e, 0.25, 1e-16);
-  EXPECT_NEAR(g.cell(5).shafer.theta, 1.0 / 12.0, 1e-16);
+  EXPECT_EQ(g.cell(5).conflict, 0.25);
+  EXPECT_NEAR(g.cell(5).smets().o, 0.5, 1e-16);
+  EXPECT_NEAR(g.cell(5).smets().e, 0.1875, 1e-16);
+  EXPECT_NEAR(g.cell(5).smets().theta, 0.0625, 1e-16);
+  EXPECT_EQ(g.cell(5).smets().empty_set, 0.25);
+  EXPECT_NEAR(g.cell(5).shafer().o, 2.0 / 3.0, 1e-16);
+  EXPECT_NEAR(g.cell(5).shafer().e, 0.25, 1e-16);
+  EXPECT_NEAR(g.cell(5).shafer().theta, 1.0 / 12.0, 1e-16);
 
   g.apply(3, 12, std::span(&e3, 1), out);
   ASSERT_EQ(out.size(), 3U);
@@ -128,17 +136,19 @@ TEST(FusionGrid, HandSequenceRecordsAndStates) {
   EXPECT_FLOAT_EQ(u.e_after, 11.0F / 29.0F);
   EXPECT_EQ(u.phi_before, 0.25F);
   EXPECT_EQ(u.phi_after, 0.546875F);
-  EXPECT_EQ(g.cell(5).smets, (Mass{0.265625, 0.171875, 0.015625, 0.546875}));
-  EXPECT_NEAR(g.cell(5).shafer.o, 17.0 / 29.0, 1e-16);
-  EXPECT_NEAR(g.cell(5).shafer.e, 11.0 / 29.0, 1e-16);
-  EXPECT_NEAR(g.cell(5).shafer.theta, 1.0 / 29.0, 1e-16);
-  EXPECT_EQ(g.cell(5).shafer.empty_set, 0.0);
+  EXPECT_NEAR(g.cell(5).conflict, 0.546875, 1e-16);
+  EXPECT_NEAR(g.cell(5).smets().o, 0.265625, 1e-16);
+  EXPECT_NEAR(g.cell(5).smets().e, 0.171875, 1e-16);
+  EXPECT_NEAR(g.cell(5).smets().theta, 0.015625, 1e-16);
+  EXPECT_NEAR(g.cell(5).shafer().o, 17.0 / 29.0, 1e-16);
+  EXPECT_NEAR(g.cell(5).shafer().e, 11.0 / 29.0, 1e-16);
+  EXPECT_NEAR(g.cell(5).shafer().theta, 1.0 / 29.0, 1e-16);
 
   EXPECT_EQ(g.update_counts()[5], 3U);
   EXPECT_EQ(g.total_updates(), 3U);
   for (std::uint32_t i = 0; i < 16; ++i) {
     if (i != 5) {
-      EXPECT_EQ(g.cell(i).shafer, Mass{}) << i;
+      EXPECT_EQ(g.cell(i).shafer(), Mass{}) << i;
     }
   }
 }
@@ -294,8 +304,8 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
   EXPECT_EQ(out[1].o_after, 0.0F);
   EXPECT_EQ(out[1].e_after, 0.0F);
   EXPECT_EQ(out[1].phi_after, 1.0F);
-  EXPECT_EQ(g.cell(0).shafer, Mass{});
-  EXPECT_EQ(g.cell(0).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
+  EXPECT_EQ(g.cell(0).shafer(), Mass{});
+  EXPECT_EQ(g.cell(0).smets(), (Mass{0.0, 0.0, 0.0, 1.0}));
   EXPECT_EQ(g.clamped_updates(), 1U);
   // The record-free path counts the same way, and so do all loops, also when
   // the clamped update is one of a pair of cells (the AVX2 loop takes 2 at a
@@ -324,8 +334,8 @@ TEST(FusionGrid, TotalConflictIsClampedCountedAndFinite) {
     EXPECT_EQ(recs[3].k, 0.25F);
     EXPECT_EQ(recs[4].k, 0.25F);
     EXPECT_EQ(h.clamped_updates(), 2U);
-    EXPECT_EQ(h.cell(1).shafer, Mass{});
-    EXPECT_EQ(h.cell(1).smets, (Mass{0.0, 0.0, 0.0, 1.0}));
+    EXPECT_EQ(h.cell(1).shafer(), Mass{});
+    EXPECT_EQ(h.cell(1).smets(), (Mass{0.0, 0.0, 0.0, 1.0}));
   }
 }
 
@@ -341,8 +351,9 @@ TEST(FusionGrid, ResetReturnsToVacuous) {
   EXPECT_EQ(g.total_updates(), 0U);
   EXPECT_EQ(g.clamped_updates(), 0U);
   for (const dsc::CellState& c : g.cells()) {
-    EXPECT_EQ(c.shafer, Mass{});
-    EXPECT_EQ(c.smets, Mass{});
+    EXPECT_EQ(c.shafer(), Mass{});
+    EXPECT_EQ(c.smets(), Mass{});
+    EXPECT_EQ(c.conflict, 0.0);
   }
   for (std::uint32_t n : g.update_counts()) EXPECT_EQ(n, 0U);
   EXPECT_EQ(g.cells().size(), 16U);
@@ -391,9 +402,10 @@ TEST(FusionGrid, NoAllocationPerReadingOnceTheBufferHasCapacity) {
 // cells each into an 8 × 8 grid. Every cell's Shafer state must equal an
 // independent chain of dempster() over that cell's evidence (bit for bit: the
 // grid must route each evidence to its cell, in order, with no other
-// arithmetic), its Smets state an independent chain of smets() (1e-12: the
-// general rule's ∅ term rounds differently from the sensor-evidence form), and
-// normalize(Smets) the Shafer state (tolerance derivation as in
+// arithmetic), its Smets state (m∅ and (1 − m∅)·Shafer) an independent chain
+// of the general rule smets() (1e-12: the grid keeps only m∅ and updates it
+// as m∅ + (1 − m∅)·k), and the normalized chain the Shafer state (tolerance
+// derivation as in
 // test_core_combine: ≤ 2·4·N·2^-53 relative for N ≈ 10^3 updates per cell,
 // here 1e-11 absolute). Every record must carry the chain's values. Every
 // narrower loop the CPU runs (FusionSimd) must give the same states and
@@ -479,9 +491,9 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
   ASSERT_EQ(g.total_updates(), updates);
   for (std::uint32_t c = 0; c < geo.cell_count(); ++c) {
     const dsc::CellState& s = g.cell(c);
-    EXPECT_EQ(s.shafer, shafer[c]) << c;
-    EXPECT_EQ(no_records.cell(c).shafer, s.shafer) << c;  // both paths, same bits
-    EXPECT_EQ(no_records.cell(c).smets, s.smets) << c;
+    EXPECT_EQ(s.shafer(), shafer[c]) << c;
+    EXPECT_EQ(no_records.cell(c).shafer(), s.shafer()) << c;  // both paths, same bits
+    EXPECT_EQ(no_records.cell(c).smets(), s.smets()) << c;
     // Bit-identity (a −0 against a +0 must fail), hence memcmp.
     // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     EXPECT_EQ(std::memcmp(&no_records.cell(c), &s, sizeof s), 0) << c;
@@ -489,20 +501,74 @@ TEST(FusionGrid, IdentityNormalizedSmetsEqualsShaferThroughTheGrid) {
       // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
       EXPECT_EQ(std::memcmp(&n.cell(c), &s, sizeof s), 0) << c;
     }
-    EXPECT_NEAR(s.smets.o, sm[c].o, 1e-12) << c;
-    EXPECT_NEAR(s.smets.e, sm[c].e, 1e-12) << c;
-    EXPECT_NEAR(s.smets.theta, sm[c].theta, 1e-12) << c;
-    EXPECT_NEAR(s.smets.empty_set, sm[c].empty_set, 1e-12) << c;
+    EXPECT_NEAR(s.smets().o, sm[c].o, 1e-12) << c;
+    EXPECT_NEAR(s.smets().e, sm[c].e, 1e-12) << c;
+    EXPECT_NEAR(s.smets().theta, sm[c].theta, 1e-12) << c;
+    EXPECT_NEAR(s.smets().empty_set, sm[c].empty_set, 1e-12) << c;
     // Regime check: the non-∅ Smets mass e^-ΣCon is a normal double.
     ASSERT_LT(sum_con[c], 600.0) << c;
-    const Mass n = dsc::normalize(s.smets);
-    EXPECT_NEAR(n.o, s.shafer.o, 1e-11) << c;
-    EXPECT_NEAR(n.e, s.shafer.e, 1e-11) << c;
-    EXPECT_NEAR(n.theta, s.shafer.theta, 1e-11) << c;
-    EXPECT_NEAR(s.shafer.sum(), 1.0, 1e-15) << c;
+    const Mass n = dsc::normalize(sm[c]);
+    EXPECT_NEAR(n.o, s.shafer().o, 1e-11) << c;
+    EXPECT_NEAR(n.e, s.shafer().e, 1e-11) << c;
+    EXPECT_NEAR(n.theta, s.shafer().theta, 1e-11) << c;
+    EXPECT_NEAR(s.shafer().sum(), 1.0, 1e-15) << c;
     EXPECT_GT(g.update_counts()[c], 500U) << c;  // ~10^4·4.5/64 ≈ 700 each
   }
   EXPECT_EQ(g.clamped_updates(), 0U);
+}
+
+}  // namespace
+
+namespace {
+
+// The Smets m∅ the grid keeps, against an independent formula: the non-∅ mass
+// of the unnormalized rule is Π(1 − kᵢ) = exp(−Σ Con) over the cell's updates
+// (Con = −ln(1 − k), paper Eq. 1), so m∅ = 1 − exp(−Σ Con), Σ Con summed from
+// the records. The grid's m∅' = m∅ + (1 − m∅)·k shrinks an error by (1 − k)
+// per step and adds ≤ 2 roundings (2⁻⁵³ absolute), and exp(−Σ Con) carries
+// Σ Con's own rounding: 1e-12 is a safe bound over 400 updates. Once Σ Con
+// exceeds ln(2⁵³) ≈ 36.7, m∅ is within 2⁻⁵³ of 1 and stays there, smets()'s
+// non-∅ masses are below 2⁻⁵³, and the Shafer state goes on (a normalized,
+// firm state that evidence keeps moving).
+TEST(FusionGrid, SmetsConflictIsOneMinusExpOfMinusSumCon) {
+  for (const FusionSimd simd : {FusionSimd::kBaseline, FusionSimd::kAvx2}) {
+    FusionGrid g(geometry_4x4());
+    g.set_simd(simd);
+    std::vector<CellUpdate> out;
+    double sum_con = 0.0;
+    double last_phi = 0.0;
+    for (std::uint32_t r = 0; r < 400; ++r) {
+      // Two cells per reading so that the AVX2 loop takes them as a pair;
+      // cell 3 alternates occupied / empty evidence, cell 9 only agrees.
+      const CellEvidence pair[2] = {
+          r % 2 == 0 ? CellEvidence{3, 0.6F, 0.0F} : CellEvidence{3, 0.0F, 0.6F},
+          CellEvidence{9, 0.3F, 0.0F}};
+      out.clear();
+      ASSERT_EQ(g.apply(0, r, pair, out), 2U);
+      sum_con += out[0].con;
+      const double phi = g.cell(3).conflict;
+      ASSERT_GE(phi, last_phi) << r;  // m∅ never decreases
+      last_phi = phi;
+      ASSERT_NEAR(phi, 1.0 - std::exp(-sum_con), 1e-12) << r;
+      ASSERT_EQ(out[0].phi_after, static_cast<float>(phi)) << r;
+      ASSERT_EQ(g.cell(9).conflict, 0.0) << r;  // agreeing evidence: k = 0
+    }
+    EXPECT_GT(sum_con, 40.0);
+    // 1 − 2⁻⁵³ (the double below 1) or 1: m∅ + (1 − m∅)·k rounds to 1 only
+    // for k > 1/2.
+    EXPECT_GE(g.cell(3).conflict, 1.0 - 0x1p-53);
+    EXPECT_EQ(out[0].phi_after, 1.0F);
+    const Mass sm = g.cell(3).smets();
+    EXPECT_LE(sm.o + sm.e + sm.theta, 0x1p-53);
+    EXPECT_EQ(sm.empty_set, g.cell(3).conflict);
+    const Mass s = g.cell(3).shafer();
+    EXPECT_NEAR(s.sum(), 1.0, 1e-15);
+    // Θ has shrunk to (near) 0; mO and mE go on alternating (the last
+    // evidence, r = 399, was empty).
+    EXPECT_LT(s.theta, 1e-50);
+    EXPECT_GT(s.e, 0.5);
+    EXPECT_GT(s.o, 0.05);
+  }
 }
 
 }  // namespace

@@ -221,7 +221,7 @@ TEST(Monitor, FusedHallwayWithAttributionEqualsTheBatchRunAtEverySample) {
   EXPECT_EQ(monitor.point_count(1), 3U);
   EXPECT_EQ(monitor.point_label(1, 2), "threshold=2.5");
   // Fused grid 64 + 4 bytes, and two shadow states of 40 + 4 (docs/attribution.md).
-  EXPECT_EQ(monitor.bytes_per_cell(), 68U + 88U);
+  EXPECT_EQ(monitor.bytes_per_cell(), 36U + 88U);
 
   EXPECT_EQ(replay_and_compare(monitor, *source, batch, 1LL << 40), 10);
   ASSERT_TRUE(monitor.geometry().has_value());
@@ -327,7 +327,7 @@ TEST(Monitor, CarmenLaserOnlyRunEqualsTheBatchRunAtEverySample) {
                              .evaluation(evaluation)
                              .build();
   EXPECT_FALSE(monitor.attributing());
-  EXPECT_EQ(monitor.bytes_per_cell(), 68U);
+  EXPECT_EQ(monitor.bytes_per_cell(), 36U);
   EXPECT_EQ(replay_and_compare(monitor, reader, batch, 300), 20);
   const dsc::Sample& last = batch.result.samples.back();
   EXPECT_FALSE(last.attribution.has_value());

@@ -6,8 +6,12 @@
 //    counters, Error, and per indicator its scores, suspect counts and Δ²,
 //    then the final suspect cells of every sweep point;
 //  * the same for the first 600 scans of the real MIT CSAIL log, laser only;
-//  * the final fusion grid of those 600 scans (both states and the update
-//    counts of every cell) through FusionGrid and laser_beam directly.
+//  * the final fusion grid of those 600 scans through FusionGrid and
+//    laser_beam directly: every cell's Shafer state and update count in one
+//    hash, its Smets m∅ in another. (Since the Smets state is kept as m∅
+//    alone, docs/fusion-grid.md, the first hash is the one the build before
+//    gave for its Shafer states and counts, 0x0b48fe1b54e7027b; m∅ moved in
+//    its last bits, and the two run hashes above did not move.)
 // A speed-up must leave every hash as it is. A change that alters results on
 // purpose updates the value here and says why in docs/ and its commit; the
 // message on failure prints the new value. The CSAIL tests skip without
@@ -190,11 +194,18 @@ TEST(ReplayFingerprint, CsailFinalGrid) {
       grid.apply(std::span<const dsc::CellEvidence>(evidence).first(n));
     }
   } while (++scans < kCsailScans && reader.next(scan));
+  // The Shafer states (as Mass, m∅ = 0) and update counts; the Smets m∅ apart.
   Fnv h;
-  for (const dsc::CellState& c : grid.cells()) h.add_bytes(&c, sizeof c);
+  Fnv smets;
+  for (const dsc::CellState& c : grid.cells()) {
+    const dsc::Mass m = c.shafer();
+    h.add_bytes(&m, sizeof m);
+    smets.add_bytes(&c.conflict, sizeof c.conflict);
+  }
   for (const std::uint32_t n : grid.update_counts()) h.add(n);
   EXPECT_EQ(grid.total_updates() > 0, true);
-  EXPECT_EQ(hex(h.value()), "0x3fa2e71e7fd9dc09") << "the CSAIL run's final grid changed";
+  EXPECT_EQ(hex(h.value()), "0x0b48fe1b54e7027b") << "the CSAIL run's final Shafer grid changed";
+  EXPECT_EQ(hex(smets.value()), "0x862847beabc9dc2b") << "the CSAIL run's final Smets m∅ changed";
 }
 
 }  // namespace

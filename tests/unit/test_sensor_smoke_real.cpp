@@ -97,7 +97,7 @@ Counts write_outputs(const dsc::FusionGrid& grid, const std::string& stem) {
   std::vector<float> p(grid.geometry().cell_count(), std::numeric_limits<float>::quiet_NaN());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (grid.update_counts()[i] == 0) continue;
-    const dsc::Mass& m = grid.cells()[i].shafer;
+    const dsc::Mass m = grid.cells()[i].shafer();
     const double betp = m.o + 0.5 * m.theta;
     p[i] = static_cast<float>(betp);
     ++c.observed;

@@ -1,5 +1,6 @@
 // The fusion grid: per cell, a Shafer state (Dempster's rule) and a Smets
-// state (unnormalized conjunctive rule), updated together (docs/design.md §2).
+// state (unnormalized conjunctive rule), updated together (docs/design.md §2);
+// the Smets state is kept as its m∅ (CellState).
 #pragma once
 
 #include <cstdint>
@@ -20,14 +21,31 @@ namespace dsc {
 // measurements behind these choices: docs/fusion-grid.md.
 enum class FusionSimd : std::uint8_t { kBaseline = 0, kAvx2 = 1 };
 
-// One cache line per cell: the two states are 64 bytes, and without the
-// alignment the vector's storage (malloc: 16-byte aligned) put every cell
-// across two cache lines.
-struct alignas(64) CellState {
-  Mass shafer;  // normalized, m∅ = 0
-  Mass smets;   // unnormalized; normalize(smets) == shafer
+// A cell's two DS states in 32 bytes, two cells per cache line: the Shafer
+// state (Dempster's rule) and the Smets m∅. The Smets state (unnormalized
+// conjunctive rule) is not stored apart: for sensor evidence (b.∅ = 0) its
+// non-∅ part is always (1 − m∅) times the Shafer state, so the two are
+// described by these four numbers (docs/math.md, "The Smets state from the
+// Shafer state"). m∅ is a running value, m∅' = m∅ + (1 − m∅)·k, never
+// computed as 1 − Σ; once Σ Con ≳ ln(2⁵³) ≈ 36.7 it is within 2⁻⁵³ of 1 and
+// stays there, so smets()'s non-∅ masses are below 2⁻⁵³ while shafer() goes on.
+struct alignas(32) CellState {
+  double o = 0.0;         // Shafer mO
+  double e = 0.0;         // Shafer mE
+  double theta = 1.0;     // Shafer mΘ
+  double conflict = 0.0;  // Smets m∅, in [0, 1]
+
+  // The normalized state, m∅ = 0.
+  [[nodiscard]] Mass shafer() const noexcept { return Mass{o, e, theta, 0.0}; }
+  // The unnormalized state: (1 − m∅)·(O, E, Θ), m∅. Its non-∅ masses are
+  // accurate to ~1e-16 absolute, not relative: normalize it through
+  // shafer(), which is its normalization exactly.
+  [[nodiscard]] Mass smets() const noexcept {
+    const double w = 1.0 - conflict;
+    return Mass{w * o, w * e, w * theta, conflict};
+  }
 };
-static_assert(sizeof(CellState) == 64, "CellState is meant to fill one cache line");
+static_assert(sizeof(CellState) == 32, "CellState is meant to fill half a cache line");
 
 class FusionGrid {
  public:

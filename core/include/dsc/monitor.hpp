@@ -195,7 +195,7 @@ class Monitor {
   [[nodiscard]] std::uint64_t skipped_readings() const noexcept;
   [[nodiscard]] std::uint64_t cell_updates() const noexcept;
   [[nodiscard]] double distance_m() const noexcept;
-  // Bytes of core state per grid cell: the fusion grid's record (68) and the
+  // Bytes of core state per grid cell: the fusion grid's state (36) and the
   // shadow states (44 per sensor, attribution only). The indicators' own
   // per-cell state comes on top (docs/monitor.md has measured totals).
   [[nodiscard]] std::size_t bytes_per_cell() const noexcept;

@@ -19,7 +19,7 @@ double map_error(const FusionGrid& grid, const LabelMap& truth) {
   double sum = 0.0;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (counts[i] == 0 || truth.labels[i] == CellLabel::unknown) continue;
-    sum += cell_error(cells[i].shafer, truth.labels[i]);
+    sum += cell_error(cells[i].shafer(), truth.labels[i]);
   }
   return sum;
 }
@@ -33,7 +33,7 @@ void error_image(const FusionGrid& grid, const LabelMap& truth, std::vector<floa
   counted.assign(cells.size(), 0);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (counts[i] == 0 || truth.labels[i] == CellLabel::unknown) continue;
-    error[i] = static_cast<float>(cell_error(cells[i].shafer, truth.labels[i]));
+    error[i] = static_cast<float>(cell_error(cells[i].shafer(), truth.labels[i]));
     counted[i] = 1;
   }
 }

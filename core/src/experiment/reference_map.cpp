@@ -123,7 +123,7 @@ ReferenceMap build_reference_map(const Config& config, const ResolvedPlugins& pl
   out.map = LabelMap(geometry);
   const auto n = grid.update_counts();
   for (std::size_t i = 0; i < out.map.labels.size(); ++i) {
-    out.map.labels[i] = reference_label(grid.cells()[i].shafer, n[i]);
+    out.map.labels[i] = reference_label(grid.cells()[i].shafer(), n[i]);
   }
   return out;
 }

@@ -53,7 +53,7 @@ void write_final_images(const fs::path& dir, const RunOptions& options, const Ou
     std::vector<float> p(grid.cells().size());
     const auto counts = grid.update_counts();
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const Mass& m = grid.cells()[i].shafer;
+      const Mass m = grid.cells()[i].shafer();
       p[i] = counts[i] == 0 ? std::numeric_limits<float>::quiet_NaN()
                             : static_cast<float>(m.o + 0.5 * m.theta);
     }

@@ -179,7 +179,7 @@ RgbImage render_grid(const FusionGrid& grid, MassColour scheme) {
   RgbImage img(g.width(), g.height());
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {
-      const Mass& m = grid.cell(g.index(CellCoord{x, y})).shafer;
+      const Mass m = grid.cell(g.index(CellCoord{x, y})).shafer();
       Rgb c;
       if (scheme == MassColour::rgb) {
         c = Rgb{unit_to_byte(m.o), unit_to_byte(m.e), unit_to_byte(m.theta)};
