@@ -97,9 +97,10 @@ TEST(Scale, FourMillionCellsAllIndicatorsWithinTwoGiB) {
   ASSERT_EQ(::getrusage(RUSAGE_CHILDREN, &usage), 0);
   const double peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss: KiB
   RecordProperty("peak_mib", std::to_string(peak_mib));
-  // The state alone is 4 M × 180 B ≈ 690 MiB: a peak below that would mean
-  // the grid was not the size asked for.
-  EXPECT_GT(peak_mib, 650.0);
+  // The state alone is 4 M × 132 B ≈ 504 MiB (the fusion grid's 36 bytes per
+  // cell and the eleven indicators' 96, docs/performance.md): a peak below
+  // that would mean the grid was not the size asked for.
+  EXPECT_GT(peak_mib, 480.0);
   EXPECT_LT(peak_mib, 2048.0) << "peak resident memory " << peak_mib << " MiB";
   // The grid really is 2,000 × 2,000 cells (the run's geometry in the
   // manifest: "grid": {"height": 2000, …, "width": 2000}).
