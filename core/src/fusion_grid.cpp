@@ -52,8 +52,8 @@ namespace {
 // + − * / with IEEE double semantics, exactly as the scalar operators).
 using V2 = double __attribute__((vector_size(16)));
 
-// The pairs (O, E) and (Θ, ∅) of a Mass, the evidence pair (o, e) and the
-// record fields written together are adjacent in memory.
+// The pairs (O, E) and (Θ, m∅) of a CellState, the evidence pair (o, e) and
+// the record fields written together are adjacent in memory.
 static_assert(offsetof(CellState, e) == offsetof(CellState, o) + sizeof(double));
 static_assert(offsetof(CellState, conflict) == offsetof(CellState, theta) + sizeof(double));
 static_assert(offsetof(CellEvidence, e) == offsetof(CellEvidence, o) + sizeof(float));

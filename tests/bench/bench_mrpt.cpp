@@ -32,7 +32,6 @@
 #include <mrpt/poses/CPose3D.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -41,7 +40,6 @@
 #include <cstring>
 #include <dsc/beam_neighbours.hpp>
 #include <dsc/carmen.hpp>
-#include <dsc/combine.hpp>
 #include <dsc/fusion_grid.hpp>
 #include <dsc/indicator.hpp>
 #include <dsc/params.hpp>
@@ -49,7 +47,6 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -58,6 +55,8 @@
 
 namespace {
 
+using csail::fnv1a;
+using csail::kFnvBasis;
 using csail::kGridSize;
 using csail::kNoEcho;
 using csail::kResolution;
@@ -166,16 +165,6 @@ std::vector<std::unique_ptr<dsc::Indicator>> indicators(const dsc::GridGeometry&
     out.back()->reset(ctx);
   }
   return out;
-}
-
-// FNV-1a over bytes: the fingerprint of the final grid and of the records,
-// printed with the agreement so that a change can show it leaves the results
-// bit-identical.
-constexpr std::uint64_t kFnvBasis = 14695981039346656037ULL;
-std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t bytes) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ULL;
-  return h;
 }
 
 // The replay's per-scan work (core/src/experiment/replay.cpp, integrate_scan):

@@ -180,11 +180,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   const Replay& r = replay();
-  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a of every evidence entry's bytes
-  const auto* bytes = reinterpret_cast<const unsigned char*>(r.evidence.data());
-  for (std::size_t i = 0; i < r.evidence.size() * sizeof(dsc::CellEvidence); ++i) {
-    h = (h ^ bytes[i]) * 1099511628211ULL;
-  }
+  // FNV-1a of every evidence entry's bytes.
+  const std::uint64_t h = csail::fnv1a(csail::kFnvBasis, r.evidence.data(),
+                                       r.evidence.size() * sizeof(dsc::CellEvidence));
   std::printf("log: %s, %zu scans, %zu readings, %zu cell updates; evidence fingerprint %016llx\n",
               csail::log_path().c_str(), r.scans.size(), r.readings.size(), r.evidence.size(),
               static_cast<unsigned long long>(h));

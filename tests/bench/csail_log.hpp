@@ -8,6 +8,8 @@
 // csail::log_path() exists before using the rest.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <dsc/carmen.hpp>
 #include <dsc/params.hpp>
@@ -57,6 +59,16 @@ inline const dsc::LoadedPlugin& plugin(dsc::PluginKind kind, const std::string& 
   auto& reg = dsc::PluginRegistry::instance();
   if (reg.try_find(kind, name) == nullptr) reg.scan(dsc::plugin_search_path());
   return reg.find(kind, name);
+}
+
+// FNV-1a (64 bit) over bytes, continuing from h (kFnvBasis to start): the
+// fingerprints the programs print so that a change can show it leaves the
+// grid, the records or the evidence bit-identical.
+inline constexpr std::uint64_t kFnvBasis = 14695981039346656037ULL;
+inline std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t bytes) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  return h;
 }
 
 // laser_beam with the comparison's ranges, bound to `g`.
